@@ -1,0 +1,6 @@
+# Google Benchmark targets (not run by ctest). See docs/benchmarks.md.
+foreach(sub model qp wblc adaptation)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
