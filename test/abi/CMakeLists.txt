@@ -1,0 +1,44 @@
+# ABI tests: the loader's checks against purpose-built plugins, joint_pd
+# through the ABI, and the SDK (install + out-of-tree build of joint_pd).
+set(PB_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+
+# One C99 source, one behaviour per definition (see test_plugin.c).
+set(_pb_test_plugins good wrong_major short_table null_fn empty_name null_table create_fails nan step_error segfault)
+foreach(kind ${_pb_test_plugins})
+  set(target pbtest_${kind})
+  add_library(${target} MODULE plugins/test_plugin.c)
+  string(TOUPPER ${kind} KIND)
+  target_compile_definitions(${target} PRIVATE PB_TEST_${KIND} PB_TEST_NAME="pbtest_${kind}")
+  target_link_libraries(${target} PRIVATE pushbench_abi)
+  target_link_libraries(${target} PRIVATE m)
+  set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so" C_STANDARD 99 C_STANDARD_REQUIRED ON
+                        C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${PB_TEST_PLUGIN_DIR})
+  list(APPEND _pb_test_plugin_targets ${target})
+endforeach()
+add_library(pbtest_not_a_plugin MODULE plugins/not_a_plugin.c)
+set_target_properties(pbtest_not_a_plugin PROPERTIES PREFIX "" SUFFIX ".so" LIBRARY_OUTPUT_DIRECTORY ${PB_TEST_PLUGIN_DIR})
+add_custom_target(pb_test_plugins DEPENDS ${_pb_test_plugin_targets} pbtest_not_a_plugin)
+
+add_executable(test_abi test_abi.cpp)
+target_link_libraries(test_abi PRIVATE pb_host_core GTest::gtest_main)
+target_compile_definitions(test_abi PRIVATE
+  PB_TEST_PLUGIN_DIR="${PB_TEST_PLUGIN_DIR}"
+  PB_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}")
+add_dependencies(test_abi pb_test_plugins)
+if(TARGET joint_pd)
+  add_dependencies(test_abi joint_pd)
+endif()
+gtest_discover_tests(test_abi DISCOVERY_MODE PRE_TEST)
+
+# SDK: install the sdk component to a temporary prefix, build joint_pd's
+# sources out of tree with find_package(pushbench), load the result.
+add_executable(pb_load_plugin load_plugin.cpp)
+target_link_libraries(pb_load_plugin PRIVATE pb_host_core)
+add_test(NAME abi.sdk_out_of_tree_joint_pd
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/plugin/controllers/joint_pd
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk-test
+    -DLOADER=$<TARGET_FILE:pb_load_plugin>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
+set_tests_properties(abi.sdk_out_of_tree_joint_pd PROPERTIES TIMEOUT 180)

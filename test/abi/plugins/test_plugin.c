@@ -1,0 +1,124 @@
+/* Purpose-built plugins for the ABI and run-loop tests. One source, one
+ * behaviour per compile definition (see test/abi/CMakeLists.txt):
+ *   PB_TEST_GOOD          a correct plugin: tau = 0, telemetry "tick"
+ *   PB_TEST_WRONG_MAJOR   abi_major = PB_ABI_MAJOR + 1
+ *   PB_TEST_SHORT_TABLE   struct_size = 24
+ *   PB_TEST_NULL_FN       step = NULL
+ *   PB_TEST_EMPTY_NAME    name = ""
+ *   PB_TEST_NULL_TABLE    the entry returns NULL
+ *   PB_TEST_CREATE_FAILS  create returns NULL with a message
+ *   PB_TEST_NAN           step writes NaN on joint 1 from t >= 0.01 s
+ *   PB_TEST_STEP_ERROR    step returns PB_ERROR from t >= 0.01 s
+ *   PB_TEST_SEGFAULT      step dereferences NULL from t >= 0.02 s
+ * Written in C99 on purpose: the ABI header must serve C plugins too. */
+#include <pushbench/controller_abi.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+/* Some variants leave a function out of the table; keep -Wunused quiet. */
+#define PB_TEST_FN static __attribute__((unused))
+
+struct pb_controller {
+  uint32_t num_joints;
+  double tick;
+};
+
+PB_TEST_FN pb_controller* create(const pb_create_info* info, char* error, uint32_t cap) {
+#ifdef PB_TEST_CREATE_FAILS
+  (void)info;
+  snprintf(error, cap, "test_plugin: refusing to start on purpose");
+  return NULL;
+#else
+  pb_controller* c = (pb_controller*)calloc(1, sizeof(pb_controller));
+  (void)error;
+  (void)cap;
+  c->num_joints = info->robot->num_joints;
+  return c;
+#endif
+}
+
+PB_TEST_FN int32_t reset(pb_controller* c, const pb_state* s) {
+  (void)s;
+  c->tick = 0;
+  return PB_OK;
+}
+
+PB_TEST_FN int32_t step(pb_controller* c, const pb_state* s, pb_command* cmd) {
+  uint32_t i;
+  for (i = 0; i < cmd->num_joints; ++i) cmd->tau[i] = 0.0;
+  c->tick += 1;
+  (void)s;
+#ifdef PB_TEST_NAN
+  if (s->time >= 0.01 - 1e-12 && cmd->num_joints > 1) cmd->tau[1] = NAN;
+#endif
+#ifdef PB_TEST_STEP_ERROR
+  if (s->time >= 0.01 - 1e-12) return PB_ERROR;
+#endif
+#ifdef PB_TEST_SEGFAULT
+  if (s->time >= 0.02 - 1e-12) {
+    volatile double* p = NULL;
+    *p = 1.0; /* a real SIGSEGV */
+  }
+#endif
+  return PB_OK;
+}
+
+PB_TEST_FN void destroy(pb_controller* c) { free(c); }
+
+PB_TEST_FN const char* last_error(const pb_controller* c) {
+  (void)c;
+#ifdef PB_TEST_STEP_ERROR
+  return "test_plugin: step failed on purpose";
+#else
+  return "";
+#endif
+}
+
+static const char* const kNames[] = {"tick"};
+
+PB_TEST_FN int32_t telemetry(const pb_controller* c, pb_telemetry* out) {
+  out->count = 1;
+  out->names = kNames;
+  out->values = &c->tick;
+  return PB_OK;
+}
+
+static const pb_controller_api kApi __attribute__((unused)) = {
+#ifdef PB_TEST_SHORT_TABLE
+    24,
+#else
+    sizeof(pb_controller_api),
+#endif
+#ifdef PB_TEST_WRONG_MAJOR
+    PB_ABI_MAJOR + 1,
+#else
+    PB_ABI_MAJOR,
+#endif
+    PB_ABI_MINOR,
+#ifdef PB_TEST_EMPTY_NAME
+    "",
+#else
+    PB_TEST_NAME,
+#endif
+    "0.0.1",
+    "purpose-built test plugin",
+    create,
+    reset,
+#ifdef PB_TEST_NULL_FN
+    NULL,
+#else
+    step,
+#endif
+    destroy,
+    last_error,
+    telemetry};
+
+PB_EXPORT const pb_controller_api* pushbench_controller_entry(void) {
+#ifdef PB_TEST_NULL_TABLE
+  return NULL;
+#else
+  return &kApi;
+#endif
+}

@@ -1,0 +1,203 @@
+// The loader's ABI checks against purpose-built plugins, and joint_pd driven
+// through the C ABI alone (its torques checked against the PD law by hand).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "pushbench/host/plugin.hpp"
+
+using pb::host::Controller;
+using pb::host::Plugin;
+using pb::host::PluginError;
+
+namespace {
+
+std::string testPlugin(const std::string& kind) { return std::string(PB_TEST_PLUGIN_DIR) + "/pbtest_" + kind + ".so"; }
+
+std::string loadError(const std::string& path) {
+  try {
+    Plugin::load(path);
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+// A robot description for tests that do not need a world.
+struct FakeRobot {
+  std::vector<std::string> names = {"a", "b", "c"};
+  std::vector<const char*> ptrs;
+  pb_robot_description robot{};
+  pb_create_info info{};
+  std::string config;
+  explicit FakeRobot(const std::string& cfg = "") : config(cfg) {
+    for (auto& n : names) ptrs.push_back(n.c_str());
+    robot.struct_size = sizeof(robot);
+    robot.urdf_text = "";
+    robot.urdf_path = "";
+    robot.num_joints = static_cast<uint32_t>(names.size());
+    robot.joint_names = ptrs.data();
+    robot.gravity[2] = -9.81;
+    info.struct_size = sizeof(info);
+    info.robot = &robot;
+    info.control_period = 1e-3;
+    info.config_text = config.c_str();
+    info.config_length = config.size();
+    info.config_path = "cfg.yaml";
+  }
+};
+
+}  // namespace
+
+TEST(Abi, Minor0TableSizeIsFrozen) {
+  // 3 x uint32 (+4 padding), 3 strings, 6 function pointers on LP64.
+  EXPECT_EQ(pb::host::kMinor0TableSize, 88u);
+  EXPECT_EQ(sizeof(pb_controller_api), pb::host::kMinor0TableSize);  // minor 0: nothing appended yet
+}
+
+TEST(Abi, GoodPluginLoads) {
+  auto p = Plugin::load(testPlugin("good"));
+  EXPECT_EQ(p->name(), "pbtest_good");
+  EXPECT_EQ(p->version(), "0.0.1");
+  EXPECT_EQ(p->description(), "purpose-built test plugin");
+}
+
+TEST(Abi, WrongMajorIsRefused) {
+  const std::string f = testPlugin("wrong_major");
+  EXPECT_EQ(loadError(f), f + ": ABI major " + std::to_string(PB_ABI_MAJOR + 1) + ", host speaks " +
+                              std::to_string(PB_ABI_MAJOR));
+}
+
+TEST(Abi, ShortTableIsRefused) {
+  const std::string f = testPlugin("short_table");
+  EXPECT_EQ(loadError(f), f + ": table size 24 < 88");
+}
+
+TEST(Abi, MissingSymbolIsRefused) {
+  const std::string f = testPlugin("not_a_plugin");
+  EXPECT_EQ(loadError(f), f + ": not a pushbench controller: no symbol 'pushbench_controller_entry'");
+}
+
+TEST(Abi, NullFunctionIsRefused) {
+  const std::string f = testPlugin("null_fn");
+  EXPECT_EQ(loadError(f), f + ": function 'step' is NULL");
+}
+
+TEST(Abi, EmptyNameIsRefused) {
+  const std::string f = testPlugin("empty_name");
+  EXPECT_EQ(loadError(f), f + ": empty controller name");
+}
+
+TEST(Abi, NullTableIsRefused) {
+  const std::string f = testPlugin("null_table");
+  EXPECT_EQ(loadError(f), f + ": pushbench_controller_entry() returned NULL");
+}
+
+TEST(Abi, MissingAndNonElfFilesAreRefused) {
+  EXPECT_EQ(loadError("/nonexistent/x.so"), "/nonexistent/x.so: no such file");
+  const std::string junk = std::string(PB_TEST_PLUGIN_DIR) + "/junk.so";
+  std::ofstream(junk) << "not an ELF file\n";
+  const std::string e = loadError(junk);
+  EXPECT_EQ(e.rfind(junk + ": cannot load: ", 0), 0u) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos);
+}
+
+TEST(Abi, CreateFailureCarriesThePluginMessage) {
+  auto p = Plugin::load(testPlugin("create_fails"));
+  FakeRobot r;
+  try {
+    Controller c(p, r.info);
+    FAIL() << "create should have failed";
+  } catch (const PluginError& e) {
+    EXPECT_EQ(std::string(e.what()), testPlugin("create_fails") + ": create failed: test_plugin: refusing to start on purpose");
+  }
+}
+
+TEST(Abi, ResolveByNameAndSearchPath) {
+  // Not on the build's plugin folder; found through PUSHBENCH_PLUGIN_PATH.
+  ::setenv("PUSHBENCH_PLUGIN_PATH", (std::string("/nonexistent:") + PB_TEST_PLUGIN_DIR).c_str(), 1);
+  EXPECT_EQ(pb::host::resolveController("pbtest_good"), testPlugin("good"));
+  try {
+    pb::host::resolveController("no_such_controller");
+    FAIL();
+  } catch (const PluginError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("no_such_controller: no controller of that name (searched ", 0), 0u) << m;
+    EXPECT_NE(m.find(PB_TEST_PLUGIN_DIR), std::string::npos) << m;
+  }
+  ::unsetenv("PUSHBENCH_PLUGIN_PATH");
+  // The build's plugin folder is compiled in.
+  EXPECT_EQ(pb::host::resolveController("joint_pd"), std::string(PB_PLUGIN_DIR) + "/joint_pd.so");
+  // Anything with a '/' is a path, made absolute.
+  EXPECT_EQ(pb::host::resolveController("./x/y.so"), (std::filesystem::current_path() / "x/y.so").string());
+}
+
+TEST(JointPd, TorqueIsThePdLaw) {
+  auto p = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_pd.so");
+  EXPECT_EQ(p->name(), "joint_pd");
+  FakeRobot r("kp: {a: 100, b: 50}\nkd: 2\ntarget: {a: 0.5, c: -1}\n");
+  Controller c(p, r.info);
+  ASSERT_EQ(c.telemetryNames(), (std::vector<std::string>{"pd.err.a", "pd.err.b", "pd.err.c"}));
+  double q[3] = {0.1, 0.2, 0.3}, qd[3] = {1.0, -2.0, 0.5}, tau[3] = {NAN, NAN, NAN};
+  pb_state s{};
+  s.struct_size = sizeof(s);
+  s.num_joints = 3;
+  s.base_orientation[0] = 1;
+  s.q = q;
+  s.qd = qd;
+  pb_command cmd{sizeof(cmd), 3, tau};
+  ASSERT_EQ(c.reset(s), PB_OK);
+  ASSERT_EQ(c.step(s, cmd), PB_OK);
+  // kp: a=100, b=50, c unlisted -> 0; kd = 2 everywhere; target a=0.5, b unlisted -> 0, c=-1.
+  EXPECT_DOUBLE_EQ(tau[0], 100 * (0.5 - 0.1) - 2 * 1.0);
+  EXPECT_DOUBLE_EQ(tau[1], 50 * (0.0 - 0.2) - 2 * -2.0);
+  EXPECT_DOUBLE_EQ(tau[2], 0 * (-1 - 0.3) - 2 * 0.5);
+  const double* v = c.telemetryValues();
+  ASSERT_NE(v, nullptr);
+  EXPECT_DOUBLE_EQ(v[0], 0.4);
+  EXPECT_DOUBLE_EQ(v[1], -0.2);
+  EXPECT_DOUBLE_EQ(v[2], -1.3);
+}
+
+TEST(JointPd, BadConfigIsAOneLineCreateError) {
+  auto p = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_pd.so");
+  const std::pair<std::string, std::string> cases[] = {
+      {"kp: 1\nkdd: 2\n", "cfg.yaml: kdd: unknown key (allowed: kd, kp, target)"},
+      {"kp: {a: 1, zz: 2}\n", "cfg.yaml: kp.zz: no joint 'zz' in the robot"},
+      {"kp: -1\n", "cfg.yaml: kp: must be >= 0"},
+      {"kd: {b: [1]}\n", "cfg.yaml: kd.b: must be a number"},
+      {"kp: [1, 2\n", "cfg.yaml: line "},
+  };
+  for (const auto& [cfg, msg] : cases) {
+    FakeRobot r(cfg);
+    try {
+      Controller c(p, r.info);
+      ADD_FAILURE() << "accepted: " << cfg;
+    } catch (const PluginError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(": create failed: " + msg), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  }
+}
+
+TEST(JointPd, ExportsOnlyTheEntrySymbol) {
+  const std::string cmd = "nm -D --defined-only " + std::string(PB_PLUGIN_DIR) + "/joint_pd.so";
+  std::FILE* f = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  std::vector<std::string> symbols;
+  char line[1024];
+  while (std::fgets(line, sizeof line, f)) {
+    std::string s(line);
+    symbols.push_back(s.substr(s.find_last_of(' ') + 1));
+  }
+  ASSERT_EQ(::pclose(f), 0) << "nm failed";
+  ASSERT_EQ(symbols.size(), 1u) << symbols.size() << " exported symbols, first: " << symbols.at(0);
+  EXPECT_EQ(symbols[0], "pushbench_controller_entry\n");
+}

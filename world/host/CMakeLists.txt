@@ -1,0 +1,23 @@
+# pb_host: scenario parsing, plugin loading with the ABI checks, the run loop,
+# logs and metrics, compare/sweep. pb_host_core is everything that does not
+# need the ODE world (the ABI and scenario tests link only that).
+add_library(pb_host_core STATIC
+  src/plugin.cpp
+  src/scenario.cpp
+  src/metrics.cpp
+  src/json.cpp
+  src/csv_log.cpp)
+target_include_directories(pb_host_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  # world.hpp for PhysicsSettings/HarnessSettings (header only here)
+  ${PROJECT_SOURCE_DIR}/world/sim/include)
+target_link_libraries(pb_host_core PUBLIC pushbench_abi Eigen3::Eigen yaml-cpp ${CMAKE_DL_LIBS})
+target_compile_definitions(pb_host_core PRIVATE
+  PUSHBENCH_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}"
+  PUSHBENCH_INSTALL_PLUGIN_DIR="${PUSHBENCH_INSTALL_PLUGIN_DIR}")
+
+if(TARGET pb_world_sim)
+  add_library(pb_host STATIC
+    src/runner.cpp)
+  target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)
+endif()
