@@ -44,6 +44,15 @@ struct Inertia {
   Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();    // [kg m^2] about CoM, body axes
 };
 
+// Spatial inertia about a frame's origin, in that frame's axes: mass, first
+// moment h = m c and rotational inertia about the origin (not about the CoM).
+// Compact form of the 6x6 [m 1, -h^; h^, I] used by the algorithms.
+struct SpatialInertia {
+  double mass = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+};
+
 // A named frame rigidly attached to a body (a URDF link, including links
 // merged through fixed joints).
 struct Frame {
@@ -108,6 +117,18 @@ struct Data {
   Vector6d dAG_v = Vector6d::Zero();      // Adot_G * v
   Matrix6Xd H_G;                          // d(A_G(q) v)/dq at fixed v, tangent-space columns (paper eq. 23)
 
+  // intermediate results kept by the algorithms (read-only for callers)
+  std::vector<Eigen::Isometry3d> liMi;    // body pose in its parent body frame (forwardKinematics)
+  std::vector<Eigen::Vector3d> axis_world;  // joint axis in world axes, [nbodies], entry 0 unused
+  std::vector<SpatialInertia> Ycrb;       // composite inertias, body frames (crba)
+  std::vector<SpatialInertia> Y_G;        // composite inertias about the CoM, world axes (centroidalMomentum)
+  std::vector<Vector6d> h_sub;            // subtree momenta about the CoM, world axes (centroidalMomentum)
+  std::vector<Vector6d> v_G;              // body velocities as world twists at the CoM point (centroidalMomentum)
+  std::vector<Vector6d> f;                // body forces, body frames (rnea)
+  Eigen::VectorXd q_fk, v_fk;             // the state forwardKinematics last ran at
+  long fk_count = 0;                      // forwardKinematics calls; centroidal_at records the one it used
+  long centroidal_at = -1;
+
   // scratch space owned by the algorithms (do not rely on its contents)
   std::vector<Eigen::Matrix<double, 6, 6>> scratch66;
   std::vector<Vector6d> scratch6;
@@ -138,12 +159,24 @@ void frameJacobian(const Model& model, const Data& data, int frame_id, Eigen::Re
 Vector6d frameJdotV(const Model& model, const Data& data, int frame_id);
 // Same for a point given in a body frame (e.g. a contact point).
 void pointJacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& point_in_body, Eigen::Ref<Matrix3Xd> J);
+// Classical acceleration bias of that point: p_ddot (world axes) when vdot = 0.
+Eigen::Vector3d pointJdotV(const Model& model, const Data& data, int body, const Eigen::Vector3d& point_in_body);
 
 // center_of_mass.cpp: com, vcom, J_com, dJcom_v. After forwardKinematics(q, v).
 void centerOfMass(const Model& model, Data& data);
 
 // centroidal.cpp: A_G, h_G, dAG_v, and H_G. After forwardKinematics(q, v) and centerOfMass.
 void centroidalMomentum(const Model& model, Data& data);
+// H_G (paper eq. 23), analytic, O(n). Reuses forwardKinematics/centerOfMass/
+// centroidalMomentum results when they were computed at this (q, v); otherwise
+// it runs them first.
 void centroidalMomentumDerivativeWrtQ(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+
+// ---- base velocity conventions (ABI <-> model) ----------------------------
+// The ABI passes the base twist in the world frame; the model's v holds it in
+// the base frame: v_b = R^T v_world, w_b = R^T w_world, R = R(quat).
+// quat_wxyz is (w, x, y, z); it is normalised (a zero quaternion throws ModelError).
+Vector6d baseVelocityFromWorldTwist(const Eigen::Vector4d& quat_wxyz, const Eigen::Vector3d& lin_world, const Eigen::Vector3d& ang_world);
+Vector6d worldTwistFromBaseVelocity(const Eigen::Vector4d& quat_wxyz, const Vector6d& v_base);  // returns [v_world; w_world]
 
 }  // namespace pb::model

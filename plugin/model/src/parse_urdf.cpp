@@ -1,0 +1,294 @@
+// URDF -> Model. urdfdom gives the tree; tinyxml re-reads the raw document for
+// two things urdfdom loses: the document order of the joints (urdfdom keeps
+// them in a name-sorted map) and the exact text of numeric attributes
+// (urdfdom turns an unparsable mass into 0).
+//
+// Bodies: the root link is the floating base; every revolute/continuous joint
+// starts a new body; links attached through fixed joints are merged into their
+// parent body (inertias summed exactly about the body origin, i.e. the
+// parallel-axis theorem) and kept as Frames.
+#include "spatial.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace pb::model {
+namespace {
+
+
+
+[[noreturn]] void fail(const std::string& src, const std::string& place, const std::string& problem) {
+  throw ModelError(src + ": " + place + ": " + problem);
+}
+
+// Collects urdfdom's messages instead of printing them.
+class CaptureHandler : public console_bridge::OutputHandler {
+ public:
+  std::string last;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && last.empty()) last = text;
+  }
+};
+
+// Strictly parse `n` whitespace-separated finite numbers.
+bool parseNumbers(const char* text, int n, double* out) {
+  if (!text) return false;
+  const char* s = text;
+  for (int i = 0; i < n; ++i) {
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(s, &end);
+    if (end == s || errno == ERANGE || !std::isfinite(x)) return false;
+    out[i] = x;
+    s = end;
+  }
+  while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r') ++s;
+  return *s == '\0';
+}
+
+void checkAttr(const std::string& src, const std::string& place, const TiXmlElement* e, const char* attr, int n,
+               bool required) {
+  const char* text = e->Attribute(attr);
+  if (!text) {
+    if (required) fail(src, place, std::string("missing attribute '") + attr + "'");
+    return;
+  }
+  double buf[3];
+  if (!parseNumbers(text, n, buf))
+    fail(src, place, std::string("attribute '") + attr + "' = '" + text + "' is not " +
+                         (n == 1 ? "a finite number" : std::to_string(n) + " finite numbers"));
+}
+
+void checkOrigin(const std::string& src, const std::string& place, const TiXmlElement* parent) {
+  if (const TiXmlElement* o = parent->FirstChildElement("origin")) {
+    checkAttr(src, place + " origin", o, "xyz", 3, false);
+    checkAttr(src, place + " origin", o, "rpy", 3, false);
+  }
+}
+
+struct RawInfo {
+  std::map<std::string, int> joint_order;  // joint name -> document index
+};
+
+// Raw-document checks urdfdom does not do (or does silently).
+RawInfo checkRawDocument(const std::string& xml, const std::string& src) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    std::ostringstream os;
+    os << "line " << doc.ErrorRow();
+    fail(src, os.str(), std::string("XML parse error: ") + doc.ErrorDesc());
+  }
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) fail(src, "document", "no <robot> element");
+  RawInfo info;
+  int index = 0;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* name = j->Attribute("name");
+    if (!name) fail(src, "joint #" + std::to_string(index), "missing attribute 'name'");
+    const std::string place = std::string("joint '") + name + "'";
+    if (!info.joint_order.emplace(name, index++).second) fail(src, place, "duplicate joint name");
+    checkOrigin(src, place, j);
+    if (const TiXmlElement* a = j->FirstChildElement("axis")) checkAttr(src, place + " axis", a, "xyz", 3, false);
+    if (const TiXmlElement* l = j->FirstChildElement("limit"))
+      for (const char* attr : {"lower", "upper", "effort", "velocity"}) checkAttr(src, place + " limit", l, attr, 1, false);
+  }
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const char* name = l->Attribute("name");
+    const std::string place = std::string("link '") + (name ? name : "?") + "'";
+    const TiXmlElement* in = l->FirstChildElement("inertial");
+    if (!in) continue;
+    checkOrigin(src, place + " inertial", in);
+    const TiXmlElement* m = in->FirstChildElement("mass");
+    if (!m) fail(src, place, "<inertial> without <mass>");
+    const char* mv = m->Attribute("value");
+    double mass = 0;
+    if (!mv) fail(src, place, "mass has no 'value'");
+    if (!parseNumbers(mv, 1, &mass)) fail(src, place, std::string("mass '") + mv + "' is not a finite number");
+    if (mass < 0) fail(src, place, std::string("mass ") + mv + " is negative");
+    const TiXmlElement* I = in->FirstChildElement("inertia");
+    if (!I) fail(src, place, "<inertial> without <inertia>");
+    for (const char* attr : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) checkAttr(src, place + " inertia", I, attr, 1, true);
+  }
+  return info;
+}
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return T;
+}
+
+// Link inertia as a spatial inertia about the link origin, link axes.
+SpatialInertia linkInertia(const urdf::Link& link, const std::string& src) {
+  SpatialInertia Y;
+  if (!link.inertial) return Y;
+  const urdf::Inertial& in = *link.inertial;
+  Eigen::Matrix3d Ic;
+  Ic << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  if (in.mass > 0) {
+    // Physically valid: positive definite (the triangle inequality is not enforced,
+    // many published URDFs violate it slightly).
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Ic, Eigen::EigenvaluesOnly);
+    if (!(es.eigenvalues().minCoeff() > 0)) {
+      std::ostringstream os;
+      os << "inertia is not positive definite (eigenvalues " << es.eigenvalues().transpose() << ")";
+      fail(src, "link '" + link.name + "'", os.str());
+    }
+  }
+  const Eigen::Isometry3d T = toIsometry(in.origin);
+  Inertia body;
+  body.mass = in.mass;
+  body.com = T.translation();
+  body.inertia_com = T.linear() * Ic * T.linear().transpose();
+  return detail::fromBodyInertia(body);
+}
+
+}  // namespace
+
+Model buildModelFromUrdfString(const std::string& xml, const std::string& src) {
+  const RawInfo raw = checkRawDocument(xml, src);
+
+  // urdfdom reports through console_bridge: capture instead of printing.
+  CaptureHandler capture;
+  const console_bridge::LogLevel old_level = console_bridge::getLogLevel();
+  console_bridge::useOutputHandler(&capture);
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  try {
+    urdf_model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    capture.last = e.what();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  console_bridge::setLogLevel(old_level);
+  if (!urdf_model) {
+    std::string msg = capture.last.empty() ? "urdfdom could not parse the document" : capture.last;
+    for (char& c : msg)
+      if (c == '\n' || c == '\r') c = ' ';
+    fail(src, "urdf", msg);
+  }
+  const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
+  if (!root) fail(src, "urdf", "no root link");
+
+  Model model;
+  std::vector<SpatialInertia> Y;  // per body, about the body origin
+
+  auto docIndex = [&](const std::string& joint) {
+    auto it = raw.joint_order.find(joint);
+    return it == raw.joint_order.end() ? 0 : it->second;
+  };
+
+  std::function<void(const urdf::Link&, int, const Eigen::Isometry3d&)> visit =
+      [&](const urdf::Link& link, int body, const Eigen::Isometry3d& bTl) {
+        Frame fr;
+        fr.name = link.name;
+        fr.body = body;
+        fr.placement = bTl;
+        model.frames.push_back(fr);
+        detail::addInertiaToParent(bTl, linkInertia(link, src), Y[body]);
+
+        std::vector<urdf::JointSharedPtr> joints = link.child_joints;
+        std::sort(joints.begin(), joints.end(), [&](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) {
+          return docIndex(a->name) < docIndex(b->name);
+        });
+        for (const urdf::JointSharedPtr& j : joints) {
+          const urdf::LinkConstSharedPtr child = urdf_model->getLink(j->child_link_name);
+          if (!child) fail(src, "joint '" + j->name + "'", "child link '" + j->child_link_name + "' not found");
+          const Eigen::Isometry3d bTj = bTl * toIsometry(j->parent_to_joint_origin_transform);
+          const std::string place = "joint '" + j->name + "'";
+          switch (j->type) {
+            case urdf::Joint::FIXED:
+              visit(*child, body, bTj);
+              break;
+            case urdf::Joint::REVOLUTE:
+            case urdf::Joint::CONTINUOUS: {
+              Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+              if (!(axis.norm() > 1e-9)) fail(src, place, "axis is zero");
+              axis.normalize();
+              const int nb = static_cast<int>(model.body_names.size());
+              model.body_names.push_back(child->name);
+              model.parent.push_back(body);
+              model.joint_placement.push_back(bTj);
+              model.joint_axis.push_back(axis);
+              model.joint_names.push_back(j->name);
+              Y.emplace_back();
+              visit(*child, nb, Eigen::Isometry3d::Identity());
+              break;
+            }
+            case urdf::Joint::PRISMATIC:
+              fail(src, place, "prismatic joints are not supported (only revolute, continuous and fixed)");
+            case urdf::Joint::FLOATING:
+            case urdf::Joint::PLANAR:
+              fail(src, place, "floating/planar joints are not supported (the root link is the floating base)");
+            default:
+              fail(src, place, "unknown joint type");
+          }
+        }
+      };
+
+  model.body_names.push_back(root->name);
+  model.parent.push_back(-1);
+  model.joint_placement.push_back(Eigen::Isometry3d::Identity());
+  model.joint_axis.push_back(Eigen::Vector3d::Zero());
+  Y.emplace_back();
+  visit(*root, 0, Eigen::Isometry3d::Identity());
+
+  // Limits in joint order (looked up again by name: the body order is DFS).
+  model.nj = static_cast<int>(model.joint_names.size());
+  model.nq = 7 + model.nj;
+  model.nv = 6 + model.nj;
+  model.lower.resize(model.nj);
+  model.upper.resize(model.nj);
+  model.velocity_limit.resize(model.nj);
+  model.effort_limit.resize(model.nj);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < model.nj; ++k) {
+    const urdf::JointConstSharedPtr j = urdf_model->getJoint(model.joint_names[k]);
+    const bool bounded = j->type == urdf::Joint::REVOLUTE && j->limits;
+    model.lower[k] = bounded ? j->limits->lower : -inf;
+    model.upper[k] = bounded ? j->limits->upper : inf;
+    model.velocity_limit[k] = (j->limits && j->limits->velocity > 0) ? j->limits->velocity : inf;
+    model.effort_limit[k] = (j->limits && j->limits->effort > 0) ? j->limits->effort : inf;
+    if (bounded && model.lower[k] > model.upper[k])
+      fail(src, "joint '" + j->name + "' limit", "lower > upper");
+  }
+
+  // Body inertias back to (mass, CoM, inertia about the CoM).
+  model.inertias.resize(Y.size());
+  model.total_mass = 0;
+  for (std::size_t i = 0; i < Y.size(); ++i) {
+    Inertia& in = model.inertias[i];
+    in.mass = Y[i].mass;
+    in.com = in.mass > 0 ? Eigen::Vector3d(Y[i].h / in.mass) : Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d C = detail::skew(in.com);
+    in.inertia_com = Y[i].I + in.mass * C * C;
+    in.inertia_com = 0.5 * (in.inertia_com + in.inertia_com.transpose());
+    model.total_mass += in.mass;
+  }
+  if (!(model.total_mass > 0)) fail(src, "urdf", "total mass is zero");
+  return model;
+}
+
+Model buildModelFromUrdfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "file", "cannot open for reading");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return buildModelFromUrdfString(os.str(), path);
+}
+
+}  // namespace pb::model

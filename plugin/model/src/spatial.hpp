@@ -1,0 +1,121 @@
+// Internal spatial-algebra helpers (Featherstone 2008, ch. 2), [linear; angular]
+// ordering. Poses are (R, p) of a child frame in its parent frame; motion and
+// force vectors are 6-D, coordinates at a frame's origin in that frame's axes.
+#pragma once
+
+#include <pushbench/model/model.hpp>
+
+#include <string>
+
+namespace pb::model::detail {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+inline Matrix3d skew(const Vector3d& a) {
+  Matrix3d S;
+  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return S;
+}
+
+// Motion vector given in the parent frame -> child frame, child pose (R, p) in parent.
+inline Vector6d motionToChild(const Eigen::Isometry3d& M, const Vector6d& m) {
+  const Matrix3d& R = M.linear();
+  Vector6d out;
+  out.tail<3>().noalias() = R.transpose() * m.tail<3>();
+  out.head<3>().noalias() = R.transpose() * (m.head<3>() + m.tail<3>().cross(M.translation()));
+  return out;
+}
+
+// Motion vector in the child frame -> parent frame.
+inline Vector6d motionToParent(const Eigen::Isometry3d& M, const Vector6d& m) {
+  Vector6d out;
+  out.tail<3>().noalias() = M.linear() * m.tail<3>();
+  out.head<3>().noalias() = M.linear() * m.head<3>();
+  out.head<3>() += M.translation().cross(out.tail<3>());
+  return out;
+}
+
+// Force vector [f; n] in the child frame -> parent frame (X^T of motionToChild).
+inline Vector6d forceToParent(const Eigen::Isometry3d& M, const Vector6d& f) {
+  Vector6d out;
+  out.head<3>().noalias() = M.linear() * f.head<3>();
+  out.tail<3>().noalias() = M.linear() * f.tail<3>();
+  out.tail<3>() += M.translation().cross(out.head<3>());
+  return out;
+}
+
+// Spatial cross products (Featherstone eq. 2.31-2.32 with [lin; ang] order).
+inline Vector6d crossMotion(const Vector6d& v, const Vector6d& m) {
+  Vector6d out;
+  out.head<3>() = v.tail<3>().cross(m.head<3>()) + v.head<3>().cross(m.tail<3>());
+  out.tail<3>() = v.tail<3>().cross(m.tail<3>());
+  return out;
+}
+inline Vector6d crossForce(const Vector6d& v, const Vector6d& f) {
+  Vector6d out;
+  out.head<3>() = v.tail<3>().cross(f.head<3>());
+  out.tail<3>() = v.tail<3>().cross(f.tail<3>()) + v.head<3>().cross(f.head<3>());
+  return out;
+}
+
+// Y * m for Y = [m 1, -h^; h^, I]: momentum (a force vector) of motion m.
+inline Vector6d inertiaTimes(const SpatialInertia& Y, const Vector6d& m) {
+  Vector6d out;
+  out.head<3>() = Y.mass * m.head<3>() - Y.h.cross(m.tail<3>());
+  out.tail<3>().noalias() = Y.I * m.tail<3>();
+  out.tail<3>() += Y.h.cross(m.head<3>());
+  return out;
+}
+
+// Same for a pure rotation about the origin, m = [0; a]: avoids the zero half.
+inline Vector6d inertiaTimesAngular(const SpatialInertia& Y, const Vector3d& a) {
+  Vector6d out;
+  out.head<3>() = a.cross(Y.h);
+  out.tail<3>().noalias() = Y.I * a;
+  return out;
+}
+
+// Add to `dst` (expressed in the parent frame) the inertia `Y` given in the child
+// frame whose pose in the parent is M: parallel-axis theorem for the origin shift.
+inline void addInertiaToParent(const Eigen::Isometry3d& M, const SpatialInertia& Y, SpatialInertia& dst) {
+  const Matrix3d& R = M.linear();
+  const Vector3d& p = M.translation();
+  const Vector3d hr = R * Y.h;
+  const Matrix3d Ir = R * Y.I * R.transpose();
+  const Matrix3d P = skew(p), H = skew(hr);
+  dst.mass += Y.mass;
+  dst.h += hr + Y.mass * p;
+  dst.I += Ir - (P * H + H * P) - Y.mass * P * P;
+}
+
+inline SpatialInertia fromBodyInertia(const Inertia& in) {
+  SpatialInertia Y;
+  Y.mass = in.mass;
+  Y.h = in.mass * in.com;
+  const Matrix3d C = skew(in.com);
+  Y.I = in.inertia_com - in.mass * C * C;
+  return Y;
+}
+
+// Unit quaternion (w, x, y, z) stored in q[3..6] -> rotation; throws on a zero quaternion.
+Eigen::Matrix3d baseRotation(const Eigen::Ref<const Eigen::VectorXd>& q);
+
+// Size checks with "pb_model: FUNCTION: PROBLEM" messages.
+void checkSize(const char* where, const char* what, Eigen::Index got, Eigen::Index want);
+
+// SO(3)/SE(3) exponential and logarithm (body-frame twist [v; w]).
+Eigen::Matrix3d expSO3(const Vector3d& w);
+Vector3d logSO3(const Matrix3d& R);
+void expSE3(const Vector6d& xi, Matrix3d& R, Vector3d& p);
+Vector6d logSE3(const Matrix3d& R, const Vector3d& p);
+
+}  // namespace pb::model::detail
+
+namespace pb::model::detail {
+// forward_kinematics.cpp: refresh poses / kinematics only when (q[, v]) differ
+// from the state forwardKinematics last ran at.
+void forwardPoses(const Model& model, Data& data, const Eigen::VectorXd& q);
+void ensurePoses(const Model& model, Data& data, const Eigen::VectorXd& q);
+void ensureKinematics(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+}  // namespace pb::model::detail

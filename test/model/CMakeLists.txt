@@ -1,0 +1,17 @@
+# pb_model tests (docs/model.md lists what each checks and its tolerance).
+add_executable(test_model_identities test_model_identities.cpp)
+target_link_libraries(test_model_identities PRIVATE pb_model GTest::gtest_main)
+target_compile_definitions(test_model_identities PRIVATE PUSHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_model_identities)
+
+add_executable(test_model_inspect test_model_inspect.cpp)
+target_link_libraries(test_model_inspect PRIVATE pb_model_inspect yaml-cpp GTest::gtest_main)
+gtest_discover_tests(test_model_inspect)
+
+# The same function behind a tiny driver, run as a process: exit code 2 on bad input.
+add_executable(model_inspect_driver model_inspect_main.cpp)
+target_link_libraries(model_inspect_driver PRIVATE pb_model_inspect)
+add_test(NAME model_inspect_bad_input_exit_2
+  COMMAND sh -c "$<TARGET_FILE:model_inspect_driver> /nonexistent.urdf; test $? -eq 2")
+add_test(NAME model_inspect_help COMMAND model_inspect_driver --help)
+set_tests_properties(model_inspect_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: pushbench model inspect")
