@@ -51,6 +51,8 @@ struct PhysicsSettings {
   bool ground_plane = true;
   std::vector<TerrainBox> terrain;
   uint32_t seed = 1;                  // ODE RNG seed, set at construction
+  // A <collision> mesh is an error by default; true drops mesh collisions (the link then has no geom).
+  bool skip_mesh_collisions = false;
 };
 
 // A virtual spring-damper holding the base at its initial pose until release.
@@ -135,6 +137,13 @@ class World {
   std::vector<std::string> linksTouchingGround() const;
   bool harnessActive() const;
   Eigen::Matrix<double, 6, 1> harnessWrench() const;    // [force; torque] applied to the base last step
+
+  // Additions (world/sim engineer):
+  // state() into caller storage: no allocation once out.q/out.qd have the right size (per-tick use).
+  void readState(RobotState& out) const;
+  // Warnings ODE emitted through dMessage while this world stepped (e.g. "LCP internal error").
+  std::uint64_t solverMessageCount() const;
+  std::string lastSolverMessage() const;
 
  private:
   struct Impl;

@@ -1,0 +1,107 @@
+// Ground contact: a resting box carries its weight, friction holds and slips at
+// mu m g, and the Draco2 model (when present) falls without torques.
+#include <cmath>
+#include <fstream>
+
+#include "world_test_util.hpp"
+
+using pb::world::ExternalWrench;
+using pb::world::HarnessSettings;
+using pb::world::PhysicsSettings;
+using pb::world::TerrainBox;
+using pb::world::World;
+using namespace pbtest;
+
+namespace {
+
+std::string boxUrdf() {
+  // 10 kg, 0.2 m cube: inertia m a^2 / 6.
+  return robot("<link name=\"box\">" + inertial("10", "0 0 0", "0 0 0", "0.0666666666666667", "0.0666666666666667",
+                                                "0.0666666666666667") +
+               "<collision><geometry><box size=\"0.2 0.2 0.2\"/></geometry></collision></link>");
+}
+
+}  // namespace
+
+TEST(WorldContact, DroppedBoxRestsWithContactForceMg) {
+  PhysicsSettings p;
+  World w(writeUrdf("box", boxUrdf()), p, HarnessSettings());
+  w.setInitialState(Eigen::Vector3d(0, 0, 0.15), Eigen::Quaterniond::Identity(), Eigen::VectorXd());
+  for (int i = 0; i < 1500; ++i) w.step();
+  const double mg = 10 * 9.81;
+  const auto c = w.contacts({"box"});
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_TRUE(c[0].in_contact);
+  EXPECT_EQ(c[0].num_points, 4);
+  EXPECT_NEAR(c[0].force_world.z(), mg, 0.02 * mg);
+  EXPECT_LT(c[0].force_world.head<2>().norm(), 1e-3 * mg);
+  EXPECT_LT(c[0].torque_world.norm(), 1e-3 * mg * 0.1);  // symmetric support: no moment about the centre
+  EXPECT_EQ(w.linksTouchingGround(), std::vector<std::string>{"box"});
+  // At rest, sunk by the static spring deflection m g / (4 k) (4 corner contacts).
+  const auto s = w.state();
+  EXPECT_LT(s.base_linear_velocity.norm(), 1e-4);
+  EXPECT_NEAR(s.base_position.z(), 0.1 - mg / (4 * p.contact_stiffness), 1e-5);
+}
+
+TEST(WorldContact, BoxOnTerrainStepAndFrictionLimit) {
+  PhysicsSettings p;
+  p.ground_plane = false;
+  p.friction = 0.5;
+  TerrainBox step;
+  step.name = "step";
+  step.center = Eigen::Vector3d(0, 0, 0.05);
+  step.size = Eigen::Vector3d(4, 4, 0.1);
+  p.terrain.push_back(step);
+  const double mg = 10 * 9.81;
+  for (double ratio : {0.8, 1.2}) {  // push below / above mu m g
+    World w(writeUrdf("box", boxUrdf()), p, HarnessSettings());
+    w.setInitialState(Eigen::Vector3d(0, 0, 0.2), Eigen::Quaterniond::Identity(), Eigen::VectorXd());
+    for (int i = 0; i < 300; ++i) w.step();  // settle on the terrain top (z = 0.1)
+    const double x0 = w.state().base_position.x();
+    // Push at the CoM height so the box does not tip.
+    for (int i = 0; i < 500; ++i) {
+      w.addExternalWrench({"box", Eigen::Vector3d::Zero(), Eigen::Vector3d(ratio * p.friction * mg, 0, 0), Eigen::Vector3d::Zero()});
+      w.step();
+    }
+    const auto s = w.state();
+    EXPECT_NEAR(s.base_position.z(), 0.2, 1e-3);
+    const double dx = s.base_position.x() - x0;
+    if (ratio < 1) {
+      EXPECT_LT(std::abs(dx), 1e-4) << "sticks";
+      EXPECT_NEAR(w.contacts({"box"})[0].force_world.x(), -ratio * p.friction * mg, 0.02 * mg);
+    } else {
+      // Slides with a = (F - mu m g) / m over 0.5 s: dx = a t^2 / 2.
+      const double a = (ratio - 1) * p.friction * 9.81;
+      EXPECT_NEAR(dx, 0.5 * a * 0.25, 0.05 * 0.5 * a * 0.25) << "slips";
+    }
+  }
+}
+
+TEST(WorldContact, Draco2FallsWithoutTorques) {
+  const std::string path = std::string(PUSHBENCH_SOURCE_DIR) + "/robots/draco2/draco2.urdf";
+  if (!std::ifstream(path)) GTEST_SKIP() << "no " << path;
+  HarnessSettings hs;
+  hs.enabled = true;
+  hs.release_time = 0.1;
+  PhysicsSettings p;
+  World w(path, p, hs);
+  EXPECT_EQ(w.jointNames().size(), 10u);
+  // The standing posture of the reference sim (robot-facts A6: hip pitch -0.785,
+  // knee 1.3565, ankle 1.0), by joint name; then lower the robot until its lowest
+  // link frame is 8 cm above the ground.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(10);
+  const auto& names = w.jointNames();
+  auto ends = [](const std::string& s, const std::string& e) { return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0; };
+  for (size_t j = 0; j < names.size(); ++j) {
+    if (ends(names[j], "HipPitch")) q[j] = -0.785;
+    if (ends(names[j], "Knee")) q[j] = 1.3565;
+    if (ends(names[j], "Ankle")) q[j] = 1.0;
+  }
+  w.setInitialState(Eigen::Vector3d(0, 0, 3), Eigen::Quaterniond::Identity(), q);
+  double lowest = 1e9;
+  for (const auto& l : w.linkNames()) lowest = std::min(lowest, w.linkPose(l).translation().z());
+  const double z0 = 3 - lowest + 0.08;
+  w.setInitialState(Eigen::Vector3d(0, 0, z0), Eigen::Quaterniond::Identity(), q);
+  for (int i = 0; i < 1500; ++i) w.step();
+  EXPECT_LT(w.state().base_position.z(), z0 - 0.2);
+}

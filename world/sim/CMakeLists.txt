@@ -1,0 +1,10 @@
+# pb_world_sim: URDF -> ODE world (docs/world.md).
+add_library(pb_world_sim STATIC
+  src/sim_model.cpp
+  src/ode_runtime.cpp
+  src/world.cpp)
+target_include_directories(pb_world_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pb_world_sim PUBLIC Eigen3::Eigen
+                                   PRIVATE PkgConfig::ODE PkgConfig::URDFDOM PkgConfig::TINYXML)
+set_target_properties(pb_world_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
