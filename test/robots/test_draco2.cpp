@@ -181,6 +181,16 @@ TEST_F(Draco2, StandPoseFootFlatCom070OverTheFootLine) {
   EXPECT_NEAR(at(p, "lFootCenter").x(), 0.5 * (at(p, "lFootFront").x() + at(p, "lFootBack").x()), 1e-12);
 }
 
+TEST_F(Draco2, DocumentedPosesAreInsideTheLimits) {
+  for (const auto& leg : {kDracoStand, kDracoHang, kDracoTargetPos}) {
+    for (const auto& [name, value] : dracoPose(leg)) {
+      const auto& lim = *model_->getJoint(name)->limits;
+      EXPECT_GT(value, lim.lower + 0.05) << name;
+      EXPECT_LT(value, lim.upper - 0.05) << name;
+    }
+  }
+}
+
 TEST_F(Draco2, HangPoseBaseHeight) {
   const Placed p = place(kDracoHang);
   EXPECT_NEAR(p.torso_height, 0.8402, 5e-4);

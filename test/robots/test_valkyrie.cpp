@@ -109,6 +109,14 @@ TEST_F(Valkyrie, NominalPoseCom) {
   EXPECT_NEAR(above_cop + kSoleBelowCop, 0.976, 1e-3);
 }
 
+TEST_F(Valkyrie, NominalPoseIsInsideTheLimits) {
+  for (const auto& [name, value] : valkyrieNominal()) {
+    const auto& lim = *model_->getJoint(name)->limits;
+    EXPECT_GT(value, lim.lower + 0.05) << name;
+    EXPECT_LT(value, lim.upper - 0.05) << name;
+  }
+}
+
 TEST_F(Valkyrie, ZeroPoseCom) {
   const Poses p = linkPoses(*model_, {});
   const Eigen::Vector3d com = centerOfMass(*model_, p);
