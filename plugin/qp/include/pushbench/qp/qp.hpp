@@ -7,10 +7,16 @@
 // H must be symmetric positive definite (the WBLC QP is: its cost is a
 // positive diagonal). A solver is sized once with resize(); solve() then does
 // not allocate. Bad input never yields NaN: it returns a status.
+//
+// Multiplier convention (both backends): at the solution
+//   H x + c = A_eq' multipliers_eq + A_in' multipliers_in,  multipliers_in >= 0.
+// See docs/qp.md. Concrete backends: goldfarb_idnani.hpp, nlopt_slsqp.hpp.
 #pragma once
 
 #include <Eigen/Core>
+#include <iosfwd>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace pb::qp {
@@ -44,6 +50,9 @@ struct Result {
   int iterations = 0;
   Eigen::VectorXi active;        // [m_in] 1 where inequality i is active at the solution
   Eigen::VectorXd multipliers_in;  // [m_in] Lagrange multipliers (>= 0) of the inequalities
+  Eigen::VectorXd multipliers_eq;  // [m_eq] Lagrange multipliers of the equalities (any sign)
+
+  void resize(int n, int m_eq, int m_in);  // zero-filled, status InvalidInput
 };
 
 class Solver {
@@ -60,5 +69,19 @@ class Solver {
 // "goldfarb_idnani" (default, dense dual active set) or "nlopt_slsqp".
 // Throws std::invalid_argument naming the unknown backend.
 std::unique_ptr<Solver> makeSolver(const std::string& backend);
+
+// Thrown by loadProblem/saveProblem; what() is "FILE: PLACE: PROBLEM" on one line.
+class QpError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Plain-text problem files ("*.qp", format in docs/qp.md), exact round trip
+// (%.17g). Used to replay QPs recorded from WBLC runs in test/qp/data/.
+void saveProblem(const std::string& path, const Problem& problem);
+Problem loadProblem(const std::string& path);
+void writeProblem(std::ostream& out, const Problem& problem);
+// `source` names the stream in error messages.
+Problem readProblem(std::istream& in, const std::string& source);
 
 }  // namespace pb::qp

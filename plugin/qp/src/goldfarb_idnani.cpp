@@ -1,0 +1,342 @@
+// Goldfarb-Idnani dual active-set method; notation of the 1983 paper:
+// N = active normals, J = L^-T Q, z = J2 J2' n_p (primal step direction),
+// r = R^-1 J1' n_p (dual step direction), u = multipliers of the active set.
+#include "pushbench/qp/goldfarb_idnani.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "validate.hpp"
+
+namespace pb::qp {
+
+namespace {
+
+// [a b] <- [a b] [c -s; s c]: the rotation applied to two columns of J.
+inline void rotateColumns(double* a, double* b, int n, double c, double s) {
+  for (int i = 0; i < n; ++i) {
+    const double ai = a[i], bi = b[i];
+    a[i] = c * ai + s * bi;
+    b[i] = c * bi - s * ai;
+  }
+}
+
+inline double dot(const double* a, const double* b, int n) {
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+}  // namespace
+
+void GoldfarbIdnaniSolver::resize(int n, int m_eq, int m_in) {
+  if (n < 0 || m_eq < 0 || m_in < 0)
+    throw std::invalid_argument("goldfarb_idnani.cpp: resize: negative problem size");
+  n_ = n;
+  m_eq_ = m_eq;
+  m_in_ = m_in;
+  J_.setZero(n, n);
+  R_.setZero(n, n);
+  At_eq_.setZero(n, m_eq);
+  At_in_.setZero(n, m_in);
+  x_.setZero(n);
+  d_.setZero(n);
+  z_.setZero(n);
+  r_.setZero(n);
+  u_.setZero(n);
+  Hx_.setZero(n);
+  s_.setZero(m_in);
+  row_norm_.setZero(m_in);
+  active_.setZero(n);
+  in_active_.setZero(m_in);
+}
+
+bool GoldfarbIdnaniSolver::factorize(const Eigen::MatrixXd& H) {
+  const int n = n_;
+  double max_diag = 0.0;
+  bool diagonal = true;
+  for (int j = 0; j < n; ++j) {
+    max_diag = std::max(max_diag, H(j, j));
+    for (int i = 0; i < n; ++i)
+      if (i != j && H(i, j) != 0.0) diagonal = false;
+  }
+  if (n == 0) return true;
+  if (!(max_diag > 0.0)) return false;
+  const double min_pivot = pd_tol * max_diag;
+
+  J_.setZero();
+  if (diagonal) {  // the WBLC cost: L^-T is diagonal
+    for (int i = 0; i < n; ++i) {
+      if (!(H(i, i) > min_pivot)) return false;
+      J_(i, i) = 1.0 / std::sqrt(H(i, i));
+    }
+    return true;
+  }
+
+  // Left-looking Cholesky of (H + H')/2 into the lower triangle of R_ (scratch).
+  Eigen::MatrixXd& L = R_;
+  for (int j = 0; j < n; ++j)
+    for (int i = j; i < n; ++i) L(i, j) = 0.5 * (H(i, j) + H(j, i));
+  for (int j = 0; j < n; ++j) {
+    double* lj = L.col(j).data();
+    for (int k = 0; k < j; ++k) {
+      const double ljk = L(j, k);
+      if (ljk == 0.0) continue;
+      const double* lk = L.col(k).data();
+      for (int i = j; i < n; ++i) lj[i] -= lk[i] * ljk;
+    }
+    if (!(lj[j] > min_pivot)) return false;
+    const double pivot = std::sqrt(lj[j]);
+    lj[j] = pivot;
+    const double inv = 1.0 / pivot;
+    for (int i = j + 1; i < n; ++i) lj[i] *= inv;
+  }
+  // J = L^-T: column j of L^-1 (forward substitution on e_j) is row j of J.
+  double* w = z_.data();
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) w[i] = (i == j) ? 1.0 : 0.0;
+    for (int k = j; k < n; ++k) {
+      const double* lk = L.col(k).data();
+      w[k] /= lk[k];
+      const double wk = w[k];
+      if (wk == 0.0) continue;
+      for (int i = k + 1; i < n; ++i) w[i] -= wk * lk[i];
+    }
+    for (int k = j; k < n; ++k) J_(j, k) = w[k];
+  }
+  L.setZero();
+  return true;
+}
+
+double GoldfarbIdnaniSolver::projectNewConstraint(const double* np, int q) {
+  const int n = n_;
+  for (int j = 0; j < n; ++j) d_[j] = dot(J_.col(j).data(), np, n);
+  // Zero d(q+1..n-1) bottom-up; rotating J2 = J(:, q..) keeps J2 J2' (= H_A)
+  // unchanged, so doing it before knowing whether p is added is harmless.
+  for (int j = n - 1; j > q; --j) {
+    const double b = d_[j];
+    if (b == 0.0) continue;
+    const double a = d_[j - 1];
+    const double h = std::sqrt(a * a + b * b);
+    const double c = a / h, s = b / h;
+    d_[j - 1] = h;
+    d_[j] = 0.0;
+    rotateColumns(J_.col(j - 1).data(), J_.col(j).data(), n, c, s);
+  }
+  return q < n ? d_[q] : 0.0;
+}
+
+void GoldfarbIdnaniSolver::backSolveR(int q) {
+  for (int j = 0; j < q; ++j) r_[j] = d_[j];
+  for (int j = q - 1; j >= 0; --j) {
+    const double* rj = R_.col(j).data();
+    r_[j] /= rj[j];
+    const double v = r_[j];
+    for (int i = 0; i < j; ++i) r_[i] -= v * rj[i];
+  }
+}
+
+void GoldfarbIdnaniSolver::addConstraint(int q) {
+  double* rq = R_.col(q).data();
+  for (int i = 0; i <= q; ++i) rq[i] = d_[i];
+}
+
+void GoldfarbIdnaniSolver::dropConstraint(int k, int q) {
+  // Delete column k of R; columns k..q-2 then carry one subdiagonal entry,
+  // removed by rotating rows (j, j+1) of R and columns (j, j+1) of J.
+  for (int j = k; j < q - 1; ++j) {
+    double* dst = R_.col(j).data();
+    const double* src = R_.col(j + 1).data();
+    for (int i = 0; i <= j + 1; ++i) dst[i] = src[i];
+    active_[j] = active_[j + 1];
+    u_[j] = u_[j + 1];
+  }
+  for (int i = 0; i < n_; ++i) R_(i, q - 1) = 0.0;
+  for (int j = k; j < q - 1; ++j) {
+    const double a = R_(j, j), b = R_(j + 1, j);
+    if (b == 0.0) continue;
+    const double h = std::sqrt(a * a + b * b);
+    const double c = a / h, s = b / h;
+    R_(j, j) = h;
+    R_(j + 1, j) = 0.0;
+    for (int l = j + 1; l < q - 1; ++l) {
+      const double ra = R_(j, l), rb = R_(j + 1, l);
+      R_(j, l) = c * ra + s * rb;
+      R_(j + 1, l) = c * rb - s * ra;
+    }
+    rotateColumns(J_.col(j).data(), J_.col(j + 1).data(), n_, c, s);
+  }
+}
+
+void GoldfarbIdnaniSolver::finish(const Problem& p, Result& result, Status status, int q,
+                                  int iterations) {
+  result.status = status;
+  result.iterations = iterations;
+  result.active.setZero();
+  result.multipliers_in.setZero();
+  result.multipliers_eq.setZero();
+  if (!x_.allFinite() || status == Status::NotConvex) x_.setZero();
+  if (!x_.allFinite()) result.status = Status::NumericalError;
+  result.x = x_;
+  Hx_.noalias() = p.H * x_;
+  result.objective = 0.5 * x_.dot(Hx_) + p.c.dot(x_);
+  for (int j = 0; j < q; ++j) {
+    const int id = active_[j];
+    if (id < m_eq_) {
+      result.multipliers_eq[id] = u_[j];
+    } else {
+      result.active[id - m_eq_] = 1;
+      result.multipliers_in[id - m_eq_] = u_[j];
+    }
+  }
+}
+
+Status GoldfarbIdnaniSolver::solve(const Problem& p, Result& result) {
+  if (!detail::validProblem(p)) {
+    detail::sizeResultFor(p, result);
+    result.status = Status::InvalidInput;
+    return result.status;
+  }
+  const int n = p.n();
+  const int m_eq = static_cast<int>(p.b_eq.size());
+  const int m_in = static_cast<int>(p.b_in.size());
+  if (n != n_ || m_eq != m_eq_ || m_in != m_in_) resize(n, m_eq, m_in);
+  if (result.x.size() != n || result.active.size() != m_in ||
+      result.multipliers_in.size() != m_in || result.multipliers_eq.size() != m_eq)
+    result.resize(n, m_eq, m_in);
+
+  const int max_iter = max_iterations > 0 ? max_iterations : 10 * (n + m_eq + m_in) + 100;
+  in_active_.setZero();
+  R_.setZero();
+  int q = 0, iterations = 0;
+  x_.setZero();
+
+  if (!factorize(p.H)) {
+    finish(p, result, Status::NotConvex, 0, 0);
+    return result.status;
+  }
+  if (m_eq > 0) At_eq_ = p.A_eq.transpose();
+  if (m_in > 0) At_in_ = p.A_in.transpose();
+
+  // Unconstrained minimum x = -H^-1 c = -J J' c.
+  d_.noalias() = J_.transpose() * p.c;
+  x_.noalias() = -J_ * d_;
+
+  // Equalities first: full steps, their multipliers may take any sign and no
+  // inequality is active yet, so no dual step-length limit applies.
+  for (int i = 0; i < m_eq; ++i) {
+    const double* np = At_eq_.col(i).data();
+    const double h = projectNewConstraint(np, q);
+    const double s = dot(np, x_.data(), n) - p.b_eq[i];
+    const double dnorm = d_.norm();
+    if (!(std::abs(h) > dependence_tol * dnorm)) {
+      const double scale = std::abs(p.b_eq[i]) + At_eq_.col(i).norm() * x_.norm();
+      const bool consistent = std::abs(s) <= 1e3 * feasibility_tol * scale;
+      if (consistent && skip_redundant_equalities) continue;
+      finish(p, result, consistent ? Status::NumericalError : Status::Infeasible, q, iterations);
+      return result.status;
+    }
+    backSolveR(q);
+    const double t = -s / (h * h);
+    x_ += (t * h) * J_.col(q);
+    for (int j = 0; j < q; ++j) u_[j] -= t * r_[j];
+    u_[q] = t;
+    active_[q] = i;
+    addConstraint(q);
+    ++q;
+    ++iterations;
+  }
+  const int q_eq = q;
+
+  for (int i = 0; i < m_in; ++i) row_norm_[i] = At_in_.col(i).norm();
+
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (;;) {
+    // Step 1: the most violated inequality (slack scaled by the row norm).
+    s_.noalias() = At_in_.transpose() * x_;
+    s_ -= p.b_in;
+    const double xnorm = x_.norm();
+    int ip = -1;
+    double worst = 0.0;
+    for (int i = 0; i < m_in; ++i) {
+      if (in_active_[i]) continue;
+      const double tol = feasibility_tol * (std::abs(p.b_in[i]) + row_norm_[i] * xnorm);
+      if (!(s_[i] < -tol)) continue;
+      if (row_norm_[i] == 0.0) {  // 0 >= b_i > 0
+        finish(p, result, Status::Infeasible, q, iterations);
+        return result.status;
+      }
+      const double v = s_[i] / row_norm_[i];
+      if (v < worst) {
+        worst = v;
+        ip = i;
+      }
+    }
+    if (ip < 0) {
+      finish(p, result, Status::Optimal, q, iterations);
+      return result.status;
+    }
+
+    const double* np = At_in_.col(ip).data();
+    double sp = s_[ip];
+    double up = 0.0;  // multiplier of the candidate p
+    for (;;) {
+      if (iterations >= max_iter) {
+        finish(p, result, Status::MaxIterations, q, iterations);
+        return result.status;
+      }
+      ++iterations;
+      // Step 2(a): step directions.
+      const double h = projectNewConstraint(np, q);
+      backSolveR(q);
+      // Step 2(b): dual step length t1, over active inequalities only.
+      double t1 = inf;
+      int k = -1;
+      for (int j = q_eq; j < q; ++j) {
+        if (r_[j] > 0.0) {
+          const double ratio = u_[j] / r_[j];
+          if (ratio < t1) {
+            t1 = ratio;
+            k = j;
+          }
+        }
+      }
+      const bool dependent = !(std::abs(h) > dependence_tol * d_.norm());
+      if (dependent) {
+        // Step 2(c)(i)-(ii): no primal step; infeasible unless a drop helps.
+        if (k < 0) {
+          finish(p, result, Status::Infeasible, q, iterations);
+          return result.status;
+        }
+        for (int j = 0; j < q; ++j) u_[j] -= t1 * r_[j];
+        up += t1;
+        in_active_[active_[k] - m_eq] = 0;
+        dropConstraint(k, q);
+        --q;
+        continue;
+      }
+      // Full step t2 makes p active.
+      const double t2 = -sp / (h * h);
+      const double t = std::min(t1, t2);
+      x_ += (t * h) * J_.col(q);
+      for (int j = 0; j < q; ++j) u_[j] -= t * r_[j];
+      up += t;
+      sp += t * h * h;
+      if (t2 <= t1) {  // full step: add p, back to step 1
+        addConstraint(q);
+        active_[q] = m_eq + ip;
+        u_[q] = up;
+        in_active_[ip] = 1;
+        ++q;
+        break;
+      }
+      // Partial step: drop k, retry p.
+      in_active_[active_[k] - m_eq] = 0;
+      dropConstraint(k, q);
+      --q;
+    }
+  }
+}
+
+}  // namespace pb::qp
