@@ -1,0 +1,20 @@
+# pb_adaptation: the paper's disturbance estimate and online gain adaptation
+# (Section 3, Algorithm 1), a pure library on top of pb_model.
+if(NOT TARGET pb_model)
+  message(STATUS "pb_adaptation: pb_model not available yet, skipped")
+  return()
+endif()
+add_library(pb_adaptation STATIC
+  src/config.cpp
+  src/adaptation_model.cpp
+  src/snapshot.cpp
+  src/adaptation_data.cpp
+  src/moving_average.cpp
+  src/disturbance_estimate.cpp
+  src/closed_loop_terms.cpp
+  src/gain_update.cpp
+  src/adapt_gains.cpp)
+target_include_directories(pb_adaptation PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pb_adaptation PUBLIC pb_model Eigen3::Eigen PRIVATE yaml-cpp)

@@ -1,0 +1,202 @@
+// pushbench gain adaptation (Lee et al. 2021, Section 3, Algorithm 1).
+//
+// The adaptation is a pure function of explicit inputs: two model snapshots
+// (the previous control tick P and the current one), the kinematic-level
+// configuration q^d, the contact forces the last QP planned, and the
+// joint-level and nominal QP gains. It produces the QP gains for the next
+// tick, k^h = k^h_nominal + eps (recomputed from the nominal values every
+// tick), and everything worth logging. docs/adaptation.md derives each step.
+//
+// Layout (Pinocchio-like: the static description is separated from the
+// workspace, one algorithm per source file):
+//   Config           parsed `adaptation:` section (config.cpp)
+//   AdaptationModel  static: frame ids, coefficients, bounds (adaptation_model.cpp)
+//   Snapshot         model quantities at one tick (snapshot.cpp)
+//   AdaptationData   workspace + outputs, sized once (adaptation_data.cpp)
+//   estimateDisturbance       eqs. (15)-(17)     disturbance_estimate.cpp
+//   linearisationGains        k^f, k^tau of (20), (24)   closed_loop_terms.cpp
+//   closedLoopTerms           eqs. (22), (25), (27), (28)  closed_loop_terms.cpp
+//   updateGains               eq. (35), Conditions 1-3  gain_update.cpp
+//   adaptGains                Algorithm 1 (all of the above)  adapt_gains.cpp
+// Nothing allocates after construction.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <pushbench/model/model.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace YAML {
+class Node;
+}
+
+namespace pb::adaptation {
+
+// Bad configuration or inconsistent input; what() is "FILE: PLACE: PROBLEM".
+class AdaptationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The `adaptation:` section of a controller config. Defaults are the paper's
+// Draco values or, where the paper gives none, the authors' reference
+// implementation (docs/adaptation.md, "Defaults").
+struct Config {
+  // Disturbance point r_t (eq. 17) and its Jacobian J_t (eq. 28): a model
+  // frame (URDF link) plus an offset in that frame. "" = the root link.
+  std::string disturbance_frame;
+  Eigen::Vector3d disturbance_offset = Eigen::Vector3d::Zero();
+  // Linearisation coefficients, k^f_pi = eta (q^d_i - q^P_i), k^f_di = xi dt k^f_pi.
+  // eta <= 0 means "2 / dt" (reference). The torque side (24) defaults to the same.
+  double eta_f = 0.0;
+  double xi_f = 100.0;
+  double eta_tau = 0.0;       // <= 0: same as eta_f
+  double xi_tau = -1.0;       // < 0: same as xi_f
+  // Closed-loop targets of (35): (W_n^d)^2 and zeta^d. wn_squared <= 0 means
+  // the reference rule (W_n^d)^2 = k^_p per joint (so eps_p = z_p).
+  double wn_squared = 0.0;
+  double damping_ratio = 1.5;
+  // Condition 3 bounds (paper's Draco values).
+  double eps_p_min = -100.0, eps_p_max = 350.0;
+  double eps_d_min = -10.0, eps_d_max = 60.0;
+  std::vector<std::string> zero_eps_d_joints;  // eps_d forced to 0 there (e.g. ankles)
+  // Sigma_a = S^T S in (28): keep only the actuated rows of J_t^T (paper).
+  // false = the reference implementation's M^-1 J_t^T.
+  bool sigma_a = true;
+  // false: z = 0 (only the nominal re-tuning of (35) to zeta^d remains).
+  bool z_terms = true;
+  // Algorithm 1 applies eps only if these conditions hold (else nominal gains).
+  bool gate_condition1 = true;
+  bool gate_condition2 = true;
+  // Moving averages [s] (0 = off): of the displayed estimate F^_t (reference
+  // 30 ms), and of z_p, z_d before they enter (35) (off by default).
+  double estimate_filter_window = 0.03;
+  double z_filter_window = 0.0;
+};
+
+// Parse `node` (the adaptation map; a null/undefined node gives the defaults).
+// `source` names the file in error messages; unknown keys are errors.
+Config parseConfig(const YAML::Node& node, const std::string& source);
+
+// Static part: resolved frame, joint masks, coefficients.
+struct AdaptationModel {
+  AdaptationModel(const model::Model& model, const Config& config, double dt, const std::string& source = "adaptation");
+
+  Config config;
+  int nv = 0, nj = 0;
+  double dt = 0.0;
+  double total_mass = 0.0;
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  int disturbance_frame_id = 0;
+  Eigen::Vector3d disturbance_offset = Eigen::Vector3d::Zero();  // in that frame
+  double eta_f = 0.0, xi_f = 0.0, eta_tau = 0.0, xi_tau = 0.0;
+  Eigen::VectorXd eps_d_mask;  // [nj] 0 on zero_eps_d_joints, 1 elsewhere
+  int estimate_filter_length = 1;  // samples (1 = no filtering)
+  int z_filter_length = 1;
+};
+
+// Model quantities at one tick, computed once and used twice: as "current"
+// at this tick and as "previous" (superscript P) at the next one.
+struct Snapshot {
+  Snapshot(const model::Model& model, const AdaptationModel& amodel);
+
+  model::Data data;        // FK, M (crba), com, J_com, A_G, h_G, H_G at (q, v)
+  Eigen::VectorXd q, v;    // [nq], [nv]
+  Eigen::Vector3d r_t = Eigen::Vector3d::Zero();  // disturbance point, world
+  model::Matrix6Xd J_t;    // its Jacobian, world-aligned, [linear; angular]
+  bool valid = false;
+};
+// Fill `snap` at (q, v). Allocation-free.
+void evaluateSnapshot(const model::Model& model, const AdaptationModel& amodel, Snapshot& snap,
+                      const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v);
+
+// Contact forces the last QP planned, world frame, one column per contact
+// (torques may have 0 columns for point contacts). Points are world positions.
+struct PlannedContacts {
+  const Eigen::Matrix3Xd* forces = nullptr;
+  const Eigen::Matrix3Xd* points = nullptr;
+  const Eigen::Matrix3Xd* torques = nullptr;  // optional
+};
+
+// Moving average over a fixed window, allocation-free after construction.
+class MovingAverage {
+ public:
+  MovingAverage(int dim, int length);
+  void reset();
+  // Push x, return the mean of the last min(count, length) samples.
+  const Eigen::VectorXd& push(const Eigen::Ref<const Eigen::VectorXd>& x);
+  const Eigen::VectorXd& mean() const { return mean_; }
+
+ private:
+  Eigen::MatrixXd buffer_;
+  Eigen::VectorXd mean_;
+  int next_ = 0, count_ = 0;
+};
+
+// Workspace and outputs.
+struct AdaptationData {
+  explicit AdaptationData(const AdaptationModel& amodel);
+  void reset();
+
+  // (15)-(17)
+  Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();      // p_dot estimate
+  Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();  // p_ddot estimate
+  Eigen::Vector3d hdot = Eigen::Vector3d::Zero();              // h_dot estimate
+  model::Vector6d F_hat = model::Vector6d::Zero();             // [f^_t; tau^_t]
+  model::Vector6d F_hat_filtered = model::Vector6d::Zero();    // display filter
+
+  // (20), (24): diagonal linearisation gains [nv]
+  Eigen::VectorXd dq_des;              // q^d (-) q^P in the tangent space [nv]
+  Eigen::VectorXd kp_f, kd_f, kp_tau, kd_tau;
+  // (22), (25), (27): stacked [force rows; torque rows], 6 x nv
+  model::Matrix6Xd Ks_p, Ks_d;
+  // (28): G = M(q^P)^-1 Sigma_a J_t(q^P)^T [nv x 6], Z diagonals (actuated) [nj]
+  Eigen::MatrixXd G;
+  Eigen::VectorXd z_p, z_d;            // as computed (0 with z_terms off)
+  Eigen::VectorXd z_p_used, z_d_used;  // after the optional filter
+
+  // (35) and the conditions [nj]
+  Eigen::VectorXd kp_hat, kd_hat;      // k + k^h_nominal
+  Eigen::VectorXd eps_p_raw, eps_d_raw;  // (35) before Condition 3
+  Eigen::VectorXd eps_p, eps_d;          // after the clamp and the eps_d mask
+  Eigen::VectorXd kp_h, kd_h;            // QP gains for the next tick
+  bool condition1 = false, condition2 = false, condition3 = false;  // 3: no clamp was active
+  bool applied = false;                // eps entered the gains this tick
+  int ticks = 0;                       // adaptGains calls since reset
+
+  // scratch
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::MatrixXd JtT;                 // [nv x 6]
+  MovingAverage estimate_filter, z_filter;
+  Eigen::VectorXd zz;                  // [2 nj] filter input
+};
+
+// (15)-(17): F^_t from the CoM motion between the two snapshots and the planned
+// contact wrenches. Moments are taken about the mid-interval CoM with the
+// mid-interval r_t (second-order accurate for the (h - h^P)/dt difference).
+void estimateDisturbance(const AdaptationModel& amodel, AdaptationData& adata, const Snapshot& prev,
+                         const Snapshot& cur, const PlannedContacts& contacts);
+
+// k^f, k^tau of (20)/(24) from q^d and q^P: k_pi = eta (q^d_i - q^P_i), k_di = xi dt k_pi.
+void linearisationGains(const model::Model& model, const AdaptationModel& amodel, AdaptationData& adata,
+                        const Snapshot& prev, const Eigen::Ref<const Eigen::VectorXd>& q_des);
+
+// (22), (25), (27), (28) with the gains in adata.kp_f ... kd_tau: Ks_p, Ks_d, G, z_p, z_d.
+void closedLoopTerms(const AdaptationModel& amodel, AdaptationData& adata, const Snapshot& prev);
+
+// (35), Conditions 1-3 and the update k^h = k^h_nom + eps, from adata.z_p_used,
+// z_d_used. Gains are per actuated joint in model joint order [nj].
+void updateGains(const AdaptationModel& amodel, AdaptationData& adata, const Eigen::Ref<const Eigen::VectorXd>& kp,
+                 const Eigen::Ref<const Eigen::VectorXd>& kd, const Eigen::Ref<const Eigen::VectorXd>& kp_h_nominal,
+                 const Eigen::Ref<const Eigen::VectorXd>& kd_h_nominal);
+
+// Algorithm 1. `prev` invalid (first tick): F^_t = 0 and z = 0.
+void adaptGains(const model::Model& model, const AdaptationModel& amodel, AdaptationData& adata, const Snapshot& prev,
+                const Snapshot& cur, const Eigen::Ref<const Eigen::VectorXd>& q_des, const PlannedContacts& contacts,
+                const Eigen::Ref<const Eigen::VectorXd>& kp, const Eigen::Ref<const Eigen::VectorXd>& kd,
+                const Eigen::Ref<const Eigen::VectorXd>& kp_h_nominal,
+                const Eigen::Ref<const Eigen::VectorXd>& kd_h_nominal);
+
+}  // namespace pb::adaptation

@@ -1,0 +1,42 @@
+// Algorithm 1 of the paper: estimate, linearise, adapt.
+#include <pushbench/adaptation/adaptation.hpp>
+
+namespace pb::adaptation {
+
+void adaptGains(const model::Model& model, const AdaptationModel& am, AdaptationData& ad, const Snapshot& prev,
+                const Snapshot& cur, const Eigen::Ref<const Eigen::VectorXd>& q_des, const PlannedContacts& contacts,
+                const Eigen::Ref<const Eigen::VectorXd>& kp, const Eigen::Ref<const Eigen::VectorXd>& kd,
+                const Eigen::Ref<const Eigen::VectorXd>& kp_h_nominal,
+                const Eigen::Ref<const Eigen::VectorXd>& kd_h_nominal) {
+  if (prev.valid && cur.valid) {
+    estimateDisturbance(am, ad, prev, cur, contacts);
+    ad.F_hat_filtered = ad.estimate_filter.push(ad.F_hat);
+    linearisationGains(model, am, ad, prev, q_des);
+    closedLoopTerms(am, ad, prev);
+    if (!am.config.z_terms) {
+      ad.z_p.setZero();
+      ad.z_d.setZero();
+    }
+    if (!ad.F_hat.allFinite() || !ad.z_p.allFinite() || !ad.z_d.allFinite())
+      throw AdaptationError("adaptation: adaptGains: non-finite estimate (check the state and the planned forces)");
+  } else {
+    // First tick: no previous sample, so no estimate and no z terms yet.
+    ad.F_hat.setZero();
+    ad.z_p.setZero();
+    ad.z_d.setZero();
+  }
+  if (am.z_filter_length > 1) {
+    ad.zz.head(am.nj) = ad.z_p;
+    ad.zz.tail(am.nj) = ad.z_d;
+    const Eigen::VectorXd& m = ad.z_filter.push(ad.zz);
+    ad.z_p_used = m.head(am.nj);
+    ad.z_d_used = m.tail(am.nj);
+  } else {
+    ad.z_p_used = ad.z_p;
+    ad.z_d_used = ad.z_d;
+  }
+  updateGains(am, ad, kp, kd, kp_h_nominal, kd_h_nominal);
+  ++ad.ticks;
+}
+
+}  // namespace pb::adaptation

@@ -1,0 +1,32 @@
+// Static part of the adaptation: resolves names and the paper's defaults once.
+#include <cmath>
+#include <pushbench/adaptation/adaptation.hpp>
+
+namespace pb::adaptation {
+
+AdaptationModel::AdaptationModel(const model::Model& model, const Config& cfg, double dt_in, const std::string& source)
+    : config(cfg), nv(model.nv), nj(model.nj), dt(dt_in), total_mass(model.total_mass), gravity(model.gravity) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw AdaptationError(source + ": control_period: must be > 0");
+  if (!(total_mass > 0.0)) throw AdaptationError(source + ": model: total mass must be > 0");
+  // r_t: a frame (default the root link, Draco's Torso = pelvis) plus an offset.
+  const std::string frame = cfg.disturbance_frame.empty() ? model.body_names.at(0) : cfg.disturbance_frame;
+  const int fid = model.frameId(frame);
+  if (fid < 0) throw AdaptationError(source + ": adaptation.disturbance_frame: no frame '" + frame + "' in the model");
+  disturbance_frame_id = fid;
+  disturbance_offset = cfg.disturbance_offset;
+  // Reference figures: eta = 2 / dt, xi = 100 (K_d^f = 0.1 K_p^f at 1 kHz); torque side the same.
+  eta_f = cfg.eta_f > 0.0 ? cfg.eta_f : 2.0 / dt;
+  xi_f = cfg.xi_f;
+  eta_tau = cfg.eta_tau > 0.0 ? cfg.eta_tau : eta_f;
+  xi_tau = cfg.xi_tau >= 0.0 ? cfg.xi_tau : xi_f;
+  eps_d_mask = Eigen::VectorXd::Ones(nj);
+  for (const auto& name : cfg.zero_eps_d_joints) {
+    const int j = model.jointId(name);
+    if (j < 0) throw AdaptationError(source + ": adaptation.zero_eps_d_joints: no joint '" + name + "' in the model");
+    eps_d_mask[j] = 0.0;
+  }
+  estimate_filter_length = std::max(1, static_cast<int>(std::lround(cfg.estimate_filter_window / dt)));
+  z_filter_length = std::max(1, static_cast<int>(std::lround(cfg.z_filter_window / dt)));
+}
+
+}  // namespace pb::adaptation
