@@ -1,0 +1,20 @@
+# pb_wblc: the WBLC core (config, tasks, kinematic + dynamic WBC, plugin glue).
+if(NOT TARGET pb_model OR NOT TARGET pb_qp)
+  message(STATUS "pb_wblc: skipped until pb_model and pb_qp exist")
+  return()
+endif()
+
+add_library(pb_wblc STATIC
+  src/config.cpp
+  src/contact_wrench_cone.cpp
+  src/pseudo_inverse.cpp
+  src/reference.cpp
+  src/kinematic_wbc.cpp
+  src/dynamic_wbc.cpp
+  src/wblc.cpp)
+target_include_directories(pb_wblc PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pb_wblc PUBLIC pb_model pb_qp pushbench_abi Eigen3::Eigen PRIVATE yaml-cpp)
+
+# The wblc_fixed plugin is built by plugin/controllers/wblc_fixed (added after this folder).

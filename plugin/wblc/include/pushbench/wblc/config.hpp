@@ -1,0 +1,117 @@
+// WBLC configuration: the YAML file robots/<robot>/wblc.yaml (docs/wblc.md
+// documents every key), parsed and validated once in create().
+//
+// Every key is checked: an unknown key, a wrong type or an out-of-range value
+// throws ConfigError with a one-line message "FILE: key.path: problem".
+// Per-joint gains are written either as one number for every joint or as a map
+// {default: x, <joint>: y, ...}; they are resolved against the model's joint
+// names by resolveGains().
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pb::wblc {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A per-joint gain as written in the file.
+struct GainSpec {
+  double default_value = 0.0;
+  std::map<std::string, double> per_joint;  // joint name -> value
+};
+
+enum class TaskType { CenterOfMass, BaseOrientation, JointPosture };
+
+struct TaskConfig {
+  std::string name;
+  TaskType type = TaskType::CenterOfMass;
+  // Task-space feedback on top of the reference acceleration (eq. 4's x_ddot^d):
+  // xdd_cmd = xdd_ref + kp (x_ref - x) + kd (xd_ref - xd). 3 axes for CoM and
+  // orientation; one per joint for the posture task (GainSpec then).
+  Eigen::Vector3d kp = Eigen::Vector3d::Zero(), kd = Eigen::Vector3d::Zero();
+  GainSpec posture_kp, posture_kd;
+  // Posture target by joint name; joints not listed hold their value at reset().
+  std::map<std::string, double> posture_target;
+  // Base orientation target (w, x, y, z); empty = the orientation at reset().
+  bool orientation_from_reset = true;
+  Eigen::Vector4d orientation_target = Eigen::Vector4d(1, 0, 0, 0);
+};
+
+enum class ContactType { Point, Surface };
+enum class PyramidKind { Inscribed, Circumscribed };
+
+struct ContactConfig {
+  std::string frame;                 // model frame (URDF link) at the contact
+  ContactType type = ContactType::Point;
+  double mu = 0.7;                   // Coulomb friction coefficient
+  double f_min = 0.0;                // [N] lower bound on the normal force
+  double f_max = 1000.0;             // [N] nominal normal-force cap
+  PyramidKind pyramid = PyramidKind::Inscribed;  // point contacts only
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // point contacts: world normal
+  double half_length = 0.0;          // [m] surface: half extent along the frame x axis
+  double half_width = 0.0;           // [m] surface: half extent along the frame y axis
+};
+
+// Scale a contact's normal-force cap from `from` to `to` (fractions of f_max)
+// linearly over [start, start + duration] (contact transitions).
+struct ContactRamp {
+  std::vector<std::string> frames;   // empty = every contact
+  double start = 0.0, duration = 0.0, from = 0.0, to = 1.0;
+};
+
+enum class MoveShape { MinJerk, Cosine };
+enum class JointPdForm { Plain, MassWeighted };
+
+struct ComReferenceConfig {
+  // Standing target: xy either the centre of the contact frames (at the move
+  // start) or fixed; z = height above the mean contact height.
+  bool xy_feet_center = true;
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+  double height = 0.70;
+  // Smooth move from the CoM at `move_start` to the target. Before move_start
+  // the CoM reference holds the CoM measured at reset().
+  double move_start = 0.0, move_duration = 2.0;
+  MoveShape move_shape = MoveShape::MinJerk;
+  // Sinusoid added once t >= sin_start: amplitude * sin(2 pi f (t - sin_start)).
+  double sin_amplitude = 0.0, sin_frequency = 0.5, sin_start = 0.0;
+  int sin_axis = 1;  // 0 x, 1 y, 2 z
+};
+
+struct WblcConfig {
+  std::string source;                // file name for messages
+  std::string model_urdf;            // optional: controller model URDF ("" = the host's robot)
+
+  JointPdForm pd_form = JointPdForm::Plain;
+  GainSpec kp, kd;                   // joint level, eq. (2)
+
+  std::string solver = "goldfarb_idnani";
+  int max_iterations = 0;
+  GainSpec kp_h, kd_h;               // QP feedback gains, eq. (5)
+  double w_qddot = 10.0, w_force = 1.0, w_force_normal = 0.001, w_contact_acc = 100.0;
+  bool torque_limits = true;
+
+  double pinv_threshold = 1e-3;      // singular values below are treated as zero
+
+  std::vector<TaskConfig> tasks;     // hierarchy order, highest priority first
+  std::vector<ContactConfig> contacts;
+  std::vector<ContactRamp> ramps;
+  ComReferenceConfig com;
+};
+
+// Parse YAML text. `source` names the file in messages.
+WblcConfig parseConfig(const std::string& yaml_text, const std::string& source);
+WblcConfig loadConfigFile(const std::string& path);
+
+// GainSpec -> vector in `joint_names` order; unknown joint names throw
+// ConfigError "SOURCE: KEY.<joint>: not a joint of the model".
+Eigen::VectorXd resolveGains(const GainSpec& g, const std::vector<std::string>& joint_names,
+                             const std::string& source, const std::string& key);
+
+}  // namespace pb::wblc

@@ -1,0 +1,34 @@
+// Damping-free Moore-Penrose pseudo-inverse with a singular-value threshold,
+// sized once and then allocation-free (the kinematic WBC calls it per task per tick).
+//
+// For J (m x n), m <= n: with J = U S V^T, J^+ = V S^-1 U^T = J^T U S^-2 U^T,
+// so the singular vectors U and values s_i = sqrt(lambda_i) come from the
+// symmetric eigen-decomposition J J^T = U S^2 U^T (m x m, cheaper than a
+// Jacobi SVD of J for the wide task Jacobians here). Singular values with
+// s_i <= threshold are zeroed (paper-notes 1: 1e-3). For m > n the same is
+// done on J^T J. The absolute threshold suits the O(1) Jacobians of a
+// metre-sized robot; eigenvalues are accurate to ~eps * ||J||^2, far below
+// threshold^2 = 1e-6.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+namespace pb::wblc {
+
+class PseudoInverse {
+ public:
+  PseudoInverse() = default;
+  PseudoInverse(int rows, int cols) { resize(rows, cols); }
+  void resize(int rows, int cols);
+
+  // out = J^+ (cols x rows). Returns the numerical rank.
+  int compute(const Eigen::Ref<const Eigen::MatrixXd>& J, double threshold, Eigen::Ref<Eigen::MatrixXd> out);
+
+ private:
+  int rows_ = 0, cols_ = 0;
+  Eigen::MatrixXd gram_, tmp_, scaled_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
+};
+
+}  // namespace pb::wblc

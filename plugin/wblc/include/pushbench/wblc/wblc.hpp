@@ -1,0 +1,184 @@
+// Wblc: the fixed-gain Whole-Body Locomotion Controller of Lee et al. 2021,
+// Section 2.1 (eqs. 1-6), on pb::model and pb::qp. docs/wblc.md has the
+// formulation and every choice.
+//
+// One tick (step):
+//   1. model quantities at (q, v): FK, CoM, M (CRBA), b (RNEA), contact
+//      Jacobians J_c and Jdot_c v;
+//   2. task references (CoM move / sinusoid, base orientation, posture) and
+//      task-space commands;
+//   3. kinematic level, eqs. (3)-(4): q^d, qd^d, qdd^d (KinematicWbc);
+//   4. QP input qdd: actuated rows qdd^d + K_p^h e + K_d^h edot with
+//      e = q^d - q (= dq) and edot = qd^d - qd; floating rows 0;
+//   5. dynamic level, eq. (5)-(6): contact forces, dqdd, tau_ff (DynamicWbc);
+//   6. joint command, eq. (2) in the configured form:
+//        plain (default):  tau = tau_ff + K_p e + K_d edot   (reference simulator)
+//        mass_weighted:    tau = tau_ff + S M [0; K_p e + K_d edot]  (paper's (2))
+//   On a failed QP: tau_ff = last good tau_ff (gravity torques S g if none yet),
+//   the PD is still added, and last().qp_fail is set.
+//
+// API for the adaptive layer (plugin/adaptation): every quantity it needs is
+// public and explicit. Vectors indexed by joint use the MODEL joint order
+// (model().joint_names); vectors over the tangent space have nv entries.
+//   setQpGains(kp_h, kd_h)  -- K_p^h, K_d^h used from the next step on [nj]
+//   nominalQpKp()/Kd()      -- the configured K_p^h, K_d^h
+//   qpKp()/qpKd()           -- the ones in use
+//   jointKp()/jointKd()     -- K_p, K_d of eq. (2)
+//   last()                  -- TickOutput of the last step (q^d, qd^d, qdd^d,
+//                              tau_ff, tau_cmd, planned contact forces with
+//                              their world application points, QP status...)
+//   previousQ()/previousV() -- (q^P, qd^P): the state of the tick before the last
+//   model(), data()         -- the controller model and its workspace, holding
+//                              the quantities of the last step at (q, v)
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pushbench/model/model.hpp"
+#include "pushbench/qp/qp.hpp"
+#include "pushbench/wblc/config.hpp"
+#include "pushbench/wblc/contact_wrench_cone.hpp"
+#include "pushbench/wblc/dynamic_wbc.hpp"
+#include "pushbench/wblc/kinematic_wbc.hpp"
+#include "pushbench/wblc/reference.hpp"
+
+namespace pb::wblc {
+
+// Measured state in model coordinates (see model.hpp): q [nq], v [nv] with the
+// base twist in the base frame. Sized by Wblc::makeInput().
+struct RobotInput {
+  double time = 0.0;
+  Eigen::VectorXd q, v;
+};
+
+struct ContactOutput {
+  std::string frame;
+  ContactType type = ContactType::Point;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // application point, world [m]
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // planned force F_c*, world [N]
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // planned couple about `point` (surface only) [N m]
+  double cap = 0.0;                                  // normal-force cap in use [N]
+};
+
+struct TickOutput {
+  double time = 0.0;
+  Eigen::VectorXd q_des, qd_des, qdd_des;  // kinematic level: [nq], [nv], [nv]
+  Eigen::VectorXd qdd_cmd;                 // QP input qdd (floating rows 0) [nv]
+  Eigen::VectorXd dqdd;                    // QP correction dqdd* [nv]
+  Eigen::VectorXd qdd_star;                // qdd_cmd + dqdd* [nv]
+  Eigen::VectorXd tau_ff, tau_cmd;         // [nj], model joint order
+  std::vector<ContactOutput> contacts;     // config order
+  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_des = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vcom = Eigen::Vector3d::Zero(), vcom_des = Eigen::Vector3d::Zero();
+  qp::Status qp_status = qp::Status::InvalidInput;
+  int qp_iterations = 0;
+  double qp_solve_us = 0.0;
+  bool qp_fail = false;
+  double tick_us = 0.0;                    // time inside step()
+};
+
+// Named scalar channels, fixed after construction (the plugin glue publishes them).
+class Telemetry {
+ public:
+  int add(const std::string& name);
+  void set(int id, double v) { values_[static_cast<std::size_t>(id)] = v; }
+  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<double> values_;
+};
+
+class Wblc {
+ public:
+  // `model` is the controller's model; `control_period` [s].
+  Wblc(const WblcConfig& config, pb::model::Model model, double control_period);
+
+  RobotInput makeInput() const;
+  // Start from this state: captures the hold targets (CoM, orientation,
+  // posture joints not given in the config) and q^P = q.
+  void reset(const RobotInput& in);
+  // One tick. Writes nj torques (model joint order) into tau_out. Returns
+  // false if the QP failed (tau_out then holds the safe command).
+  bool step(const RobotInput& in, double* tau_out);
+
+  void setQpGains(const Eigen::VectorXd& kp_h, const Eigen::VectorXd& kd_h);
+  void setJointGains(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd);
+  const Eigen::VectorXd& nominalQpKp() const { return kp_h_nominal_; }
+  const Eigen::VectorXd& nominalQpKd() const { return kd_h_nominal_; }
+  const Eigen::VectorXd& qpKp() const { return kp_h_; }
+  const Eigen::VectorXd& qpKd() const { return kd_h_; }
+  const Eigen::VectorXd& jointKp() const { return kp_; }
+  const Eigen::VectorXd& jointKd() const { return kd_; }
+
+  const TickOutput& last() const { return out_; }
+  const Eigen::VectorXd& previousQ() const { return q_prev_; }
+  const Eigen::VectorXd& previousV() const { return v_prev_; }
+  const pb::model::Model& model() const { return model_; }
+  pb::model::Data& data() { return data_; }
+  const WblcConfig& config() const { return cfg_; }
+  double controlPeriod() const { return dt_; }
+  const DynamicWbc& dynamicWbc() const { return dyn_; }
+  const KinematicWbc& kinematicWbc() const { return kin_; }
+
+  // Channels: tick_us, qp.status, qp.iterations, qp.fail, qp.solve_us,
+  // com.x/y/z, com.des.x/y/z, fc.<frame>.x/y/z (+ .tx/.ty/.tz for surfaces),
+  // gain.kp_h.<joint>, gain.kd_h.<joint>, tau_ff.<joint>. A wrapping
+  // controller may add its own channels before the first step.
+  Telemetry& telemetry() { return tel_; }
+  const Telemetry& telemetry() const { return tel_; }
+
+ private:
+  void evaluateTasks(double t);
+  void publish();
+
+  WblcConfig cfg_;
+  pb::model::Model model_;
+  pb::model::Data data_;
+  double dt_;
+  int nq_, nv_, nj_, nc_ = 0, ncr_ = 0;
+
+  struct ContactSlot {
+    int frame_id = -1, offset = 0, rows_offset = 0;
+    ContactType type = ContactType::Point;
+    Eigen::Matrix<double, kSurfaceCwcRows, 6> cwc_local;
+  };
+  std::vector<ContactSlot> slots_;
+  struct TaskSlot {
+    TaskType type;
+    Eigen::Vector3d kp, kd;
+    Eigen::VectorXd posture_kp, posture_kd, posture_target;
+    std::vector<int> posture_given;  // 1 if the config set the target for that joint
+    Eigen::Quaterniond orientation_target;
+  };
+  std::vector<TaskSlot> task_slots_;
+  std::vector<TaskState> tasks_;
+  int base_frame_ = -1;
+
+  Eigen::VectorXd kp_, kd_, kp_h_, kd_h_, kp_h_nominal_, kd_h_nominal_;
+  Eigen::VectorXd q_, v_, q_prev_, v_prev_;
+  Eigen::MatrixXd Jc_;
+  Eigen::VectorXd Jcdot_v_;
+  pb::model::Matrix6Xd J6_;
+  ComReference com_ref_;
+  KinematicWbc kin_;
+  DynamicWbc dyn_;
+  Eigen::VectorXd tau_ff_good_, pd_, pd_full_, mpd_;
+  bool have_good_ = false;
+  TickOutput out_;
+
+  Telemetry tel_;
+  int t_tick_, t_status_, t_iter_, t_fail_, t_solve_, t_com_, t_com_des_, t_fc_, t_kph_, t_kdh_, t_tauff_;
+};
+
+// Build from the plugin's inputs: the model from `urdf_text` (or from the
+// config's model.urdf, resolved relative to config_path), gravity overridden.
+std::unique_ptr<Wblc> makeWblc(const std::string& config_text, const std::string& config_path,
+                               const std::string& urdf_text, const std::string& urdf_path,
+                               const Eigen::Vector3d& gravity, double control_period);
+
+}  // namespace pb::wblc

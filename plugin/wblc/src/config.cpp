@@ -1,0 +1,348 @@
+// YAML -> WblcConfig with strict validation (every key known, every value checked).
+#include "pushbench/wblc/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace pb::wblc {
+namespace {
+
+// A YAML node together with its dotted path, so every error names its key.
+struct Node {
+  YAML::Node n;
+  std::string path;
+  const std::string* src;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ConfigError(*src + ": " + (path.empty() ? std::string("(root)") : path) + ": " + what);
+  }
+  Node child(const std::string& key) const { return Node{n[key], path.empty() ? key : path + "." + key, src}; }
+  Node item(std::size_t i) const { return Node{n[i], path + "[" + std::to_string(i) + "]", src}; }
+  bool has(const std::string& key) const { return n.IsMap() && n[key] && !n[key].IsNull(); }
+
+  void requireMap() const {
+    if (!n.IsMap()) fail("expected a map");
+  }
+  void allowKeys(std::initializer_list<const char*> keys) const {
+    requireMap();
+    std::set<std::string> ok(keys.begin(), keys.end());
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (!ok.count(k)) child(k).fail("unknown key");
+    }
+  }
+  double number() const {
+    if (!n.IsScalar()) fail("expected a number");
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("expected a number, got '" + n.as<std::string>() + "'");
+    }
+    if (!std::isfinite(v)) fail("not a finite number");
+    return v;
+  }
+  double number(double lo, double hi) const {
+    const double v = number();
+    if (v < lo || v > hi) {
+      std::ostringstream s;
+      s << "value " << v << " outside [" << lo << ", " << hi << "]";
+      fail(s.str());
+    }
+    return v;
+  }
+  std::string text() const {
+    if (!n.IsScalar()) fail("expected a string");
+    return n.as<std::string>();
+  }
+  bool boolean() const {
+    if (!n.IsScalar()) fail("expected true or false");
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail("expected true or false");
+    }
+  }
+  std::string oneOf(std::initializer_list<const char*> choices) const {
+    const std::string v = text();
+    std::string all;
+    for (const char* c : choices) {
+      if (v == c) return v;
+      all += (all.empty() ? "" : " | ") + std::string(c);
+    }
+    fail("'" + v + "' is not one of " + all);
+  }
+  Eigen::Vector3d vec3(double lo, double hi) const {
+    if (n.IsScalar()) {
+      const double v = number(lo, hi);
+      return Eigen::Vector3d::Constant(v);
+    }
+    if (!n.IsSequence() || n.size() != 3) fail("expected a number or a list of 3 numbers");
+    Eigen::Vector3d r;
+    for (int i = 0; i < 3; ++i) r[i] = item(i).number(lo, hi);
+    return r;
+  }
+  GainSpec gains(double lo, double hi) const {
+    GainSpec g;
+    if (n.IsScalar()) {
+      g.default_value = number(lo, hi);
+      return g;
+    }
+    if (!n.IsMap()) fail("expected a number or a map {default: x, <joint>: y}");
+    if (!has("default")) fail("a per-joint gain map needs a 'default'");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      const double v = child(k).number(lo, hi);
+      if (k == "default")
+        g.default_value = v;
+      else
+        g.per_joint[k] = v;
+    }
+    return g;
+  }
+};
+
+constexpr double kBig = 1e9;
+
+TaskConfig parseTask(const Node& t) {
+  t.allowKeys({"name", "type", "kp", "kd", "target"});
+  TaskConfig c;
+  if (!t.has("name")) t.fail("missing 'name'");
+  if (!t.has("type")) t.fail("missing 'type'");
+  c.name = t.child("name").text();
+  const std::string type = t.child("type").oneOf({"com", "base_orientation", "joint_posture"});
+  if (type == "com") c.type = TaskType::CenterOfMass;
+  if (type == "base_orientation") c.type = TaskType::BaseOrientation;
+  if (type == "joint_posture") c.type = TaskType::JointPosture;
+  if (c.type == TaskType::JointPosture) {
+    if (t.has("kp")) c.posture_kp = t.child("kp").gains(0, kBig);
+    if (t.has("kd")) c.posture_kd = t.child("kd").gains(0, kBig);
+    if (t.has("target")) {
+      const Node tg = t.child("target");
+      tg.requireMap();
+      for (const auto& kv : tg.n) {
+        const std::string j = kv.first.as<std::string>();
+        c.posture_target[j] = tg.child(j).number(-100, 100);
+      }
+    }
+  } else {
+    if (t.has("kp")) c.kp = t.child("kp").vec3(0, kBig);
+    if (t.has("kd")) c.kd = t.child("kd").vec3(0, kBig);
+    if (t.has("target")) {
+      if (c.type != TaskType::BaseOrientation) t.child("target").fail("the com task's target is set under reference.com");
+      const Node tg = t.child("target");
+      if (!tg.n.IsSequence() || tg.n.size() != 4) tg.fail("expected a quaternion [w, x, y, z]");
+      Eigen::Vector4d qv;
+      for (int i = 0; i < 4; ++i) qv[i] = tg.item(i).number(-1, 1);
+      if (std::abs(qv.norm() - 1.0) > 1e-6) tg.fail("quaternion is not unit");
+      c.orientation_from_reset = false;
+      c.orientation_target = qv;
+    }
+  }
+  return c;
+}
+
+ContactConfig parseContact(const Node& c, const ContactConfig& defaults, bool is_default) {
+  if (is_default)
+    c.allowKeys({"type", "mu", "f_min", "f_max", "pyramid", "normal", "half_length", "half_width"});
+  else
+    c.allowKeys({"frame", "type", "mu", "f_min", "f_max", "pyramid", "normal", "half_length", "half_width"});
+  ContactConfig r = defaults;
+  if (!is_default) {
+    if (!c.has("frame")) c.fail("missing 'frame'");
+    r.frame = c.child("frame").text();
+  }
+  if (c.has("type")) r.type = c.child("type").oneOf({"point", "surface"}) == "point" ? ContactType::Point : ContactType::Surface;
+  if (c.has("mu")) r.mu = c.child("mu").number(1e-3, 10);
+  if (c.has("f_min")) r.f_min = c.child("f_min").number(0, 1e6);
+  if (c.has("f_max")) r.f_max = c.child("f_max").number(0, 1e6);
+  if (c.has("pyramid"))
+    r.pyramid = c.child("pyramid").oneOf({"inscribed", "circumscribed"}) == "inscribed" ? PyramidKind::Inscribed
+                                                                                         : PyramidKind::Circumscribed;
+  if (c.has("normal")) {
+    r.normal = c.child("normal").vec3(-1, 1);
+    if (r.normal.norm() < 0.5) c.child("normal").fail("normal must be a unit vector");
+    r.normal.normalize();
+  }
+  if (c.has("half_length")) r.half_length = c.child("half_length").number(0, 10);
+  if (c.has("half_width")) r.half_width = c.child("half_width").number(0, 10);
+  if (!is_default) {
+    if (r.f_min > r.f_max) c.fail("f_min > f_max");
+    if (r.type == ContactType::Surface && (r.half_length <= 0 || r.half_width <= 0))
+      c.fail("a surface contact needs half_length > 0 and half_width > 0");
+  }
+  return r;
+}
+
+void parseReference(const Node& r, WblcConfig& cfg) {
+  r.allowKeys({"com", "contact_ramps"});
+  if (r.has("com")) {
+    const Node c = r.child("com");
+    c.allowKeys({"xy", "height", "move", "sinusoid"});
+    auto& com = cfg.com;
+    if (c.has("xy")) {
+      const Node xy = c.child("xy");
+      if (xy.n.IsScalar()) {
+        if (xy.text() != "feet_center") xy.fail("expected 'feet_center' or [x, y]");
+        com.xy_feet_center = true;
+      } else {
+        if (!xy.n.IsSequence() || xy.n.size() != 2) xy.fail("expected 'feet_center' or [x, y]");
+        com.xy_feet_center = false;
+        com.xy = Eigen::Vector2d(xy.item(0).number(-1e3, 1e3), xy.item(1).number(-1e3, 1e3));
+      }
+    }
+    if (c.has("height")) com.height = c.child("height").number(0.05, 5);
+    if (c.has("move")) {
+      const Node m = c.child("move");
+      m.allowKeys({"start", "duration", "shape"});
+      if (m.has("start")) com.move_start = m.child("start").number(0, 1e6);
+      if (m.has("duration")) com.move_duration = m.child("duration").number(1e-3, 1e3);
+      if (m.has("shape")) com.move_shape = m.child("shape").oneOf({"min_jerk", "cosine"}) == "min_jerk" ? MoveShape::MinJerk : MoveShape::Cosine;
+    }
+    if (c.has("sinusoid")) {
+      const Node s = c.child("sinusoid");
+      s.allowKeys({"amplitude", "frequency", "axis", "start"});
+      if (s.has("amplitude")) com.sin_amplitude = s.child("amplitude").number(-1, 1);
+      if (s.has("frequency")) com.sin_frequency = s.child("frequency").number(0, 100);
+      if (s.has("axis")) {
+        const std::string a = s.child("axis").oneOf({"x", "y", "z"});
+        com.sin_axis = a == "x" ? 0 : (a == "y" ? 1 : 2);
+      }
+      if (s.has("start")) com.sin_start = s.child("start").number(0, 1e6);
+    }
+  }
+  if (r.has("contact_ramps")) {
+    const Node l = r.child("contact_ramps");
+    if (!l.n.IsSequence()) l.fail("expected a list");
+    for (std::size_t i = 0; i < l.n.size(); ++i) {
+      const Node e = l.item(i);
+      e.allowKeys({"frames", "start", "duration", "from", "to"});
+      ContactRamp ramp;
+      if (e.has("frames")) {
+        const Node f = e.child("frames");
+        if (f.n.IsScalar()) {
+          if (f.text() != "all") ramp.frames.push_back(f.text());
+        } else {
+          if (!f.n.IsSequence()) f.fail("expected 'all' or a list of frame names");
+          for (std::size_t k = 0; k < f.n.size(); ++k) ramp.frames.push_back(f.item(k).text());
+        }
+      }
+      if (e.has("start")) ramp.start = e.child("start").number(0, 1e6);
+      if (e.has("duration")) ramp.duration = e.child("duration").number(0, 1e6);
+      if (e.has("from")) ramp.from = e.child("from").number(0, 1);
+      if (e.has("to")) ramp.to = e.child("to").number(0, 1);
+      for (const auto& fr : ramp.frames) {
+        bool found = false;
+        for (const auto& c : cfg.contacts) found = found || c.frame == fr;
+        if (!found) e.child("frames").fail("'" + fr + "' is not a configured contact");
+      }
+      cfg.ramps.push_back(ramp);
+    }
+  }
+}
+
+}  // namespace
+
+WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) {
+  WblcConfig cfg;
+  cfg.source = source;
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg);
+  }
+  const Node r{root, "", &cfg.source};
+  r.allowKeys({"model", "joint_pd", "qp", "ik", "tasks", "contacts", "reference"});
+
+  if (r.has("model")) {
+    const Node m = r.child("model");
+    m.allowKeys({"urdf"});
+    if (m.has("urdf")) cfg.model_urdf = m.child("urdf").text();
+  }
+  cfg.kp.default_value = 100.0;
+  cfg.kd.default_value = 20.0;
+  if (r.has("joint_pd")) {
+    const Node j = r.child("joint_pd");
+    j.allowKeys({"form", "kp", "kd"});
+    if (j.has("form")) cfg.pd_form = j.child("form").oneOf({"plain", "mass_weighted"}) == "plain" ? JointPdForm::Plain : JointPdForm::MassWeighted;
+    if (j.has("kp")) cfg.kp = j.child("kp").gains(0, kBig);
+    if (j.has("kd")) cfg.kd = j.child("kd").gains(0, kBig);
+  }
+  cfg.kp_h.default_value = 150.0;
+  cfg.kd_h.default_value = 10.0;
+  if (r.has("qp")) {
+    const Node q = r.child("qp");
+    q.allowKeys({"solver", "max_iterations", "kp_h", "kd_h", "w_qddot", "w_force", "w_force_normal", "w_contact_acc", "torque_limits"});
+    if (q.has("solver")) cfg.solver = q.child("solver").oneOf({"goldfarb_idnani", "nlopt_slsqp"});
+    if (q.has("max_iterations")) cfg.max_iterations = static_cast<int>(q.child("max_iterations").number(0, 1e6));
+    if (q.has("kp_h")) cfg.kp_h = q.child("kp_h").gains(-kBig, kBig);
+    if (q.has("kd_h")) cfg.kd_h = q.child("kd_h").gains(-kBig, kBig);
+    if (q.has("w_qddot")) cfg.w_qddot = q.child("w_qddot").number(1e-9, kBig);
+    if (q.has("w_force")) cfg.w_force = q.child("w_force").number(1e-9, kBig);
+    if (q.has("w_force_normal")) cfg.w_force_normal = q.child("w_force_normal").number(1e-9, kBig);
+    if (q.has("w_contact_acc")) cfg.w_contact_acc = q.child("w_contact_acc").number(1e-9, kBig);
+    if (q.has("torque_limits")) cfg.torque_limits = q.child("torque_limits").boolean();
+  }
+  if (r.has("ik")) {
+    const Node k = r.child("ik");
+    k.allowKeys({"pinv_threshold"});
+    if (k.has("pinv_threshold")) cfg.pinv_threshold = k.child("pinv_threshold").number(0, 1);
+  }
+  if (!r.has("tasks")) r.fail("missing 'tasks'");
+  {
+    const Node t = r.child("tasks");
+    if (!t.n.IsSequence() || t.n.size() == 0) t.fail("expected a non-empty list of tasks");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < t.n.size(); ++i) {
+      cfg.tasks.push_back(parseTask(t.item(i)));
+      if (!names.insert(cfg.tasks.back().name).second) t.item(i).child("name").fail("duplicate task name");
+    }
+  }
+  if (!r.has("contacts")) r.fail("missing 'contacts'");
+  {
+    const Node c = r.child("contacts");
+    c.allowKeys({"defaults", "list"});
+    ContactConfig defaults;
+    if (c.has("defaults")) defaults = parseContact(c.child("defaults"), defaults, true);
+    if (!c.has("list")) c.fail("missing 'list'");
+    const Node l = c.child("list");
+    if (!l.n.IsSequence() || l.n.size() == 0) l.fail("expected a non-empty list of contacts");
+    std::set<std::string> frames;
+    for (std::size_t i = 0; i < l.n.size(); ++i) {
+      cfg.contacts.push_back(parseContact(l.item(i), defaults, false));
+      if (!frames.insert(cfg.contacts.back().frame).second) l.item(i).child("frame").fail("duplicate contact frame");
+    }
+  }
+  if (r.has("reference")) parseReference(r.child("reference"), cfg);
+  return cfg;
+}
+
+WblcConfig loadConfigFile(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw ConfigError(path + ": (file): cannot open");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parseConfig(ss.str(), path);
+}
+
+Eigen::VectorXd resolveGains(const GainSpec& g, const std::vector<std::string>& joint_names, const std::string& source,
+                             const std::string& key) {
+  Eigen::VectorXd v = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(joint_names.size()), g.default_value);
+  for (const auto& [name, value] : g.per_joint) {
+    bool found = false;
+    for (std::size_t i = 0; i < joint_names.size(); ++i)
+      if (joint_names[i] == name) {
+        v[static_cast<Eigen::Index>(i)] = value;
+        found = true;
+      }
+    if (!found) throw ConfigError(source + ": " + key + "." + name + ": not a joint of the model");
+  }
+  return v;
+}
+
+}  // namespace pb::wblc

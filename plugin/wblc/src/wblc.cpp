@@ -1,0 +1,397 @@
+// The fixed-gain WBLC tick (Section 2.1, eqs. 1-6).
+#include "pushbench/wblc/wblc.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace pb::wblc {
+
+namespace pm = pb::model;
+
+int Telemetry::add(const std::string& name) {
+  names_.push_back(name);
+  values_.push_back(0.0);
+  return static_cast<int>(names_.size()) - 1;
+}
+
+Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
+    : cfg_(config), model_(std::move(model)), data_(model_), dt_(control_period) {
+  const std::string& src = cfg_.source;
+  if (!(control_period > 0.0) || !std::isfinite(control_period))
+    throw ConfigError(src + ": control_period: must be a positive number");
+  nq_ = model_.nq;
+  nv_ = model_.nv;
+  nj_ = model_.nj;
+  const auto& jn = model_.joint_names;
+  kp_ = resolveGains(cfg_.kp, jn, src, "joint_pd.kp");
+  kd_ = resolveGains(cfg_.kd, jn, src, "joint_pd.kd");
+  kp_h_nominal_ = resolveGains(cfg_.kp_h, jn, src, "qp.kp_h");
+  kd_h_nominal_ = resolveGains(cfg_.kd_h, jn, src, "qp.kd_h");
+  kp_h_ = kp_h_nominal_;
+  kd_h_ = kd_h_nominal_;
+
+  // Contacts.
+  for (std::size_t i = 0; i < cfg_.contacts.size(); ++i) {
+    const ContactConfig& c = cfg_.contacts[i];
+    ContactSlot s;
+    s.frame_id = model_.frameId(c.frame);
+    if (s.frame_id < 0)
+      throw ConfigError(src + ": contacts.list[" + std::to_string(i) + "].frame: '" + c.frame + "' is not a frame of the model");
+    s.type = c.type;
+    s.offset = nc_;
+    s.rows_offset = ncr_;
+    if (c.type == ContactType::Surface) s.cwc_local = surfaceWrenchCone(c.mu, c.half_length, c.half_width);
+    nc_ += contactDim(c.type);
+    ncr_ += contactRows(c.type);
+    slots_.push_back(s);
+  }
+
+  // Tasks.
+  base_frame_ = model_.frameId(model_.body_names[0]);
+  std::vector<int> dims;
+  for (std::size_t k = 0; k < cfg_.tasks.size(); ++k) {
+    const TaskConfig& tc = cfg_.tasks[k];
+    TaskSlot ts;
+    ts.type = tc.type;
+    ts.kp = tc.kp;
+    ts.kd = tc.kd;
+    TaskState st;
+    if (tc.type == TaskType::JointPosture) {
+      const std::string key = "tasks[" + std::to_string(k) + "]";
+      ts.posture_kp = resolveGains(tc.posture_kp, jn, src, key + ".kp");
+      ts.posture_kd = resolveGains(tc.posture_kd, jn, src, key + ".kd");
+      ts.posture_target.setZero(nj_);
+      ts.posture_given.assign(static_cast<std::size_t>(nj_), 0);
+      for (const auto& [name, value] : tc.posture_target) {
+        const int j = model_.jointId(name);
+        if (j < 0) throw ConfigError(src + ": " + key + ".target." + name + ": not a joint of the model");
+        ts.posture_target[j] = value;
+        ts.posture_given[static_cast<std::size_t>(j)] = 1;
+      }
+      st.resize(nj_, nv_);
+      st.J.rightCols(nj_).setIdentity();
+    } else {
+      st.resize(3, nv_);
+      const Eigen::Vector4d& o = tc.orientation_target;
+      ts.orientation_target = Eigen::Quaterniond(o[0], o[1], o[2], o[3]);
+    }
+    dims.push_back(st.dim);
+    task_slots_.push_back(ts);
+    tasks_.push_back(st);
+  }
+  com_ref_.configure(cfg_.com);
+
+  kin_.resize(nv_, nc_, dims);
+  DynamicWbcSizes sz;
+  sz.nv = nv_;
+  sz.nc = nc_;
+  sz.contact_rows = ncr_;
+  sz.torque_limits = cfg_.torque_limits;
+  try {
+    dyn_.configure(sz, cfg_.solver, cfg_.max_iterations);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(src + ": qp.solver: " + e.what());
+  }
+  dyn_.w_qdd.setConstant(cfg_.w_qddot);
+  dyn_.w_xc.setConstant(cfg_.w_contact_acc);
+  for (const ContactSlot& s : slots_) {
+    // World-axis weights; the normal component is world z (flat ground).
+    dyn_.w_force.segment(s.offset, contactDim(s.type)).setConstant(cfg_.w_force);
+    dyn_.w_force[s.offset + 2] = cfg_.w_force_normal;
+  }
+  if (cfg_.torque_limits) {
+    for (int j = 0; j < nj_; ++j) {
+      const double lim = model_.effort_limit[j];
+      if (!(lim > 0.0)) throw ConfigError(src + ": qp.torque_limits: joint '" + jn[static_cast<std::size_t>(j)] + "' has no positive effort limit in the model");
+      dyn_.tau_max[j] = lim;
+    }
+  }
+
+  q_ = model_.neutral();
+  v_.setZero(nv_);
+  q_prev_ = q_;
+  v_prev_ = v_;
+  Jc_.setZero(nc_, nv_);
+  Jcdot_v_.setZero(nc_);
+  J6_.setZero(6, nv_);
+  tau_ff_good_.setZero(nj_);
+  pd_.setZero(nj_);
+  pd_full_.setZero(nv_);
+  mpd_.setZero(nv_);
+
+  out_.q_des = q_;
+  out_.qd_des.setZero(nv_);
+  out_.qdd_des.setZero(nv_);
+  out_.qdd_cmd.setZero(nv_);
+  out_.dqdd.setZero(nv_);
+  out_.qdd_star.setZero(nv_);
+  out_.tau_ff.setZero(nj_);
+  out_.tau_cmd.setZero(nj_);
+  for (std::size_t i = 0; i < cfg_.contacts.size(); ++i) {
+    ContactOutput co;
+    co.frame = cfg_.contacts[i].frame;
+    co.type = cfg_.contacts[i].type;
+    out_.contacts.push_back(co);
+  }
+
+  // Telemetry channels (fixed from here on).
+  t_tick_ = tel_.add("tick_us");
+  t_status_ = tel_.add("qp.status");
+  t_iter_ = tel_.add("qp.iterations");
+  t_fail_ = tel_.add("qp.fail");
+  t_solve_ = tel_.add("qp.solve_us");
+  t_com_ = tel_.add("com.x");
+  tel_.add("com.y");
+  tel_.add("com.z");
+  t_com_des_ = tel_.add("com.des.x");
+  tel_.add("com.des.y");
+  tel_.add("com.des.z");
+  t_fc_ = static_cast<int>(tel_.names().size());
+  for (const ContactConfig& c : cfg_.contacts) {
+    for (const char* a : {"x", "y", "z"}) tel_.add("fc." + c.frame + "." + a);
+    if (c.type == ContactType::Surface)
+      for (const char* a : {"tx", "ty", "tz"}) tel_.add("fc." + c.frame + "." + a);
+  }
+  t_kph_ = static_cast<int>(tel_.names().size());
+  for (const auto& j : jn) tel_.add("gain.kp_h." + j);
+  t_kdh_ = static_cast<int>(tel_.names().size());
+  for (const auto& j : jn) tel_.add("gain.kd_h." + j);
+  t_tauff_ = static_cast<int>(tel_.names().size());
+  for (const auto& j : jn) tel_.add("tau_ff." + j);
+}
+
+RobotInput Wblc::makeInput() const {
+  RobotInput in;
+  in.q = model_.neutral();
+  in.v.setZero(nv_);
+  return in;
+}
+
+void Wblc::setQpGains(const Eigen::VectorXd& kp_h, const Eigen::VectorXd& kd_h) {
+  if (kp_h.size() != nj_ || kd_h.size() != nj_) throw std::invalid_argument("wblc: setQpGains: expected " + std::to_string(nj_) + " gains");
+  if (!kp_h.allFinite() || !kd_h.allFinite()) throw std::invalid_argument("wblc: setQpGains: non-finite gain");
+  kp_h_ = kp_h;
+  kd_h_ = kd_h;
+}
+
+void Wblc::setJointGains(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd) {
+  if (kp.size() != nj_ || kd.size() != nj_) throw std::invalid_argument("wblc: setJointGains: expected " + std::to_string(nj_) + " gains");
+  if (!kp.allFinite() || !kd.allFinite()) throw std::invalid_argument("wblc: setJointGains: non-finite gain");
+  kp_ = kp;
+  kd_ = kd;
+}
+
+void Wblc::reset(const RobotInput& in) {
+  if (in.q.size() != nq_ || in.v.size() != nv_) throw std::invalid_argument("wblc: reset: state has the wrong size");
+  if (!in.q.allFinite() || !in.v.allFinite()) throw std::invalid_argument("wblc: reset: non-finite state");
+  q_ = in.q;
+  v_ = in.v;
+  q_prev_ = q_;
+  v_prev_ = v_;
+  pm::forwardKinematics(model_, data_, q_, v_);
+  pm::centerOfMass(model_, data_);
+  com_ref_.reset(data_.com);
+  const Eigen::Quaterniond base_q(data_.oMb[0].rotation());
+  for (std::size_t k = 0; k < task_slots_.size(); ++k) {
+    TaskSlot& ts = task_slots_[k];
+    if (ts.type == TaskType::BaseOrientation && cfg_.tasks[k].orientation_from_reset) ts.orientation_target = base_q;
+    if (ts.type == TaskType::JointPosture)
+      for (int j = 0; j < nj_; ++j)
+        if (!ts.posture_given[static_cast<std::size_t>(j)]) ts.posture_target[j] = q_[7 + j];
+  }
+  have_good_ = false;
+  out_.q_des = q_;
+  out_.qd_des.setZero();
+  out_.qdd_des.setZero();
+  out_.com = data_.com;
+  out_.com_des = data_.com;
+}
+
+void Wblc::evaluateTasks(double t) {
+  for (std::size_t k = 0; k < tasks_.size(); ++k) {
+    TaskState& st = tasks_[k];
+    const TaskSlot& ts = task_slots_[k];
+    switch (ts.type) {
+      case TaskType::CenterOfMass: {
+        Eigen::Vector3d x, xd, xdd;
+        Eigen::Vector3d center = Eigen::Vector3d::Zero();
+        for (const ContactOutput& c : out_.contacts) center += c.point;
+        if (!out_.contacts.empty()) center /= static_cast<double>(out_.contacts.size());
+        com_ref_.evaluate(t, data_.com, center, x, xd, xdd);
+        st.J = data_.J_com;
+        st.Jdot_v = data_.dJcom_v;
+        st.error = x - data_.com;
+        st.xd_ref = xd;
+        st.xdd_cmd = xdd + ts.kp.cwiseProduct(x - data_.com) + ts.kd.cwiseProduct(xd - data_.vcom);
+        out_.com_des = x;
+        out_.vcom_des = xd;
+        break;
+      }
+      case TaskType::BaseOrientation: {
+        pm::frameJacobian(model_, data_, base_frame_, J6_);
+        st.J = J6_.bottomRows(3);
+        st.Jdot_v = pm::frameJdotV(model_, data_, base_frame_).tail<3>();
+        const Eigen::Quaterniond q(data_.oMb[0].rotation());
+        Eigen::Quaterniond qe = ts.orientation_target * q.conjugate();
+        if (qe.w() < 0) qe.coeffs() *= -1.0;
+        const Eigen::AngleAxisd aa(qe);
+        const Eigen::Vector3d e = aa.angle() * aa.axis();  // rotation vector, world axes
+        const Eigen::Vector3d w = st.J * v_;
+        st.error = e;
+        st.xd_ref.setZero();
+        st.xdd_cmd = ts.kp.cwiseProduct(e) - ts.kd.cwiseProduct(w);
+        break;
+      }
+      case TaskType::JointPosture: {
+        st.error = ts.posture_target - q_.tail(nj_);
+        st.xd_ref.setZero();
+        st.xdd_cmd = ts.posture_kp.cwiseProduct(st.error) - ts.posture_kd.cwiseProduct(v_.tail(nj_));
+        break;
+      }
+    }
+  }
+}
+
+bool Wblc::step(const RobotInput& in, double* tau_out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (in.q.size() != nq_ || in.v.size() != nv_) throw std::invalid_argument("wblc: step: state has the wrong size");
+  if (!in.q.allFinite() || !in.v.allFinite()) throw std::invalid_argument("wblc: step: non-finite state");
+  q_prev_ = q_;
+  v_prev_ = v_;
+  q_ = in.q;
+  v_ = in.v;
+  const double t = in.time;
+  out_.time = t;
+
+  // 1. model quantities at (q, v).
+  pm::forwardKinematics(model_, data_, q_, v_);
+  pm::centerOfMass(model_, data_);
+  pm::crba(model_, data_, q_);
+  pm::nonLinearEffects(model_, data_, q_, v_);
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const ContactSlot& s = slots_[i];
+    const ContactConfig& c = cfg_.contacts[i];
+    const int d = contactDim(s.type);
+    pm::frameJacobian(model_, data_, s.frame_id, J6_);
+    const pm::Vector6d a = pm::frameJdotV(model_, data_, s.frame_id);
+    const Eigen::Isometry3d X = pm::framePlacement(model_, data_, s.frame_id);
+    Jc_.middleRows(s.offset, d) = J6_.topRows(d);
+    Jcdot_v_.segment(s.offset, d) = a.head(d);
+    ContactOutput& co = out_.contacts[i];
+    co.point = X.translation();
+    co.cap = c.f_max * contactCapScale(cfg_, static_cast<int>(i), t);
+    const double fmin = std::min(c.f_min, co.cap);  // a ramped-down cap wins over f_min
+    const int r = contactRows(s.type);
+    if (s.type == ContactType::Point)
+      pointContactConstraints(c.normal, c.mu, c.pyramid, fmin, co.cap, dyn_.U_c.block(s.rows_offset, s.offset, r, d),
+                              dyn_.u_c.segment(s.rows_offset, r));
+    else
+      surfaceContactConstraints(s.cwc_local, X.rotation(), fmin, co.cap, dyn_.U_c.block(s.rows_offset, s.offset, r, d),
+                                dyn_.u_c.segment(s.rows_offset, r));
+  }
+
+  // 2.-3. tasks and the kinematic level (3)-(4).
+  evaluateTasks(t);
+  kin_.solve(Jc_, tasks_, cfg_.pinv_threshold);
+  out_.q_des = q_;
+  pm::integrateInPlace(model_, out_.q_des, kin_.dq, 1.0);
+  out_.qd_des = kin_.qd_des;
+  out_.qdd_des = kin_.qdd_des;
+
+  // 4. QP input acceleration: floating rows 0, actuated rows with K_p^h, K_d^h.
+  auto e = kin_.dq.tail(nj_);
+  out_.qdd_cmd.head<6>().setZero();
+  out_.qdd_cmd.tail(nj_) = kin_.qdd_des.tail(nj_) + kp_h_.cwiseProduct(e) +
+                           kd_h_.cwiseProduct(kin_.qd_des.tail(nj_) - v_.tail(nj_));
+
+  // 5. dynamic level (5)-(6).
+  const bool ok = dyn_.solve(data_.M, data_.b, Jc_, Jcdot_v_, out_.qdd_cmd);
+  out_.qp_status = dyn_.status;
+  out_.qp_iterations = dyn_.iterations;
+  out_.qp_solve_us = dyn_.solve_seconds * 1e6;
+  out_.qp_fail = !ok;
+  if (ok) {
+    out_.tau_ff = dyn_.tau_ff;
+    tau_ff_good_ = dyn_.tau_ff;
+    have_good_ = true;
+    out_.dqdd = dyn_.dqdd;
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+      const ContactSlot& s = slots_[i];
+      out_.contacts[i].force = dyn_.Fc.segment<3>(s.offset);
+      out_.contacts[i].torque = s.type == ContactType::Surface ? Eigen::Vector3d(dyn_.Fc.segment<3>(s.offset + 3))
+                                                                : Eigen::Vector3d::Zero();
+    }
+  } else {
+    // Safe command: the last good feed-forward, or gravity torques before any.
+    if (have_good_) {
+      out_.tau_ff = tau_ff_good_;
+    } else {
+      pm::computeGravity(model_, data_, q_);
+      out_.tau_ff = data_.g.tail(nj_);
+    }
+    out_.dqdd.setZero();
+  }
+  out_.qdd_star = out_.qdd_cmd + out_.dqdd;
+
+  // 6. joint command (2).
+  pd_ = kp_.cwiseProduct(e) + kd_.cwiseProduct(kin_.qd_des.tail(nj_) - v_.tail(nj_));
+  if (cfg_.pd_form == JointPdForm::MassWeighted) {
+    pd_full_.head<6>().setZero();
+    pd_full_.tail(nj_) = pd_;
+    mpd_.noalias() = data_.M * pd_full_;
+    pd_ = mpd_.tail(nj_);
+  }
+  out_.tau_cmd = out_.tau_ff + pd_;
+  for (int j = 0; j < nj_; ++j) tau_out[j] = out_.tau_cmd[j];
+
+  out_.com = data_.com;
+  out_.vcom = data_.vcom;
+  out_.tick_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  publish();
+  return ok;
+}
+
+void Wblc::publish() {
+  tel_.set(t_tick_, out_.tick_us);
+  tel_.set(t_status_, static_cast<double>(static_cast<int>(out_.qp_status)));
+  tel_.set(t_iter_, out_.qp_iterations);
+  tel_.set(t_fail_, out_.qp_fail ? 1.0 : 0.0);
+  tel_.set(t_solve_, out_.qp_solve_us);
+  for (int a = 0; a < 3; ++a) {
+    tel_.set(t_com_ + a, out_.com[a]);
+    tel_.set(t_com_des_ + a, out_.com_des[a]);
+  }
+  int id = t_fc_;
+  for (const ContactOutput& c : out_.contacts) {
+    for (int a = 0; a < 3; ++a) tel_.set(id++, c.force[a]);
+    if (c.type == ContactType::Surface)
+      for (int a = 0; a < 3; ++a) tel_.set(id++, c.torque[a]);
+  }
+  for (int j = 0; j < nj_; ++j) {
+    tel_.set(t_kph_ + j, kp_h_[j]);
+    tel_.set(t_kdh_ + j, kd_h_[j]);
+    tel_.set(t_tauff_ + j, out_.tau_ff[j]);
+  }
+}
+
+std::unique_ptr<Wblc> makeWblc(const std::string& config_text, const std::string& config_path, const std::string& urdf_text,
+                               const std::string& urdf_path, const Eigen::Vector3d& gravity, double control_period) {
+  const std::string source = config_path.empty() ? std::string("wblc config") : config_path;
+  WblcConfig cfg = parseConfig(config_text, source);
+  pm::Model model;
+  if (!cfg.model_urdf.empty()) {
+    std::string path = cfg.model_urdf;
+    if (path.front() != '/' && !config_path.empty()) {
+      const auto slash = config_path.find_last_of('/');
+      if (slash != std::string::npos) path = config_path.substr(0, slash + 1) + path;
+    }
+    model = pm::buildModelFromUrdfFile(path);
+  } else {
+    model = pm::buildModelFromUrdfString(urdf_text, urdf_path);
+  }
+  model.gravity = gravity;
+  return std::make_unique<Wblc>(cfg, std::move(model), control_period);
+}
+
+}  // namespace pb::wblc

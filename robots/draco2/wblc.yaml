@@ -1,0 +1,37 @@
+# WBLC (fixed gains) for Draco2. Every key is documented in docs/wblc.md.
+# Reference figures: paper-notes section 1 (the authors' Draco configuration).
+joint_pd:
+  # eq. (2) form: plain = tau_ff + Kp e + Kd edot (what the reference simulator ran);
+  # mass_weighted = tau_ff + S M (Kp e + Kd edot) (the paper's printed form).
+  form: plain
+  kp: 100
+  kd: {default: 20, lAnkle: 1, rAnkle: 1}
+qp:
+  solver: goldfarb_idnani
+  kp_h: 150            # K_p^h of eq. (5)
+  kd_h: 10             # K_d^h of eq. (5)
+  w_qddot: 10          # W_qdd (Draco reference: 10)
+  w_force: 1.0         # W_F tangential components (Draco reference: 1.0)
+  w_force_normal: 0.001  # W_F normal component (Draco reference: 0.001)
+  w_contact_acc: 100   # W_xc (Draco reference: 100)
+  torque_limits: true  # |tau| <= URDF effort limit inside the QP
+ik:
+  pinv_threshold: 1.0e-3   # singular values <= this are zeroed (paper-notes 1)
+tasks:                 # hierarchy, highest priority first (after the contact null space)
+  - {name: com, type: com, kp: 100, kd: 20}                  # critically damped, w_n = 10 rad/s
+  - {name: torso, type: base_orientation, kp: 100, kd: 20}   # target: orientation at reset
+  - {name: posture, type: joint_posture, kp: 100, kd: 20}    # target: joints at reset
+contacts:
+  defaults: {type: point, mu: 0.7, f_min: 0.0, f_max: 1000.0, pyramid: inscribed}
+  list:
+    - {frame: lFootFront}
+    - {frame: lFootBack}
+    - {frame: rFootFront}
+    - {frame: rFootBack}
+reference:
+  com:
+    xy: feet_center    # centre of the four contact points at the move start
+    height: 0.70       # above the mean contact-point height (paper: 0.7 m)
+    move: {start: 0.0, duration: 3.0, shape: min_jerk}
+  contact_ramps:
+    - {frames: all, start: 0.0, duration: 2.0, from: 0.0, to: 1.0}  # reference: 2 s cap ramp when standing up

@@ -1,0 +1,83 @@
+// Config parsing: the shipped Draco2 file loads; bad input names file, key and problem.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "pushbench/wblc/config.hpp"
+
+using namespace pb::wblc;
+
+#ifndef PB_SOURCE_DIR
+#error "PB_SOURCE_DIR must be defined"
+#endif
+
+namespace {
+const char* kMinimal = R"(
+tasks:
+  - {name: com, type: com, kp: 10, kd: [1, 2, 3]}
+contacts:
+  list:
+    - {frame: a}
+)";
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseConfig(yaml, "x.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(WblcConfig, ShippedDraco2ConfigLoads) {
+  const WblcConfig c = loadConfigFile(std::string(PB_SOURCE_DIR) + "/robots/draco2/wblc.yaml");
+  ASSERT_EQ(c.tasks.size(), 3u);
+  EXPECT_EQ(c.tasks[0].type, TaskType::CenterOfMass);
+  EXPECT_EQ(c.tasks[1].type, TaskType::BaseOrientation);
+  EXPECT_EQ(c.contacts.size(), 4u);
+  EXPECT_EQ(c.contacts[0].frame, "lFootFront");
+  EXPECT_DOUBLE_EQ(c.contacts[3].mu, 0.7);
+  EXPECT_DOUBLE_EQ(c.contacts[3].f_max, 1000.0);
+  EXPECT_DOUBLE_EQ(c.kd.per_joint.at("lAnkle"), 1.0);
+  EXPECT_DOUBLE_EQ(c.kp_h.default_value, 150.0);
+  EXPECT_DOUBLE_EQ(c.pinv_threshold, 1e-3);
+  EXPECT_DOUBLE_EQ(c.com.height, 0.70);
+}
+
+TEST(WblcConfig, MinimalAndGains) {
+  const WblcConfig c = parseConfig(kMinimal, "x.yaml");
+  EXPECT_EQ(c.tasks[0].kp, Eigen::Vector3d(10, 10, 10));
+  EXPECT_EQ(c.tasks[0].kd, Eigen::Vector3d(1, 2, 3));
+  GainSpec g;
+  g.default_value = 2.0;
+  g.per_joint["b"] = 5.0;
+  const Eigen::VectorXd v = resolveGains(g, {"a", "b", "c"}, "x.yaml", "qp.kp_h");
+  EXPECT_EQ(v, Eigen::Vector3d(2, 5, 2));
+  g.per_joint["zz"] = 1.0;
+  try {
+    resolveGains(g, {"a", "b"}, "x.yaml", "qp.kp_h");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "x.yaml: qp.kp_h.zz: not a joint of the model");
+  }
+}
+
+TEST(WblcConfig, ErrorsNameFileKeyAndProblem) {
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "bogus: 1\n"), "x.yaml: bogus: unknown key");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "qp: {kp_h: abc}\n"), "x.yaml: qp.kp_h: expected a number, got 'abc'");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "qp: {solver: osqp}\n"),
+            "x.yaml: qp.solver: 'osqp' is not one of goldfarb_idnani | nlopt_slsqp");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "qp: {w_force: 0}\n"), "x.yaml: qp.w_force: value 0 outside [1e-09, 1e+09]");
+  EXPECT_EQ(errorOf("contacts: {list: [{frame: a}]}\n"), "x.yaml: (root): missing 'tasks'");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "reference: {contact_ramps: [{frames: [b]}]}\n"),
+            "x.yaml: reference.contact_ramps[0].frames: 'b' is not a configured contact");
+  EXPECT_EQ(errorOf("tasks: [{name: c, type: foot}]\ncontacts: {list: [{frame: a}]}\n"),
+            "x.yaml: tasks[0].type: 'foot' is not one of com | base_orientation | joint_posture");
+  EXPECT_EQ(errorOf("tasks: [{name: c, type: com}]\ncontacts: {list: [{frame: a, type: surface}]}\n"),
+            "x.yaml: contacts.list[0]: a surface contact needs half_length > 0 and half_width > 0");
+  EXPECT_EQ(errorOf("tasks: [\n"), errorOf("tasks: [\n"));  // deterministic
+  EXPECT_NE(errorOf("tasks: [\n").find("x.yaml: line"), std::string::npos);
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "joint_pd: {kd: {lAnkle: 1}}\n"),
+            "x.yaml: joint_pd.kd: a per-joint gain map needs a 'default'");
+}

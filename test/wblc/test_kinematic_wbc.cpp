@@ -1,0 +1,67 @@
+// Hierarchical IK (eqs. 3-4) on random Jacobians: strict priorities.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "pushbench/wblc/kinematic_wbc.hpp"
+
+using namespace pb::wblc;
+
+TEST(KinematicWbc, PrioritiesHold) {
+  std::srand(11);
+  const int nv = 16;
+  Eigen::MatrixXd Jc = Eigen::MatrixXd::Random(8, nv);
+  std::vector<TaskState> tasks(3);
+  tasks[0].resize(3, nv);
+  tasks[1].resize(3, nv);
+  tasks[2].resize(6, nv);  // over-constrained with the rest: only partly achievable
+  for (auto& t : tasks) {
+    t.J.setRandom();
+    t.Jdot_v.setRandom();
+    t.error.setRandom();
+    t.xd_ref.setRandom();
+    t.xdd_cmd.setRandom();
+  }
+  KinematicWbc k;
+  k.resize(nv, 8, {3, 3, 6});
+  k.solve(Jc, tasks, 1e-3);
+  // Contact null space first: the contacts do not move.
+  EXPECT_LT((Jc * k.dq).norm(), 1e-9);
+  EXPECT_LT((Jc * k.qd_des).norm(), 1e-9);
+  EXPECT_LT((Jc * k.qdd_des).norm(), 1e-9);
+  // Tasks 1 and 2 (3 + 3 rows in the 8-dim contact null space) are met exactly.
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT((tasks[i].J * k.dq - tasks[i].error).norm(), 1e-9) << i;
+    EXPECT_LT((tasks[i].J * k.qd_des - tasks[i].xd_ref).norm(), 1e-9) << i;
+    EXPECT_LT((tasks[i].J * k.qdd_des - (tasks[i].xdd_cmd - tasks[i].Jdot_v)).norm(), 1e-9) << i;
+  }
+  // Task 3 gets the least-squares best in the remaining 2-dim null space:
+  // its residual is orthogonal to J3 N2 (normal equations).
+  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(nv, nv) - Jc.completeOrthogonalDecomposition().pseudoInverse() * Jc;
+  for (int i = 0; i < 2; ++i) {
+    Eigen::MatrixXd JN = tasks[i].J * N;
+    N -= JN.completeOrthogonalDecomposition().pseudoInverse() * JN;
+  }
+  const Eigen::MatrixXd J3N = tasks[2].J * N;
+  const Eigen::VectorXd r = tasks[2].error - tasks[2].J * k.dq;
+  EXPECT_LT((J3N.transpose() * r).norm(), 1e-8);
+  EXPECT_GT(r.norm(), 1e-3);  // really over-constrained
+}
+
+TEST(KinematicWbc, WithoutContactsAndFeasibleTasksEverythingIsExact) {
+  std::srand(5);
+  const int nv = 10;
+  std::vector<TaskState> tasks(2);
+  tasks[0].resize(4, nv);
+  tasks[1].resize(5, nv);
+  for (auto& t : tasks) {
+    t.J.setRandom();
+    t.error.setRandom();
+    t.xd_ref.setRandom();
+    t.xdd_cmd.setRandom();
+  }
+  KinematicWbc k;
+  k.resize(nv, 0, {4, 5});
+  k.solve(Eigen::MatrixXd::Zero(0, nv), tasks, 1e-3);
+  for (const auto& t : tasks) EXPECT_LT((t.J * k.dq - t.error).norm(), 1e-9);
+}
