@@ -4,6 +4,15 @@ target_link_libraries(test_model_identities PRIVATE pb_model GTest::gtest_main)
 target_compile_definitions(test_model_identities PRIVATE PUSHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_model_identities)
 
+add_executable(test_model_urdf test_model_urdf.cpp)
+target_link_libraries(test_model_urdf PRIVATE pb_model GTest::gtest_main)
+gtest_discover_tests(test_model_urdf)
+
+add_executable(test_model_noalloc test_model_noalloc.cpp)
+target_link_libraries(test_model_noalloc PRIVATE pb_model GTest::gtest_main)
+target_compile_definitions(test_model_noalloc PRIVATE PUSHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_model_noalloc)
+
 add_executable(test_model_inspect test_model_inspect.cpp)
 target_link_libraries(test_model_inspect PRIVATE pb_model_inspect yaml-cpp GTest::gtest_main)
 gtest_discover_tests(test_model_inspect)
@@ -15,3 +24,16 @@ add_test(NAME model_inspect_bad_input_exit_2
   COMMAND sh -c "$<TARGET_FILE:model_inspect_driver> /nonexistent.urdf; test $? -eq 2")
 add_test(NAME model_inspect_help COMMAND model_inspect_driver --help)
 set_tests_properties(model_inspect_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: pushbench model inspect")
+
+# Oracle: DART 6.12, only for tests (libdart-dev, libdart-utils-urdf-dev).
+if(PUSHBENCH_ORACLE_TESTS)
+  find_package(DART 6.12 CONFIG QUIET COMPONENTS utils-urdf)
+  if(DART_FOUND)
+    add_executable(test_model_dart test_model_dart.cpp)
+    target_link_libraries(test_model_dart PRIVATE pb_model dart dart-utils-urdf GTest::gtest_main)
+    target_compile_definitions(test_model_dart PRIVATE PUSHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(test_model_dart)
+  else()
+    message(STATUS "pb_model: DART 6.12 not found, oracle tests skipped")
+  endif()
+endif()
