@@ -80,28 +80,36 @@ TEST(WorldContact, BoxOnTerrainStepAndFrictionLimit) {
 TEST(WorldContact, Draco2FallsWithoutTorques) {
   const std::string path = std::string(PUSHBENCH_SOURCE_DIR) + "/robots/draco2/draco2.urdf";
   if (!std::ifstream(path)) GTEST_SKIP() << "no " << path;
-  HarnessSettings hs;
-  hs.enabled = true;
-  hs.release_time = 0.1;
-  PhysicsSettings p;
-  World w(path, p, hs);
-  EXPECT_EQ(w.jointNames().size(), 10u);
-  // The standing posture of the reference sim (robot-facts A6: hip pitch -0.785,
-  // knee 1.3565, ankle 1.0), by joint name; then lower the robot until its lowest
-  // link frame is 8 cm above the ground.
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(10);
-  const auto& names = w.jointNames();
-  auto ends = [](const std::string& s, const std::string& e) { return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0; };
-  for (size_t j = 0; j < names.size(); ++j) {
-    if (ends(names[j], "HipPitch")) q[j] = -0.785;
-    if (ends(names[j], "Knee")) q[j] = 1.3565;
-    if (ends(names[j], "Ankle")) q[j] = 1.0;
+  for (auto stepper : {pb::world::Stepper::WorldStep, pb::world::Stepper::QuickStep}) {
+    HarnessSettings hs;
+    hs.enabled = true;
+    hs.release_time = 0.2;
+    PhysicsSettings p;
+    p.stepper = stepper;
+    World w(path, p, hs);
+    EXPECT_EQ(w.jointNames().size(), 10u);
+    // The standing posture of the reference sim (robot-facts A6: hip pitch -0.785,
+    // knee 1.3565, ankle 1.0), by joint name; then lower the robot until its lowest
+    // link frame is 5 cm above the ground.
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(10);
+    const auto& names = w.jointNames();
+    auto ends = [](const std::string& s, const std::string& e) {
+      return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+    };
+    for (size_t j = 0; j < names.size(); ++j) {
+      if (ends(names[j], "HipPitch")) q[j] = -0.785;
+      if (ends(names[j], "Knee")) q[j] = 1.3565;
+      if (ends(names[j], "Ankle")) q[j] = 1.0;
+    }
+    w.setInitialState(Eigen::Vector3d(0, 0, 3), Eigen::Quaterniond::Identity(), q);
+    double lowest = 1e9;
+    for (const auto& l : w.linkNames()) lowest = std::min(lowest, w.linkPose(l).translation().z());
+    const double z0 = 3 - lowest + 0.05;
+    w.setInitialState(Eigen::Vector3d(0, 0, z0), Eigen::Quaterniond::Identity(), q);
+    for (int i = 0; i < 200; ++i) w.step();
+    EXPECT_NEAR(w.state().base_position.z(), z0, 0.03) << "held by the harness";
+    for (int i = 0; i < 1300; ++i) w.step();
+    EXPECT_LT(w.state().base_position.z(), z0 - 0.2) << "falls after release";
+    EXPECT_GT(w.state().base_position.z(), 0.0) << "stays above the ground";
   }
-  w.setInitialState(Eigen::Vector3d(0, 0, 3), Eigen::Quaterniond::Identity(), q);
-  double lowest = 1e9;
-  for (const auto& l : w.linkNames()) lowest = std::min(lowest, w.linkPose(l).translation().z());
-  const double z0 = 3 - lowest + 0.08;
-  w.setInitialState(Eigen::Vector3d(0, 0, z0), Eigen::Quaterniond::Identity(), q);
-  for (int i = 0; i < 1500; ++i) w.step();
-  EXPECT_LT(w.state().base_position.z(), z0 - 0.2);
 }

@@ -62,6 +62,9 @@ TEST(WorldDynamics, JointOrderNamesAndLimits) {
   EXPECT_EQ(w.linkNames(), (std::vector<std::string>{"base", "sensor", "arm", "marker", "wheel"}));
   EXPECT_EQ(w.effortLimits()[0], 40.0);
   EXPECT_TRUE(std::isinf(w.effortLimits()[1]));
+  EXPECT_EQ(w.jointLowerLimits()[0], -2.0);
+  EXPECT_EQ(w.jointUpperLimits()[0], 2.0);
+  EXPECT_TRUE(std::isinf(w.jointUpperLimits()[1]));
 }
 
 TEST(WorldDynamics, TotalMassComAndMergedInertiaMatchTheUrdf) {
@@ -183,6 +186,31 @@ TEST(WorldDynamics, HarnessHoldsThenReleasesIntoFreeFall) {
     // ... which is the continuous -g t^2 / 2 up to its O(h) term g h t / 2.
     ASSERT_NEAR(z - z_r - v_r * tau, -0.5 * g * tau * tau, 0.5 * g * h * tau + 1e-9);
   }
+}
+
+TEST(WorldDynamics, HarnessStaysStableWhenDampingTimesStepExceedsTheBaseInertia) {
+  // c h / m = 4 and c_a h / I = 20: an explicit damper would diverge (gain > 2).
+  const std::string text = robot("<link name=\"b\">" + inertial("0.5", "0 0 0", "0 0 0", "0.01", "0.01", "0.01") + "</link>");
+  PhysicsSettings p;
+  p.ground_plane = false;
+  HarnessSettings hs;
+  hs.enabled = true;
+  hs.damping = 2e3;
+  hs.angular_damping = 2e2;
+  World w(writeUrdf("stiff", text), p, hs);
+  w.setInitialState(Eigen::Vector3d(0, 0, 1), Eigen::Quaterniond::Identity(), Eigen::VectorXd());
+  w.addExternalWrench({"b", Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(50, 20, 0), Eigen::Vector3d(1, -2, 3)});
+  for (int i = 0; i < 1000; ++i) {
+    w.step();
+    const auto s = w.state();
+    ASSERT_LT((s.base_position - Eigen::Vector3d(0, 0, 1)).norm(), 0.05) << "step " << i;
+    ASSERT_LT(s.base_angular_velocity.norm(), 50.0) << "step " << i;
+  }
+  const auto s = w.state();
+  // Back at rest on the anchor, sagging by exactly m g / k.
+  EXPECT_LT(s.base_angular_velocity.norm(), 1e-3);
+  EXPECT_NEAR(s.base_position.z(), 1 - 0.5 * 9.81 / hs.stiffness, 1e-5);
+  EXPECT_LT(s.base_position.head<2>().norm(), 1e-4);
 }
 
 TEST(WorldDynamics, PendulumPeriodMatchesSmallAngleTheory) {

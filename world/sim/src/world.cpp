@@ -4,6 +4,7 @@
 
 #include <ode/ode.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <sstream>
 
@@ -47,6 +48,9 @@ struct PendingWrench {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
 };
+
+constexpr double kMaxLinearSpeed = 1e3;   // [m/s] beyond this a legged-robot run has diverged
+constexpr double kMaxAngularSpeed = 1e5;  // [rad/s]
 
 struct ContactRecord {
   int body = -1;
@@ -304,6 +308,11 @@ struct World::Impl {
     }
   }
 
+  // Spring-damper on the base link origin, integrated implicitly (backward Euler
+  // on the base body alone, the same scheme ODE's ERP/CFM applies to contacts):
+  //   F = -k x - (h k + c) v+,  v+ = (v + h (g - k x / m)) / (1 + h (c + h k) / m),
+  // so the static force is exactly k x and the damping stays stable even when c h
+  // exceeds the base's own mass or inertia (explicit damping blew up QuickStep).
   void applyHarness(double t) {
     if (!harness.enabled || !(t < harness.release_time)) return;
     dBodyID base = bodies[0];
@@ -311,10 +320,21 @@ struct World::Impl {
     const Eigen::Vector3d origin = pose.translation();
     dVector3 v;
     dBodyGetPointVel(base, origin.x(), origin.y(), origin.z(), v);
-    const Eigen::Vector3d force = harness.stiffness * (anchor_position - origin) - harness.damping * toEigen(v);
-    const Eigen::AngleAxisd err(anchor_orientation * Eigen::Quaterniond(pose.linear()).conjugate());
+    const double m = model.bodies[0].mass;
+    const double k = harness.stiffness, c = harness.damping;
+    const Eigen::Vector3d x = origin - anchor_position;
+    const Eigen::Vector3d v_next = (toEigen(v) + h * (physics.gravity - k * x / m)) / (1.0 + h * (c + h * k) / m);
+    const Eigen::Vector3d force = -k * x - (h * k + c) * v_next;
+
+    const double ka = harness.angular_stiffness, ca = harness.angular_damping;
+    const Eigen::AngleAxisd dev(Eigen::Quaterniond(pose.linear()) * anchor_orientation.conjugate());
+    const Eigen::Vector3d theta = dev.angle() * dev.axis();  // rotation from the anchor, world frame
+    const Eigen::Matrix3d r = pose.linear();
+    const Eigen::Matrix3d inertia = r * model.bodies[0].inertia * r.transpose();
     const Eigen::Vector3d w = toEigen(dBodyGetAngularVel(base));
-    const Eigen::Vector3d torque = harness.angular_stiffness * err.angle() * err.axis() - harness.angular_damping * w;
+    const Eigen::Vector3d w_next =
+        (inertia + h * (ca + h * ka) * Eigen::Matrix3d::Identity()).ldlt().solve(inertia * w - h * ka * theta);
+    const Eigen::Vector3d torque = -ka * theta - (h * ka + ca) * w_next;
     dBodyAddForceAtPos(base, force.x(), force.y(), force.z(), origin.x(), origin.y(), origin.z());
     dBodyAddTorque(base, torque.x(), torque.y(), torque.z());
     harness_wrench << force, torque;
@@ -384,6 +404,24 @@ const std::vector<std::string>& World::linkNames() const { return impl_->model.l
 Eigen::VectorXd World::effortLimits() const {
   Eigen::VectorXd e(impl_->model.joints.size());
   for (size_t j = 0; j < impl_->model.joints.size(); ++j) e[j] = impl_->model.joints[j].effort;
+  return e;
+}
+
+Eigen::VectorXd World::jointLowerLimits() const {
+  Eigen::VectorXd e(impl_->model.joints.size());
+  for (size_t j = 0; j < impl_->model.joints.size(); ++j) {
+    const auto& sj = impl_->model.joints[j];
+    e[j] = sj.continuous ? -std::numeric_limits<double>::infinity() : sj.lower;
+  }
+  return e;
+}
+
+Eigen::VectorXd World::jointUpperLimits() const {
+  Eigen::VectorXd e(impl_->model.joints.size());
+  for (size_t j = 0; j < impl_->model.joints.size(); ++j) {
+    const auto& sj = impl_->model.joints[j];
+    e[j] = sj.continuous ? std::numeric_limits<double>::infinity() : sj.upper;
+  }
   return e;
 }
 
@@ -464,10 +502,14 @@ void World::step() {
     m.message_count += messages;
     m.last_message = detail::odeLastMessage();
   }
+  // A blown-up solve is an error, not a state: non-finite or absurd speeds.
   for (size_t b = 0; b < m.bodies.size(); ++b) {
-    if (!(toEigen(dBodyGetPosition(m.bodies[b])).allFinite() && toEigen(dBodyGetLinearVel(m.bodies[b])).allFinite() &&
-          toEigen(dBodyGetAngularVel(m.bodies[b])).allFinite()))
-      m.fail("step", "simulation diverged (non-finite state of link '" + m.model.bodies[b].link + "') at t = " + fmt(time()));
+    const Eigen::Vector3d p = toEigen(dBodyGetPosition(m.bodies[b]));
+    const Eigen::Vector3d v = toEigen(dBodyGetLinearVel(m.bodies[b]));
+    const Eigen::Vector3d w = toEigen(dBodyGetAngularVel(m.bodies[b]));
+    if (!(p.allFinite() && v.allFinite() && w.allFinite() && v.norm() < kMaxLinearSpeed && w.norm() < kMaxAngularSpeed))
+      m.fail("step", "simulation diverged (link '" + m.model.bodies[b].link + "' speed " + fmt(v.norm()) + " m/s, " +
+                         fmt(w.norm()) + " rad/s) at t = " + fmt(time()));
   }
 }
 

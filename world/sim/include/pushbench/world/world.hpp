@@ -141,6 +141,9 @@ class World {
   // Additions (world/sim engineer):
   // state() into caller storage: no allocation once out.q/out.qd have the right size (per-tick use).
   void readState(RobotState& out) const;
+  // [rad] URDF position limits per joint (continuous joints: -inf / +inf).
+  Eigen::VectorXd jointLowerLimits() const;
+  Eigen::VectorXd jointUpperLimits() const;
   // Warnings ODE emitted through dMessage while this world stepped (e.g. "LCP internal error").
   std::uint64_t solverMessageCount() const;
   std::string lastSolverMessage() const;
