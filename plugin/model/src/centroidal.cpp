@@ -49,19 +49,37 @@ void centroidalMomentum(const Model& model, Data& data) {
   G /= model.total_mass;
   data.com = G;
 
+  // Per body, in CoM form (d = c_i - G, I_w = R I_c R^T):
+  //   Y_G = {m, m d, I_w + m (|d|^2 1 - d d^T)},  h = [m v_c; d x m v_c + I_w w],
+  //   d/dt h at vdot = 0 = [m a_c; d x m a_c + I_w alpha + w x I_w w].
   data.dAG_v.setZero();
   for (int i = 0; i < nb; ++i) {
-    Eigen::Isometry3d GMi = data.oMb[i];  // body pose relative to G, world axes
-    GMi.translation() -= G;
-    const SpatialInertia Y = detail::fromBodyInertia(model.inertias[i]);
-    data.Y_G[i] = SpatialInertia();
-    detail::addInertiaToParent(GMi, Y, data.Y_G[i]);
-    data.v_G[i] = detail::motionToParent(GMi, data.v_body[i]);
-    const Vector6d hb = detail::inertiaTimes(Y, data.v_body[i]);
-    data.h_sub[i] = detail::forceToParent(GMi, hb);
-    // Rate of change of body momentum at vdot = 0 (the RNEA body force without gravity).
-    const Vector6d fb = detail::inertiaTimes(Y, data.a_bias[i]) + detail::crossForce(data.v_body[i], hb);
-    data.dAG_v += detail::forceToParent(GMi, fb);
+    const Inertia& in = model.inertias[i];
+    const Eigen::Matrix3d R = data.oMb[i].linear();
+    const Eigen::Vector3d d = data.oMb[i] * in.com - G;
+    const Eigen::Matrix3d Iw = R * in.inertia_com * R.transpose();
+    SpatialInertia& Y = data.Y_G[i];
+    Y.mass = in.mass;
+    Y.h = in.mass * d;
+    Y.I = Iw - Y.h * d.transpose();
+    Y.I.diagonal().array() += in.mass * d.squaredNorm();
+
+    const Vector6d& vb = data.v_body[i];
+    const Vector6d& ab = data.a_bias[i];
+    const Eigen::Vector3d vc_b = vb.head<3>() + vb.tail<3>().cross(in.com);
+    const Eigen::Vector3d w = R * vb.tail<3>();
+    const Eigen::Vector3d vc = R * vc_b;
+    const Eigen::Vector3d ac = R * (ab.head<3>() + ab.tail<3>().cross(in.com) + vb.tail<3>().cross(vc_b));
+    const Eigen::Vector3d alpha = R * ab.tail<3>();
+    data.v_G[i].head<3>() = vc - w.cross(d);
+    data.v_G[i].tail<3>() = w;
+    const Eigen::Vector3d l = in.mass * vc;
+    const Eigen::Vector3d Iw_w = Iw * w;
+    data.h_sub[i].head<3>() = l;
+    data.h_sub[i].tail<3>() = d.cross(l) + Iw_w;
+    const Eigen::Vector3d f = in.mass * ac;
+    data.dAG_v.head<3>() += f;
+    data.dAG_v.tail<3>() += d.cross(f) + Iw * alpha + w.cross(Iw_w);
   }
   for (int i = nb - 1; i >= 1; --i) {
     SpatialInertia& Yp = data.Y_G[model.parent[i]];

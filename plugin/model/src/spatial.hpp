@@ -76,25 +76,36 @@ inline Vector6d inertiaTimesAngular(const SpatialInertia& Y, const Vector3d& a) 
   return out;
 }
 
-// Add to `dst` (expressed in the parent frame) the inertia `Y` given in the child
-// frame whose pose in the parent is M: parallel-axis theorem for the origin shift.
-inline void addInertiaToParent(const Eigen::Isometry3d& M, const SpatialInertia& Y, SpatialInertia& dst) {
-  const Matrix3d& R = M.linear();
-  const Vector3d& p = M.translation();
-  const Vector3d hr = R * Y.h;
-  const Matrix3d Ir = R * Y.I * R.transpose();
-  const Matrix3d P = skew(p), H = skew(hr);
-  dst.mass += Y.mass;
-  dst.h += hr + Y.mass * p;
-  dst.I += Ir - (P * H + H * P) - Y.mass * P * P;
+// a^ b^ + b^ a^ = a b^T + b a^T - 2 (a.b) 1 (cheaper than two skew products).
+inline Matrix3d skewSymProduct(const Vector3d& a, const Vector3d& b) {
+  Matrix3d S = a * b.transpose();
+  S += S.transpose().eval();
+  S.diagonal().array() -= 2.0 * a.dot(b);
+  return S;
 }
 
+// Add to `dst` (expressed in the parent frame) the inertia `Y` given in the child
+// frame whose pose in the parent is M: parallel-axis theorem for the origin shift,
+// I' = R I R^T - (p^ h^ + h^ p^) - m p^ p^ with h = R h_child.
+inline void addInertiaToParent(const Eigen::Isometry3d& M, const SpatialInertia& Y, SpatialInertia& dst) {
+  const Matrix3d R = M.linear();
+  const Vector3d& p = M.translation();
+  const Vector3d hr = R * Y.h;
+  dst.mass += Y.mass;
+  dst.h += hr + Y.mass * p;
+  dst.I.noalias() += R * Y.I * R.transpose();
+  dst.I -= skewSymProduct(p, hr);
+  dst.I -= Y.mass * (p * p.transpose());
+  dst.I.diagonal().array() += Y.mass * p.squaredNorm();
+}
+
+// Spatial inertia about the body origin: I_o = I_c - m c^ c^ = I_c + m (|c|^2 1 - c c^T).
 inline SpatialInertia fromBodyInertia(const Inertia& in) {
   SpatialInertia Y;
   Y.mass = in.mass;
   Y.h = in.mass * in.com;
-  const Matrix3d C = skew(in.com);
-  Y.I = in.inertia_com - in.mass * C * C;
+  Y.I = in.inertia_com - Y.h * in.com.transpose();
+  Y.I.diagonal().array() += in.mass * in.com.squaredNorm();
   return Y;
 }
 
