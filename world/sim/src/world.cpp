@@ -245,6 +245,22 @@ struct World::Impl {
     q = Eigen::VectorXd::Zero(model.joints.size());
     raw_angle = Eigen::VectorXd::Zero(model.joints.size());
     wrenches.reserve(16);
+
+    // No allocation while stepping: ODE's contact-joint pool (an obstack that keeps
+    // its blocks when emptied) is grown once to the largest possible contact count,
+    // and the step arena is reserved generously so a new contact maximum does not
+    // reallocate it.
+    if (cap > 0) {
+      dContact c{};
+      c.geom.normal[2] = 1.0;
+      for (int i = 0; i < cap; ++i) dJointCreateContact(world, contact_group, &c);
+      dJointGroupEmpty(contact_group);
+    }
+    dWorldStepReserveInfo reserve{};
+    reserve.struct_size = sizeof(reserve);
+    reserve.reserve_factor = 1.5f;
+    reserve.reserve_minimum = 1u << 20;  // [bytes]
+    dWorldSetStepMemoryReservationPolicy(world, &reserve);
     fk.reserve(model.links.size());
   }
 
