@@ -7,6 +7,10 @@
 #include "robot_cases.hpp"
 #include "robot_checks.hpp"
 
+#ifdef PUSHBENCH_HAVE_PB_MODEL
+#include <pushbench/model/model.hpp>
+#endif
+
 namespace pb::test_robots {
 namespace {
 
@@ -180,6 +184,25 @@ TEST_F(Draco2, StandPoseFootFlatCom070OverTheFootLine) {
   // The middle of the foot line is lFootCenter, midway between the points.
   EXPECT_NEAR(at(p, "lFootCenter").x(), 0.5 * (at(p, "lFootFront").x() + at(p, "lFootBack").x()), 1e-12);
 }
+
+#ifdef PUSHBENCH_HAVE_PB_MODEL
+// The same stand-pose requirement through the project's model library.
+TEST_F(Draco2, StandPoseComWithPbModel) {
+  namespace pm = pb::model;
+  const pm::Model model = pm::buildModelFromUrdfFile(sourcePath("robots/draco2/draco2.urdf"));
+  pm::Data data(model);
+  Eigen::VectorXd q = model.neutral();
+  for (const auto& [name, value] : dracoPose(kDracoStand)) q(7 + model.jointId(name)) = value;
+  pm::forwardKinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+  pm::centerOfMass(model, data);
+  const auto frame = [&](const char* f) -> Eigen::Vector3d { return pm::framePlacement(model, data, model.frameId(f)).translation(); };
+  const double ground = frame("lFootFront").z();
+  for (const char* f : {"lFootBack", "rFootFront", "rFootBack"}) EXPECT_NEAR(frame(f).z(), ground, 1e-9) << f;
+  EXPECT_NEAR(data.com.z() - ground, 0.70, 0.01);
+  EXPECT_NEAR(data.com.x(), 0.5 * (frame("lFootCenter").x() + frame("rFootCenter").x()), 0.01);
+  EXPECT_NEAR(-ground, 0.9032, 5e-4);  // Torso height
+}
+#endif
 
 TEST_F(Draco2, DocumentedPosesAreInsideTheLimits) {
   for (const auto& leg : {kDracoStand, kDracoHang, kDracoTargetPos}) {

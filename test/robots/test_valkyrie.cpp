@@ -7,6 +7,10 @@
 #include "robot_cases.hpp"
 #include "robot_checks.hpp"
 
+#ifdef PUSHBENCH_HAVE_PB_MODEL
+#include <pushbench/model/model.hpp>
+#endif
+
 namespace pb::test_robots {
 namespace {
 
@@ -108,6 +112,24 @@ TEST_F(Valkyrie, NominalPoseCom) {
   EXPECT_NEAR(above_cop, 0.9665, 1e-3);  // the documented value
   EXPECT_NEAR(above_cop + kSoleBelowCop, 0.976, 1e-3);
 }
+
+#ifdef PUSHBENCH_HAVE_PB_MODEL
+// The same nominal-pose requirement through the project's model library.
+TEST_F(Valkyrie, NominalPoseComWithPbModel) {
+  namespace pm = pb::model;
+  const pm::Model model = pm::buildModelFromUrdfFile(sourcePath("robots/valkyrie/valkyrie.urdf"));
+  pm::Data data(model);
+  Eigen::VectorXd q = model.neutral();
+  for (const auto& [name, value] : valkyrieNominal()) q(7 + model.jointId(name)) = value;
+  pm::forwardKinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+  pm::centerOfMass(model, data);
+  const double cop_l = pm::framePlacement(model, data, model.frameId("leftCOP_Frame")).translation().z();
+  const double cop_r = pm::framePlacement(model, data, model.frameId("rightCOP_Frame")).translation().z();
+  EXPECT_NEAR(cop_l, cop_r, 1e-12);
+  EXPECT_NEAR(data.com.z() - cop_l, 0.966, 0.02);
+  EXPECT_NEAR(data.com.z() - cop_l, 0.9665, 1e-3);
+}
+#endif
 
 TEST_F(Valkyrie, NominalPoseIsInsideTheLimits) {
   for (const auto& [name, value] : valkyrieNominal()) {
