@@ -99,6 +99,7 @@
     <axis xyz="0 1 0"/>
     <limit lower="0" upper="1.9" effort="200" velocity="10"/>
   </joint>
+  <!-- inertia: D-19 measured, izz 0.0016 -> 0.0017 (triangle inequality) -->
   <link name="lKnee">
     <inertial>
       <origin xyz="0.0161 0.0167 -0.275" rpy="0 0 0"/>
@@ -149,6 +150,7 @@
       <geometry><sphere radius="0.01"/></geometry>
     </collision>
   </link>
+  <!-- contact frames: massless (no inertial) -->
   <joint name="lFootFront" type="fixed">
     <parent link="lAnkle"/>
     <child link="lFootFront"/>
@@ -245,6 +247,7 @@
     <axis xyz="0 1 0"/>
     <limit lower="0" upper="1.9" effort="200" velocity="10"/>
   </joint>
+  <!-- inertia: D-19 measured, izz 0.0016 -> 0.0017 (triangle inequality) -->
   <link name="rKnee">
     <inertial>
       <origin xyz="-0.0161 -0.0168 -0.275" rpy="0 0 0"/>
@@ -295,6 +298,7 @@
       <geometry><sphere radius="0.01"/></geometry>
     </collision>
   </link>
+  <!-- contact frames: massless (no inertial) -->
   <joint name="rFootFront" type="fixed">
     <parent link="rAnkle"/>
     <child link="rFootFront"/>
