@@ -3,6 +3,7 @@
 // r = R^-1 J1' n_p (dual step direction), u = multipliers of the active set.
 #include "pushbench/qp/goldfarb_idnani.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -13,9 +14,11 @@ namespace pb::qp {
 
 namespace {
 
-// [a b] <- [a b] [c -s; s c]: the rotation applied to two columns of J.
-inline void rotateColumns(double* a, double* b, int n, double c, double s) {
-  for (int i = 0; i < n; ++i) {
+// [a b] <- [a b] [c -s; s c] on rows i0..n-1: the rotation applied to two
+// columns of J (rows above i0 are zero in both).
+inline void rotateColumns(double* __restrict a, double* __restrict b, int i0, int n, double c,
+                          double s) {
+  for (int i = i0; i < n; ++i) {
     const double ai = a[i], bi = b[i];
     a[i] = c * ai + s * bi;
     b[i] = c * bi - s * ai;
@@ -23,9 +26,7 @@ inline void rotateColumns(double* a, double* b, int n, double c, double s) {
 }
 
 inline double dot(const double* a, const double* b, int n) {
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) sum += a[i] * b[i];
-  return sum;
+  return Eigen::Map<const Eigen::VectorXd>(a, n).dot(Eigen::Map<const Eigen::VectorXd>(b, n));
 }
 
 }  // namespace
@@ -50,6 +51,7 @@ void GoldfarbIdnaniSolver::resize(int n, int m_eq, int m_in) {
   row_norm_.setZero(m_in);
   active_.setZero(n);
   in_active_.setZero(m_in);
+  first_row_.setZero(n);
 }
 
 bool GoldfarbIdnaniSolver::factorize(const Eigen::MatrixXd& H) {
@@ -66,6 +68,7 @@ bool GoldfarbIdnaniSolver::factorize(const Eigen::MatrixXd& H) {
   const double min_pivot = pd_tol * max_diag;
 
   J_.setZero();
+  for (int j = 0; j < n; ++j) first_row_[j] = j;  // J is lower triangular
   if (diagonal) {  // the WBLC cost: L^-T is diagonal
     for (int i = 0; i < n; ++i) {
       if (!(H(i, i) > min_pivot)) return false;
@@ -74,10 +77,15 @@ bool GoldfarbIdnaniSolver::factorize(const Eigen::MatrixXd& H) {
     return true;
   }
 
-  // Left-looking Cholesky of (H + H')/2 into the lower triangle of R_ (scratch).
+  // J must satisfy J J' = H^-1. We take it lower triangular (like the diagonal
+  // case): the bottom-up rotations of the adds then fill J only one band per
+  // constraint, which first_row_ exploits. With P the reversal permutation,
+  // P H P = L L' gives H = (P L P)(P L P)' and J = P L^-T P, lower triangular.
+  // Left-looking Cholesky of P (H + H')/2 P into the lower triangle of R_ (scratch).
   Eigen::MatrixXd& L = R_;
   for (int j = 0; j < n; ++j)
-    for (int i = j; i < n; ++i) L(i, j) = 0.5 * (H(i, j) + H(j, i));
+    for (int i = j; i < n; ++i)
+      L(i, j) = 0.5 * (H(n - 1 - i, n - 1 - j) + H(n - 1 - j, n - 1 - i));
   for (int j = 0; j < n; ++j) {
     double* lj = L.col(j).data();
     for (int k = 0; k < j; ++k) {
@@ -92,7 +100,7 @@ bool GoldfarbIdnaniSolver::factorize(const Eigen::MatrixXd& H) {
     const double inv = 1.0 / pivot;
     for (int i = j + 1; i < n; ++i) lj[i] *= inv;
   }
-  // J = L^-T: column j of L^-1 (forward substitution on e_j) is row j of J.
+  // Column j of L^-1 (forward substitution on e_j) is row j of L^-T.
   double* w = z_.data();
   for (int j = 0; j < n; ++j) {
     for (int i = j; i < n; ++i) w[i] = (i == j) ? 1.0 : 0.0;
@@ -103,7 +111,7 @@ bool GoldfarbIdnaniSolver::factorize(const Eigen::MatrixXd& H) {
       if (wk == 0.0) continue;
       for (int i = k + 1; i < n; ++i) w[i] -= wk * lk[i];
     }
-    for (int k = j; k < n; ++k) J_(j, k) = w[k];
+    for (int k = j; k < n; ++k) J_(n - 1 - j, n - 1 - k) = w[k];
   }
   L.setZero();
   return true;
@@ -111,20 +119,43 @@ bool GoldfarbIdnaniSolver::factorize(const Eigen::MatrixXd& H) {
 
 double GoldfarbIdnaniSolver::projectNewConstraint(const double* np, int q) {
   const int n = n_;
-  for (int j = 0; j < n; ++j) d_[j] = dot(J_.col(j).data(), np, n);
-  // Zero d(q+1..n-1) bottom-up; rotating J2 = J(:, q..) keeps J2 J2' (= H_A)
-  // unchanged, so doing it before knowing whether p is added is harmless.
-  for (int j = n - 1; j > q; --j) {
-    const double b = d_[j];
-    if (b == 0.0) continue;
-    const double a = d_[j - 1];
-    const double h = std::sqrt(a * a + b * b);
-    const double c = a / h, s = b / h;
-    d_[j - 1] = h;
-    d_[j] = 0.0;
-    rotateColumns(J_.col(j - 1).data(), J_.col(j).data(), n, c, s);
+  for (int j = 0; j < n; ++j) {
+    const int i0 = first_row_[j];
+    d_[j] = dot(J_.col(j).data() + i0, np + i0, n - i0);
   }
-  return q < n ? d_[q] : 0.0;
+  // Zero d(q+1..n-1) bottom-up with rotations of (j-1, j); rotating
+  // J2 = J(:, q..) keeps J2 J2' (= H_A) unchanged, so doing it before knowing
+  // whether p is added is harmless. The value carried into rotation j is
+  // +-|d(j..)|, so all rotation parameters follow from suffix sums of squares
+  // up front (no sqrt/div dependency chain between rotations); d is scaled by
+  // its largest entry first so the squares cannot overflow.
+  if (q >= n) return 0.0;
+  double scale = 0.0;
+  for (int j = q; j < n; ++j) scale = std::max(scale, std::abs(d_[j]));
+  if (scale == 0.0) return 0.0;
+  const double inv_scale = 1.0 / scale;
+  double* norm = z_.data();  // norm[j] = |d(j..n-1)| / scale
+  double sum = 0.0;
+  for (int j = n - 1; j >= q; --j) {
+    const double t = d_[j] * inv_scale;
+    sum += t * t;
+    norm[j] = sum;
+  }
+  for (int j = q; j < n; ++j) norm[j] = std::sqrt(norm[j]);
+  for (int j = n - 1; j > q; --j) {
+    // Carried value: d(j) itself while everything below it is zero.
+    const double b = (j == n - 1 || norm[j + 1] == 0.0) ? d_[j] * inv_scale : norm[j];
+    if (b == 0.0) continue;
+    const double inv_h = 1.0 / norm[j - 1];
+    const double c = d_[j - 1] * inv_scale * inv_h, s = b * inv_h;
+    const int i0 = std::min(first_row_[j - 1], first_row_[j]);
+    first_row_[j - 1] = first_row_[j] = i0;
+    rotateColumns(J_.col(j - 1).data(), J_.col(j).data(), i0, n, c, s);
+  }
+  const double dq = (q == n - 1 || norm[q + 1] == 0.0) ? d_[q] : scale * norm[q];
+  d_[q] = dq;
+  for (int j = q + 1; j < n; ++j) d_[j] = 0.0;
+  return dq;
 }
 
 void GoldfarbIdnaniSolver::backSolveR(int q) {
@@ -165,7 +196,9 @@ void GoldfarbIdnaniSolver::dropConstraint(int k, int q) {
       R_(j, l) = c * ra + s * rb;
       R_(j + 1, l) = c * rb - s * ra;
     }
-    rotateColumns(J_.col(j).data(), J_.col(j + 1).data(), n_, c, s);
+    const int i0 = std::min(first_row_[j], first_row_[j + 1]);
+    first_row_[j] = first_row_[j + 1] = i0;
+    rotateColumns(J_.col(j).data(), J_.col(j + 1).data(), i0, n_, c, s);
   }
 }
 

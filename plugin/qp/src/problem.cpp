@@ -59,8 +59,11 @@ bool validProblem(const Problem& p) {
   };
   if (p.H.rows() != n || p.H.cols() != n) return false;
   if (!rowsOk(p.A_eq, p.b_eq) || !rowsOk(p.A_in, p.b_in)) return false;
-  return p.H.allFinite() && p.c.allFinite() && p.A_eq.allFinite() && p.b_eq.allFinite() &&
-         p.A_in.allFinite() && p.b_in.allFinite();
+  // 0 * v is 0 for finite v and NaN for Inf/NaN; the sum is a vectorized
+  // reduction (allFinite() is not), and one NaN makes it NaN.
+  const auto finite = [](const auto& M) { return M.size() == 0 || (M.array() * 0.0).sum() == 0.0; };
+  return finite(p.H) && finite(p.c) && finite(p.A_eq) && finite(p.b_eq) && finite(p.A_in) &&
+         finite(p.b_in);
 }
 
 void sizeResultFor(const Problem& p, Result& result) {

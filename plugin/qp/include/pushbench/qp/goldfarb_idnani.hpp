@@ -6,7 +6,9 @@
 // active inequalities whose multiplier would turn negative. The active set is
 // represented by J = L^-T Q and R, where H = L L' and L^-1 N = Q [R; 0] for
 // the matrix N of active constraint normals; J and R are updated with Givens
-// rotations as constraints are added and dropped (paper, Section 4).
+// rotations as constraints are added and dropped (paper, Section 4). J starts
+// lower triangular and the zero rows at the top of each column are tracked,
+// so early rotations skip them.
 //
 // The solver object is the workspace ("data"); the Problem is the "model".
 // resize() allocates everything; solve() on a problem of that size does not
@@ -58,6 +60,7 @@ class GoldfarbIdnaniSolver final : public Solver {
   Eigen::VectorXd x_, d_, z_, r_, u_, s_, row_norm_, Hx_;
   Eigen::VectorXi active_;     // [n] constraint id per active position: eq i -> i, in i -> m_eq + i
   Eigen::VectorXi in_active_;  // [m_in] 1 if inequality i is active
+  Eigen::VectorXi first_row_;  // [n] J(i, j) == 0 for i < first_row_[j]
 };
 
 }  // namespace pb::qp
