@@ -10,10 +10,15 @@ qp:
   solver: goldfarb_idnani
   kp_h: 150            # K_p^h of eq. (5)
   kd_h: 10             # K_d^h of eq. (5)
-  w_qddot: 10          # W_qdd (Draco reference: 10)
-  w_force: 1.0         # W_F tangential components (Draco reference: 1.0)
-  w_force_normal: 0.001  # W_F normal component (Draco reference: 0.001)
-  w_contact_acc: 100   # W_xc (Draco reference: 100)
+  # Cost weights: the reference implementation's defaults (W_qdd 100, W_F 0.1,
+  # W_xc 1000) with its Draco normal-force weight 0.001. Its Draco set (10 / 1.0 /
+  # 100) prices tangential force 100x higher relative to dqdd: the QP then cancels
+  # most commanded lateral CoM acceleration, and the CoM sinusoid of draco2_swing
+  # is tracked at 43 mm RMS (2.2x amplitude, ~90 deg lag) instead of 2 mm. docs/wblc.md.
+  w_qddot: 100         # W_qdd
+  w_force: 0.1         # W_F tangential components
+  w_force_normal: 0.001  # W_F normal component
+  w_contact_acc: 1000  # W_xc
   torque_limits: true  # |tau| <= URDF effort limit inside the QP
 ik:
   pinv_threshold: 1.0e-3   # singular values <= this are zeroed (paper-notes 1)
