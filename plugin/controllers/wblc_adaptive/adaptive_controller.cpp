@@ -1,0 +1,174 @@
+// The adaptive WBLC tick: pb_wblc's step, then Algorithm 1 (pb_adaptation).
+#include "adaptive_controller.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace pb::wblc_adaptive {
+
+namespace pa = pb::adaptation;
+
+namespace {
+
+// Deep merge: maps merge key by key, anything else in `over` replaces.
+YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = out[key] ? merge(out[key], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+YAML::Node loadYaml(const std::string& text, const std::string& source) {
+  try {
+    YAML::Node n = YAML::Load(text);
+    if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
+    if (!n.IsMap()) throw pa::AdaptationError(source + ": (root): expected a map");
+    return n;
+  } catch (const YAML::Exception& e) {
+    throw pa::AdaptationError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+}
+
+}  // namespace
+
+SplitConfig splitConfig(const std::string& text, const std::string& path) {
+  const std::string source = path.empty() ? std::string("wblc_adaptive config") : path;
+  YAML::Node root = loadYaml(text, source);
+  SplitConfig out;
+  out.adaptation = pa::parseConfig(root["adaptation"], source);
+  YAML::Node wblc(YAML::NodeType::Map);
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "adaptation" && key != "base") wblc[key] = YAML::Clone(kv.second);
+  }
+  out.wblc_source = source;
+  if (root["base"]) {
+    if (!root["base"].IsScalar()) throw pa::AdaptationError(source + ": base: expected a file name");
+    std::string base_path = root["base"].Scalar();
+    if (!base_path.empty() && base_path.front() != '/') {
+      const auto slash = path.find_last_of('/');
+      if (slash != std::string::npos) base_path = path.substr(0, slash + 1) + base_path;
+    }
+    std::ifstream in(base_path);
+    if (!in) throw pa::AdaptationError(source + ": base: cannot read '" + base_path + "'");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    YAML::Node base = loadYaml(ss.str(), base_path);
+    if (base["adaptation"] || base["base"])
+      throw pa::AdaptationError(base_path + ": (root): a base config may not have 'adaptation' or 'base' keys");
+    wblc = merge(base, wblc);
+    out.wblc_source = source + " (over " + base_path + ")";
+  }
+  YAML::Emitter e;
+  e << wblc;
+  out.wblc_text = std::string(e.c_str()) + "\n";
+  return out;
+}
+
+AdaptiveController::AdaptiveController(const pb::wblc::CreateContext& ctx) {
+  const SplitConfig sc = splitConfig(ctx.config_text, ctx.config_path);
+  wblc_ = pb::wblc::makeWblc(sc.wblc_text, ctx.config_path, ctx.urdf_text, ctx.urdf_path, ctx.gravity,
+                             ctx.control_period);
+  const pb::model::Model& m = wblc_->model();
+  am_ = std::make_unique<pa::AdaptationModel>(m, sc.adaptation, ctx.control_period, sc.wblc_source);
+  ad_ = std::make_unique<pa::AdaptationData>(*am_);
+  for (auto& s : snaps_) s = std::make_unique<pa::Snapshot>(m, *am_);
+  const int nc = static_cast<int>(wblc_->config().contacts.size());
+  forces_prev_.setZero(3, nc);
+  points_prev_.setZero(3, nc);
+  torques_prev_.setZero(3, nc);
+
+  // Channels (docs/adaptation.md). Ids are consecutive per group.
+  pb::wblc::Telemetry& tel = wblc_->telemetry();
+  t_force_ = tel.add("est.force.x");
+  for (const char* n : {"est.force.y", "est.force.z", "est.torque.x", "est.torque.y", "est.torque.z"}) tel.add(n);
+  t_filt_ = tel.add("est.filt.force.x");
+  for (const char* n : {"est.filt.force.y", "est.filt.force.z", "est.filt.torque.x", "est.filt.torque.y",
+                        "est.filt.torque.z"})
+    tel.add(n);
+  const auto& jn = m.joint_names;
+  t_zp_ = tel.add("adapt.zp." + jn[0]);
+  for (int j = 1; j < m.nj; ++j) tel.add("adapt.zp." + jn[j]);
+  t_zd_ = tel.add("adapt.zd." + jn[0]);
+  for (int j = 1; j < m.nj; ++j) tel.add("adapt.zd." + jn[j]);
+  t_ep_ = tel.add("adapt.ep." + jn[0]);
+  for (int j = 1; j < m.nj; ++j) tel.add("adapt.ep." + jn[j]);
+  t_ed_ = tel.add("adapt.ed." + jn[0]);
+  for (int j = 1; j < m.nj; ++j) tel.add("adapt.ed." + jn[j]);
+  t_cond_ = tel.add("adapt.cond1");
+  tel.add("adapt.cond2");
+  tel.add("adapt.cond3");
+  tel.add("adapt.applied");
+  t_us_ = tel.add("adapt.us");
+}
+
+void AdaptiveController::reset(const pb::wblc::RobotInput& in) {
+  wblc_->reset(in);
+  wblc_->setQpGains(wblc_->nominalQpKp(), wblc_->nominalQpKd());
+  ad_->reset();
+  for (auto& s : snaps_) s->valid = false;
+  forces_prev_.setZero();
+  points_prev_.setZero();
+  torques_prev_.setZero();
+  have_prev_contacts_ = false;
+  cur_ = 0;
+  publish(0.0);
+}
+
+bool AdaptiveController::step(const pb::wblc::RobotInput& in, double* tau) {
+  // 1. The WBLC tick with the gains chosen at the previous tick.
+  const bool ok = wblc_->step(in, tau);
+  const auto t0 = std::chrono::steady_clock::now();
+  // 2. Algorithm 1 on (q^P, qd^P) -> (q, qd), with the QP forces of the last interval.
+  const pb::model::Model& m = wblc_->model();
+  pa::evaluateSnapshot(m, *am_, *snaps_[cur_], in.q, in.v);
+  pa::PlannedContacts planned;
+  if (have_prev_contacts_) {
+    planned.forces = &forces_prev_;
+    planned.points = &points_prev_;
+    planned.torques = &torques_prev_;
+  }
+  const pb::wblc::TickOutput& out = wblc_->last();
+  pa::adaptGains(m, *am_, *ad_, *snaps_[1 - cur_], *snaps_[cur_], out.q_des, planned, wblc_->jointKp(),
+                 wblc_->jointKd(), wblc_->nominalQpKp(), wblc_->nominalQpKd());
+  // 3. Gains of the next tick's QP.
+  wblc_->setQpGains(ad_->kp_h, ad_->kd_h);
+  for (int l = 0; l < forces_prev_.cols(); ++l) {
+    const pb::wblc::ContactOutput& c = out.contacts[static_cast<std::size_t>(l)];
+    forces_prev_.col(l) = c.force;
+    points_prev_.col(l) = c.point;
+    torques_prev_.col(l) = c.torque;
+  }
+  have_prev_contacts_ = true;
+  cur_ = 1 - cur_;
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  publish(us);
+  return ok;
+}
+
+void AdaptiveController::publish(double adapt_us) {
+  pb::wblc::Telemetry& tel = wblc_->telemetry();
+  const pa::AdaptationData& d = *ad_;
+  for (int i = 0; i < 6; ++i) {
+    tel.set(t_force_ + i, d.F_hat[i]);
+    tel.set(t_filt_ + i, d.F_hat_filtered[i]);
+  }
+  for (int j = 0; j < am_->nj; ++j) {
+    tel.set(t_zp_ + j, d.z_p_used[j]);
+    tel.set(t_zd_ + j, d.z_d_used[j]);
+    tel.set(t_ep_ + j, d.eps_p[j]);
+    tel.set(t_ed_ + j, d.eps_d[j]);
+  }
+  tel.set(t_cond_ + 0, d.condition1 ? 1.0 : 0.0);
+  tel.set(t_cond_ + 1, d.condition2 ? 1.0 : 0.0);
+  tel.set(t_cond_ + 2, d.condition3 ? 1.0 : 0.0);
+  tel.set(t_cond_ + 3, d.applied ? 1.0 : 0.0);
+  tel.set(t_us_, adapt_us);
+}
+
+}  // namespace pb::wblc_adaptive

@@ -1,0 +1,381 @@
+// The wblc_adaptive plugin behind the C ABI: it loads beside wblc_fixed in one
+// process without interfering (only the entry symbol exported, results
+// bit-identical to runs in separate processes), adapts, and does not allocate
+// in step. The scenario is a short Draco2 stand in the ODE world (pb_world_sim):
+// harness released at 0.3 s, a lateral push on the pelvis from 0.35 s.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <pushbench/controller_abi.h>
+#include <pushbench/model/model.hpp>
+#include <pushbench/world/world.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "alloc_counter.hpp"
+
+namespace {
+
+const std::string kSrc = PUSHBENCH_SOURCE_DIR;
+const std::string kPlugins = PUSHBENCH_PLUGIN_DIR;
+const std::string kUrdf = kSrc + "/robots/draco2/draco2.urdf";
+
+std::string readFile(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+struct Plugin {
+  void* handle = nullptr;
+  const pb_controller_api* api = nullptr;
+  explicit Plugin(const std::string& name) {
+    const std::string path = kPlugins + "/" + name + ".so";
+    handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) throw std::runtime_error(std::string("dlopen: ") + dlerror());
+    auto entry = reinterpret_cast<pb_entry_fn>(dlsym(handle, PB_ENTRY_SYMBOL));
+    if (!entry) throw std::runtime_error(path + ": no entry symbol");
+    api = entry();
+  }
+};
+
+// One closed-loop run: a world, a controller, and the record of every tick.
+struct WorldRun {
+  const pb_controller_api* api;
+  std::unique_ptr<pb::world::World> world;
+  pb_controller* ctrl = nullptr;
+  std::vector<std::string> joint_names;
+  std::vector<const char*> joint_cstr, contact_cstr;
+  std::vector<std::string> contacts = {"lFootFront", "lFootBack", "rFootFront", "rFootBack"};
+  std::string urdf_text, config_text, config_path;
+  std::vector<double> q, qd, tau;
+  pb::world::RobotState st;
+  std::vector<double> record;    // tau and telemetry of every tick
+  std::vector<std::string> tel_names;
+  std::size_t allocs = 0;
+  int ticks = 0;
+
+  WorldRun(const pb_controller_api* a, const std::string& config) : api(a) {
+    pb::world::PhysicsSettings ph;
+    pb::world::HarnessSettings hs;
+    hs.enabled = true;
+    hs.release_time = 0.3;
+    world = std::make_unique<pb::world::World>(kUrdf, ph, hs);
+    joint_names = world->jointNames();
+    for (auto& n : joint_names) joint_cstr.push_back(n.c_str());
+    for (auto& n : contacts) contact_cstr.push_back(n.c_str());
+    // Stand pose (robot-facts A6) with the contact points on the ground.
+    const pb::model::Model m = pb::model::buildModelFromUrdfFile(kUrdf);
+    Eigen::VectorXd qm = m.neutral();
+    const double leg[5] = {0.0, 0.0, -0.785, 1.3565, 1.0};
+    const char* nm[5] = {"HipYaw", "HipRoll", "HipPitch", "Knee", "Ankle"};
+    for (const char* s : {"l", "r"})
+      for (int k = 0; k < 5; ++k) qm[7 + m.jointId(std::string(s) + nm[k])] = leg[k];
+    pb::model::Data d(m);
+    pb::model::forwardKinematics(m, d, qm, Eigen::VectorXd::Zero(m.nv));
+    double zmin = 1e9;
+    for (auto& c : contacts) zmin = std::min(zmin, pb::model::framePlacement(m, d, m.frameId(c)).translation().z());
+    Eigen::VectorXd qj(joint_names.size());
+    for (std::size_t i = 0; i < joint_names.size(); ++i) qj[i] = qm[7 + m.jointId(joint_names[i])];
+    world->setInitialState(Eigen::Vector3d(0, 0, -zmin), Eigen::Quaterniond::Identity(), qj);
+
+    urdf_text = readFile(kUrdf);
+    config_path = kSrc + "/robots/draco2/" + config + ".yaml";
+    config_text = readFile(config_path);
+    pb_robot_description rd{};
+    rd.struct_size = sizeof rd;
+    rd.urdf_text = urdf_text.c_str();
+    rd.urdf_length = urdf_text.size();
+    rd.urdf_path = kUrdf.c_str();
+    rd.num_joints = static_cast<uint32_t>(joint_cstr.size());
+    rd.joint_names = joint_cstr.data();
+    rd.num_contacts = static_cast<uint32_t>(contact_cstr.size());
+    rd.contact_frames = contact_cstr.data();
+    rd.gravity[2] = -9.81;
+    pb_create_info ci{};
+    ci.struct_size = sizeof ci;
+    ci.robot = &rd;
+    ci.control_period = 1e-3;
+    ci.config_text = config_text.c_str();
+    ci.config_length = config_text.size();
+    ci.config_path = config_path.c_str();
+    char err[512] = "";
+    ctrl = api->create(&ci, err, sizeof err);
+    if (!ctrl) throw std::runtime_error(std::string("create: ") + err);
+    pb_telemetry tel{};
+    api->telemetry(ctrl, &tel);
+    tel_names.assign(tel.names, tel.names + tel.count);
+    q.resize(joint_names.size());
+    qd.resize(joint_names.size());
+    tau.resize(joint_names.size());
+    pb_state s = state();
+    if (api->reset(ctrl, &s) != PB_OK) throw std::runtime_error(api->last_error(ctrl));
+  }
+  ~WorldRun() { api->destroy(ctrl); }
+
+  pb_state state() {
+    world->readState(st);
+    pb_state s{};
+    s.struct_size = sizeof s;
+    s.num_joints = static_cast<uint32_t>(q.size());
+    s.time = st.time;
+    for (int k = 0; k < 3; ++k) {
+      s.base_position[k] = st.base_position[k];
+      s.base_linear_velocity[k] = st.base_linear_velocity[k];
+      s.base_angular_velocity[k] = st.base_angular_velocity[k];
+    }
+    s.base_orientation[0] = st.base_orientation.w();
+    s.base_orientation[1] = st.base_orientation.x();
+    s.base_orientation[2] = st.base_orientation.y();
+    s.base_orientation[3] = st.base_orientation.z();
+    for (std::size_t i = 0; i < q.size(); ++i) q[i] = st.q[static_cast<Eigen::Index>(i)], qd[i] = st.qd[static_cast<Eigen::Index>(i)];
+    s.q = q.data();
+    s.qd = qd.data();
+    return s;
+  }
+
+  void tick() {
+    pb_state s = state();
+    pb_command cmd{};
+    cmd.struct_size = sizeof cmd;
+    cmd.num_joints = s.num_joints;
+    cmd.tau = tau.data();
+    pbtest::startCountingAllocations();
+    const int32_t rc = api->step(ctrl, &s, &cmd);
+    if (ticks >= 3) allocs += pbtest::stopCountingAllocations();
+    else pbtest::stopCountingAllocations();
+    if (rc != PB_OK) throw std::runtime_error(api->last_error(ctrl));
+    pb_telemetry tel{};
+    api->telemetry(ctrl, &tel);
+    record.insert(record.end(), tau.begin(), tau.end());
+    record.insert(record.end(), tel.values, tel.values + tel.count);
+    world->setJointTorques(Eigen::Map<Eigen::VectorXd>(tau.data(), static_cast<Eigen::Index>(tau.size())));
+    if (st.time >= 0.35) {
+      pb::world::ExternalWrench w;
+      w.link = "Torso";
+      w.force_world = Eigen::Vector3d(0, -20.0, 0);
+      world->addExternalWrench(w);
+    }
+    world->step();
+    ++ticks;
+  }
+
+  double channel(const std::string& name) const {
+    // value of `name` at the last tick
+    const std::size_t stride = tau.size() + tel_names.size();
+    for (std::size_t i = 0; i < tel_names.size(); ++i)
+      if (tel_names[i] == name) return record[record.size() - stride + tau.size() + i];
+    return NAN;
+  }
+};
+
+constexpr int kTicks = 500;
+
+// WorldRun `plugin` alone in a child process and return its record.
+std::vector<double> runInChild(const std::string& plugin, const std::string& config) {
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("pipe");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    int code = 0;
+    try {
+      Plugin p(plugin);
+      WorldRun r(p.api, config);
+      for (int k = 0; k < kTicks; ++k) r.tick();
+      const char* data = reinterpret_cast<const char*>(r.record.data());
+      std::size_t left = r.record.size() * sizeof(double);
+      while (left > 0) {
+        const ssize_t w = write(fds[1], data, left);
+        if (w <= 0) { code = 2; break; }
+        data += w;
+        left -= static_cast<std::size_t>(w);
+      }
+    } catch (...) {
+      code = 1;
+    }
+    close(fds[1]);
+    _exit(code);
+  }
+  close(fds[1]);
+  std::vector<double> out;
+  double buf[512];
+  ssize_t n;
+  std::string bytes;
+  while ((n = read(fds[0], buf, sizeof buf)) > 0) bytes.append(reinterpret_cast<char*>(buf), static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error(plugin + ": child run failed");
+  out.resize(bytes.size() / sizeof(double));
+  std::memcpy(out.data(), bytes.data(), out.size() * sizeof(double));
+  return out;
+}
+
+std::vector<std::string> exportedSymbols(const std::string& so) {
+  std::vector<std::string> syms;
+  FILE* p = popen(("nm -D --defined-only " + so).c_str(), "r");
+  if (!p) return syms;
+  char line[1024];
+  while (std::fgets(line, sizeof line, p)) {
+    std::istringstream s(line);
+    std::string addr, type, name;
+    s >> addr >> type >> name;
+    if (!name.empty()) syms.push_back(type + " " + name);
+  }
+  pclose(p);
+  return syms;
+}
+
+}  // namespace
+
+TEST(AdaptivePlugin, ExportsOnlyTheEntrySymbol) {
+  for (const char* name : {"wblc_adaptive", "wblc_fixed"}) {
+    const auto syms = exportedSymbols(kPlugins + "/" + name + ".so");
+    ASSERT_EQ(syms.size(), 1u) << name << ": " << (syms.empty() ? "" : syms[0] + " ...");
+    EXPECT_EQ(syms[0], "T pushbench_controller_entry") << name;
+  }
+}
+
+TEST(AdaptivePlugin, FixedAndAdaptiveInOneProcessMatchSeparateProcesses) {
+  const std::vector<double> alone_fixed = runInChild("wblc_fixed", "wblc");
+  const std::vector<double> alone_adaptive = runInChild("wblc_adaptive", "wblc_adaptive");
+
+  Plugin pf("wblc_fixed"), pa("wblc_adaptive");
+  EXPECT_NE(pf.api, pa.api);
+  EXPECT_STREQ(pa.api->name, "wblc_adaptive");
+  WorldRun fixed(pf.api, "wblc"), adaptive(pa.api, "wblc_adaptive");
+  for (int k = 0; k < kTicks; ++k) {  // interleaved tick by tick
+    adaptive.tick();
+    fixed.tick();
+  }
+  ASSERT_EQ(fixed.record.size(), alone_fixed.size());
+  ASSERT_EQ(adaptive.record.size(), alone_adaptive.size());
+  // Bit-identical (the adaptive tick time channels are wall-clock: skip them).
+  auto compare = [](const WorldRun& r, const std::vector<double>& ref) {
+    const std::size_t stride = r.tau.size() + r.tel_names.size();
+    std::size_t diffs = 0;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      const std::size_t c = i % stride;
+      if (c >= r.tau.size()) {
+        const std::string& n = r.tel_names[c - r.tau.size()];
+        if (n.size() >= 3 && (n.compare(n.size() - 3, 3, "_us") == 0 || n == "adapt.us")) continue;
+      }
+      if (std::memcmp(&r.record[i], &ref[i], sizeof(double)) != 0) ++diffs;
+    }
+    return diffs;
+  };
+  EXPECT_EQ(compare(fixed, alone_fixed), 0u);
+  EXPECT_EQ(compare(adaptive, alone_adaptive), 0u);
+  // The adaptation did something: the torques differ from the fixed run's.
+  double max_dtau = 0.0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kTicks); ++k)
+    for (std::size_t j = 0; j < fixed.tau.size(); ++j) {
+      const std::size_t sf = k * (fixed.tau.size() + fixed.tel_names.size()) + j;
+      const std::size_t sa = k * (adaptive.tau.size() + adaptive.tel_names.size()) + j;
+      max_dtau = std::max(max_dtau, std::abs(fixed.record[sf] - adaptive.record[sa]));
+    }
+  EXPECT_GT(max_dtau, 1e-3);
+  std::printf("[ info ] after %d ticks: est.force.y %.2f N (filtered %.2f, true -20), cond1/2/3 %g/%g/%g, "
+              "kd_h lKnee %.2f, adapt %.1f us, max |tau_adaptive - tau_fixed| %.2f N m\n",
+              kTicks, adaptive.channel("est.force.y"), adaptive.channel("est.filt.force.y"),
+              adaptive.channel("adapt.cond1"), adaptive.channel("adapt.cond2"), adaptive.channel("adapt.cond3"),
+              adaptive.channel("gain.kd_h.lKnee"), adaptive.channel("adapt.us"), max_dtau);
+}
+
+// The adaptation adds no allocation to the WBLC tick. (The shared core's own
+// count is pb_wblc's business: it is compared here, not asserted to be zero,
+// and printed so that a regression on either side shows.)
+TEST(AdaptivePlugin, AdaptationAddsNoAllocationAndPublishesTheChannels) {
+  Plugin pa("wblc_adaptive"), pf("wblc_fixed");
+  WorldRun r(pa.api, "wblc_adaptive"), rf(pf.api, "wblc");
+  for (int k = 0; k < 100; ++k) r.tick(), rf.tick();
+  EXPECT_LE(r.allocs, rf.allocs);
+  std::printf("[ info ] heap allocations in 97 steps: wblc_adaptive %zu, wblc_fixed %zu\n", r.allocs, rf.allocs);
+  for (const char* must : {"est.force.x", "est.force.y", "est.force.z", "est.torque.x", "est.torque.y",
+                           "est.torque.z", "est.filt.force.y", "adapt.zp.lKnee", "adapt.zd.lKnee", "adapt.ep.rAnkle",
+                           "adapt.ed.rAnkle", "adapt.cond1", "adapt.cond2", "adapt.cond3", "adapt.applied",
+                           "gain.kp_h.lKnee", "gain.kd_h.lKnee"})
+    EXPECT_FALSE(std::isnan(r.channel(must))) << must;
+  EXPECT_EQ(r.channel("adapt.ed.lAnkle"), 0.0);  // zero_eps_d_joints in robots/draco2/wblc_adaptive.yaml
+}
+
+TEST(AdaptivePlugin, ZTermsOffRetunesOnly) {
+  // The third configuration: z = 0, so only (35)'s re-tuning to zeta^d remains:
+  // kd_h = 3 sqrt(kp + kp_h) - kd = 3 sqrt(250) - 20 (joint kd 20) on the knees.
+  Plugin pa("wblc_adaptive");
+  std::string cfg = readFile(kSrc + "/robots/draco2/wblc_adaptive.yaml");
+  const auto at = cfg.find("z_terms: on");
+  ASSERT_NE(at, std::string::npos);
+  cfg.replace(at, 11, "z_terms: off");
+  const std::string path = kSrc + "/robots/draco2/wblc_adaptive.yaml";  // for resolving `base:`
+  pb_robot_description rd{};
+  const std::string urdf = readFile(kUrdf);
+  pb::world::PhysicsSettings ph;
+  pb::world::World w(kUrdf, ph, pb::world::HarnessSettings{});
+  std::vector<std::string> jn = w.jointNames();
+  std::vector<const char*> jc;
+  for (auto& n : jn) jc.push_back(n.c_str());
+  rd.struct_size = sizeof rd;
+  rd.urdf_text = urdf.c_str();
+  rd.urdf_length = urdf.size();
+  rd.urdf_path = kUrdf.c_str();
+  rd.num_joints = static_cast<uint32_t>(jc.size());
+  rd.joint_names = jc.data();
+  rd.gravity[2] = -9.81;
+  pb_create_info ci{};
+  ci.struct_size = sizeof ci;
+  ci.robot = &rd;
+  ci.control_period = 1e-3;
+  ci.config_text = cfg.c_str();
+  ci.config_length = cfg.size();
+  ci.config_path = path.c_str();
+  char err[512] = "";
+  pb_controller* c = pa.api->create(&ci, err, sizeof err);
+  ASSERT_NE(c, nullptr) << err;
+  pb::world::RobotState st = w.state();
+  std::vector<double> q(jn.size(), 0.0), qd(jn.size(), 0.0), tau(jn.size());
+  pb_state s{};
+  s.struct_size = sizeof s;
+  s.num_joints = rd.num_joints;
+  s.base_position[2] = 1.0;
+  s.base_orientation[0] = 1.0;
+  s.q = q.data();
+  s.qd = qd.data();
+  ASSERT_EQ(pa.api->reset(c, &s), PB_OK) << pa.api->last_error(c);
+  pb_command cmd{};
+  cmd.struct_size = sizeof cmd;
+  cmd.num_joints = rd.num_joints;
+  cmd.tau = tau.data();
+  for (int k = 0; k < 3; ++k) {
+    s.time = 1e-3 * k;
+    ASSERT_EQ(pa.api->step(c, &s, &cmd), PB_OK) << pa.api->last_error(c);
+  }
+  pb_telemetry tel{};
+  pa.api->telemetry(c, &tel);
+  std::map<std::string, double> v;
+  for (uint32_t i = 0; i < tel.count; ++i) v[tel.names[i]] = tel.values[i];
+  EXPECT_EQ(v["adapt.zp.lKnee"], 0.0);
+  EXPECT_EQ(v["adapt.zd.lKnee"], 0.0);
+  EXPECT_NEAR(v["adapt.ed.lKnee"], 3.0 * std::sqrt(250.0) - 30.0, 1e-9);
+  EXPECT_NEAR(v["gain.kd_h.lKnee"], 10.0 + 3.0 * std::sqrt(250.0) - 30.0, 1e-9);  // in use since tick 2
+  EXPECT_EQ(v["adapt.ed.lAnkle"], 0.0);
+  pa.api->destroy(c);
+
+  // A bad adaptation key is a create() error with a one-line message.
+  std::string bad = cfg;
+  bad.replace(bad.find("xi: 100"), 7, "xi: -3");
+  ci.config_text = bad.c_str();
+  ci.config_length = bad.size();
+  EXPECT_EQ(pa.api->create(&ci, err, sizeof err), nullptr);
+  EXPECT_STREQ(err, (path + ": adaptation.xi: must be >= 0").c_str());
+}
