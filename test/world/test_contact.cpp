@@ -43,6 +43,54 @@ TEST(WorldContact, DroppedBoxRestsWithContactForceMg) {
   EXPECT_NEAR(s.base_position.z(), 0.1 - mg / (4 * p.contact_stiffness), 1e-5);
 }
 
+TEST(WorldContact, GeomOffsetsFromCollisionOriginsAndCom) {
+  // CoM away from the link origin; a box collision below it, rotated in yaw, and a
+  // cylinder (axis along link y after a 90 deg roll) and a sphere elsewhere. At rest
+  // the link origin sits where the URDF geometry says, whatever the CoM offset.
+  const std::string text = robot(
+      "<link name=\"b\">" + inertial("4", "0.02 -0.01 -0.1", "0.2 0 0", "0.02", "0.03", "0.04") +
+      "<collision><origin xyz=\"0 0 -0.2\" rpy=\"0 0 0.3\"/><geometry><box size=\"0.3 0.2 0.06\"/></geometry></collision>"
+      "<collision><origin xyz=\"0 0 0.3\"/><geometry><sphere radius=\"0.05\"/></geometry></collision></link>");
+  World w(writeUrdf("offsets", text), PhysicsSettings(), HarnessSettings());
+  w.setInitialState(Eigen::Vector3d(0.3, 0.1, 0.3), Eigen::Quaterniond::Identity(), Eigen::VectorXd());
+  for (int i = 0; i < 800; ++i) w.step();
+  const double mg = 4 * 9.81;
+  // Box bottom at z = 0 (minus the sink m g / (4 k)): origin at 0.2 + 0.03.
+  EXPECT_NEAR(w.state().base_position.z(), 0.23 - mg / 4e6, 1e-5);
+  EXPECT_LT(w.state().base_orientation.angularDistance(Eigen::Quaterniond::Identity()), 1e-4);
+  EXPECT_EQ(w.contacts({"b"})[0].num_points, 4);
+  // Upside down: now the sphere (r = 0.05, 0.3 above the origin) touches and the
+  // robot balances on it only if the CoM is above the contact; pin orientation with the harness.
+  HarnessSettings hs;
+  hs.enabled = true;
+  hs.stiffness = 0.0;
+  hs.damping = 0.0;
+  World v(writeUrdf("offsets", text), PhysicsSettings(), hs);
+  const Eigen::Quaterniond flip(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  v.setInitialState(Eigen::Vector3d(0, 0, 0.4), flip, Eigen::VectorXd());
+  for (int i = 0; i < 800; ++i) v.step();
+  EXPECT_NEAR(v.state().base_position.z(), 0.35 - mg / 1e6, 1e-4);
+  EXPECT_EQ(v.contacts({"b"})[0].num_points, 1);
+}
+
+TEST(WorldContact, CylinderRestsOnItsSideAndOnItsFace) {
+  // URDF and ODE cylinders are both along the local z axis.
+  const std::string text = robot("<link name=\"c\">" + inertial("2", "0 0 0", "0 0 0", "0.01", "0.01", "0.005") +
+                                 "<collision><geometry><cylinder radius=\"0.05\" length=\"0.4\"/></geometry></collision></link>");
+  const double mg = 2 * 9.81;
+  World up(writeUrdf("cyl", text), PhysicsSettings(), HarnessSettings());
+  up.setInitialState(Eigen::Vector3d(0, 0, 0.25), Eigen::Quaterniond::Identity(), Eigen::VectorXd());
+  for (int i = 0; i < 800; ++i) up.step();
+  EXPECT_NEAR(up.state().base_position.z(), 0.2, 1e-3);
+  EXPECT_NEAR(up.contacts({"c"})[0].force_world.z(), mg, 0.02 * mg);
+  World side(writeUrdf("cyl", text), PhysicsSettings(), HarnessSettings());
+  side.setInitialState(Eigen::Vector3d(0, 0, 0.08), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())),
+                       Eigen::VectorXd());
+  for (int i = 0; i < 800; ++i) side.step();
+  EXPECT_NEAR(side.state().base_position.z(), 0.05, 1e-3);
+  EXPECT_NEAR(side.contacts({"c"})[0].force_world.z(), mg, 0.02 * mg);
+}
+
 TEST(WorldContact, BoxOnTerrainStepAndFrictionLimit) {
   PhysicsSettings p;
   p.ground_plane = false;

@@ -154,6 +154,38 @@ TEST(WorldDynamics, OffsetForceOnMergedLinkGivesAngularMomentumChange) {
   EXPECT_LT(relErr(w.totalMass() * w.centerOfMassVelocity(), f * h), 1e-9);
 }
 
+TEST(WorldDynamics, InternalJointTorquesConserveMomentum) {
+  // Zero gravity, no contact: joint torques act in equal and opposite pairs, so the
+  // total linear momentum stays exactly zero and the angular momentum about the CoM
+  // stays zero up to ODE's first-order integration error.
+  World w(writeUrdf("tree", treeUrdf()), zeroGravity(), HarnessSettings());
+  w.setInitialState(Eigen::Vector3d(0, 0, 1), Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ())),
+                    Eigen::Vector2d(0.2, 0.0));
+  const Eigen::Vector3d c0 = w.centerOfMass();
+  double rate = 0.0, scale = 0.0, worst = 0.0;
+  for (int i = 0; i < 1000; ++i) {
+    w.setJointTorques(Eigen::Vector2d(0.5 * std::sin(0.01 * i), 0.2));
+    w.step();
+    ASSERT_LT((w.totalMass() * w.centerOfMassVelocity()).norm(), 1e-12) << "step " << i;
+    ASSERT_LT((w.centerOfMass() - c0).norm(), 1e-12) << "step " << i;
+    const Eigen::Vector3d c = w.centerOfMass();
+    Eigen::Vector3d l = Eigen::Vector3d::Zero();
+    double s = 0.0;  // magnitude scale: sum of the bodies' own |L|
+    for (const auto& b : w.bodies()) {
+      const Eigen::Vector3d li = b.inertia_world * b.angular_velocity_world + b.mass * (b.com_world - c).cross(b.com_velocity_world);
+      l += li;
+      s += li.norm();
+    }
+    scale = std::max(scale, s);
+    worst = std::max(worst, l.norm());
+    rate = std::max(rate, w.state().qd.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(rate, 1.0);      // the joints did move
+  EXPECT_GT(scale, 1e-2);    // and the bodies carried angular momentum
+  // Measured 4e-6 of the scale (first-order rotation update and joint drift).
+  EXPECT_LT(worst, 1e-4 * scale) << "worst |L| " << worst << " vs scale " << scale;
+}
+
 TEST(WorldDynamics, HarnessHoldsThenReleasesIntoFreeFall) {
   PhysicsSettings p;
   p.ground_plane = false;

@@ -454,6 +454,8 @@ std::vector<BodyInfo> World::bodies() const {
     info.com_world = toEigen(dBodyGetPosition(m.bodies[b]));
     const Eigen::Matrix3d r = rotationOf(m.bodies[b]);
     info.inertia_world = r * m.model.bodies[b].inertia * r.transpose();
+    info.com_velocity_world = toEigen(dBodyGetLinearVel(m.bodies[b]));
+    info.angular_velocity_world = toEigen(dBodyGetAngularVel(m.bodies[b]));
     out.push_back(info);
   }
   return out;

@@ -97,6 +97,9 @@ struct BodyInfo {
   double mass = 0.0;
   Eigen::Vector3d com_world = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia_world = Eigen::Matrix3d::Zero();  // about the body CoM, world axes
+  // Added (world/sim engineer): body CoM velocity and angular velocity, world frame.
+  Eigen::Vector3d com_velocity_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity_world = Eigen::Vector3d::Zero();
 };
 
 class World {
