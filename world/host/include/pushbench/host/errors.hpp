@@ -25,4 +25,10 @@ class HostError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A wrong command line (unknown option, missing argument).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace pb::host

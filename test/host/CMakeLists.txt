@@ -1,0 +1,16 @@
+# Runs of the Draco2 scenarios through the whole host: hang/fall outcomes,
+# determinism, fall detection reasons, controller failures and crashes.
+if(NOT TARGET pb_host OR NOT TARGET pushbench)
+  return()
+endif()
+add_executable(test_host test_host.cpp)
+target_link_libraries(test_host PRIVATE pb_host GTest::gtest_main)
+target_compile_definitions(test_host PRIVATE
+  PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PB_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
+  PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_host pushbench joint_pd)
+if(TARGET pb_test_plugins)
+  add_dependencies(test_host pb_test_plugins)
+endif()
+gtest_discover_tests(test_host DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

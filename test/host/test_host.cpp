@@ -1,0 +1,267 @@
+// End-to-end runs on Draco2: the hang scenario holds the pose with the harness
+// carrying m g, the zero-torque scenario falls and says so, runs are
+// bit-for-bit deterministic, and every way a run can end has a clear reason.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "pushbench/host/runner.hpp"
+#include "pushbench/world/world.hpp"
+
+namespace fs = std::filesystem;
+using pb::host::RunResult;
+using pb::host::Scenario;
+
+namespace {
+
+const std::string kSrc = PB_SOURCE_DIR;
+const std::string kHang = kSrc + "/scenarios/draco2_hang.yaml";
+const std::string kFall = kSrc + "/scenarios/draco2_fall.yaml";
+
+fs::path outDir(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("pb_test_host_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+RunResult run(const std::string& scenario, const std::string& controller, const std::string& name,
+              const std::vector<std::string>& sets = {}) {
+  const Scenario sc = pb::host::loadScenario(scenario, sets);
+  pb::host::RunOptions o;
+  o.controller = controller;
+  o.out_dir = outDir(name).string();
+  return pb::host::runScenario(sc, o);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// log.csv as a header and rows of numbers.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t col(const std::string& name) const {
+    auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error("no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  }
+};
+
+Csv readCsv(const fs::path& p) {
+  Csv c;
+  std::ifstream in(p);
+  std::string line, cell;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  while (std::getline(hs, cell, ',')) c.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::vector<double> row;
+    while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+std::string testPlugin(const std::string& kind) { return std::string(PB_TEST_PLUGIN_DIR) + "/pbtest_" + kind + ".so"; }
+
+}  // namespace
+
+// Harnessed and static, the harness carries the whole weight: F_z = m g (the
+// feet touch nothing). joint_pd holds the pose within its gravity sag.
+TEST(Host, HangHoldsThePostureAndTheHarnessCarriesTheWeight) {
+  const RunResult r = run(kHang, "joint_pd", "hang");
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_NEAR(r.end_time, 5.0, 1e-9);
+  EXPECT_EQ(r.ticks, 5000);
+  const Csv c = readCsv(fs::path(r.out_dir) / "log.csv");
+  ASSERT_EQ(c.rows.size(), 5000u);
+  const auto& last = c.rows.back();
+  const Scenario sc = pb::host::loadScenario(kHang);
+  pb::world::World w(sc.robot, sc.physics, sc.harness);
+  const double mg = w.totalMass() * 9.81;
+  EXPECT_NEAR(last[c.col("harness.force.z")], mg, 1e-3 * mg);
+  EXPECT_NEAR(last[c.col("harness.force.x")], 0.0, 1e-3 * mg);
+  EXPECT_EQ(last[c.col("contact.lAnkle.active")], 0.0);
+  for (const auto& j : w.jointNames()) {
+    EXPECT_LT(std::abs(last[c.col("tm.pd.err." + j)]), 0.1) << j;   // gravity sag of a PD, < 0.1 rad
+    EXPECT_LT(std::abs(last[c.col("qd." + j)]), 1e-3) << j;        // at rest
+    // The PD law as logged: tau = kp e - kd qd must match the column (no clamping here).
+    EXPECT_EQ(last[c.col("tau." + j)], last[c.col("tau_cmd." + j)]) << j;
+  }
+  // The CoM barely moves while hanging: well under a centimetre over [1, 5] s.
+  EXPECT_LT(r.metrics.d_max, 0.005);
+  EXPECT_TRUE(r.metrics.window_complete);
+  const std::string summary = slurp(fs::path(r.out_dir) / "summary.json");
+  EXPECT_NE(summary.find("\"outcome\": \"completed\""), std::string::npos);
+  EXPECT_EQ(summary.find("nan"), std::string::npos);
+  EXPECT_EQ(summary.find("inf"), std::string::npos);
+  EXPECT_TRUE(fs::exists(fs::path(r.out_dir) / "scenario.yaml"));
+  EXPECT_TRUE(fs::exists(fs::path(r.out_dir) / "controller.yaml"));
+}
+
+TEST(Host, ZeroTorqueAfterReleaseFallsAndTheSummarySaysSo) {
+  const RunResult r = run(kFall, "joint_pd", "fall");
+  ASSERT_EQ(r.outcome, "fell") << r.reason;
+  EXPECT_GT(r.fall_time, 1.0);  // not before the release
+  EXPECT_LT(r.fall_time, 4.0);
+  EXPECT_NEAR(r.end_time, r.fall_time, 1e-12);
+  EXPECT_NE(r.reason.find("at t="), std::string::npos) << r.reason;
+  const Csv c = readCsv(fs::path(r.out_dir) / "log.csv");
+  EXPECT_EQ(static_cast<long>(c.rows.size()), r.ticks);
+  for (const auto& row : c.rows) ASSERT_EQ(row[c.col("tau.lKnee")], 0.0);
+  // After the release the harness pulls no more.
+  EXPECT_EQ(c.rows.back()[c.col("harness.force.z")], 0.0);
+  const std::string summary = slurp(fs::path(r.out_dir) / "summary.json");
+  EXPECT_NE(summary.find("\"outcome\": \"fell\""), std::string::npos);
+  EXPECT_NE(summary.find(r.reason), std::string::npos);
+}
+
+TEST(Host, TwoRunsGiveIdenticalLogBytes) {
+  const std::vector<std::string> sets = {"duration=1.5", "harness.release_time=0.5",
+                                         "disturbances=[{link: Torso, force: [0, -40, 0], start: 0.2, duration: 0.2}]"};
+  const RunResult a = run(kFall, "joint_pd", "det_a", sets);
+  const RunResult b = run(kFall, "joint_pd", "det_b", sets);
+  const std::string la = slurp(fs::path(a.out_dir) / "log.csv"), lb = slurp(fs::path(b.out_dir) / "log.csv");
+  EXPECT_GT(la.size(), 100000u);
+  EXPECT_TRUE(la == lb) << "log.csv differs between two identical runs";
+}
+
+TEST(Host, DisturbanceIsLoggedAsApplied) {
+  const RunResult r = run(kHang, "joint_pd", "dist",
+                          {"duration=0.5", "disturbances=[{link: Torso, force: [0, -50, 0], torque: [0, 0, 2], "
+                                           "start: 0.1, duration: 0.1}]"});
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  const Csv c = readCsv(fs::path(r.out_dir) / "log.csv");
+  int pushed = 0;
+  for (const auto& row : c.rows) {
+    const double t = row[c.col("time")];
+    const bool on = t >= 0.1 - 1e-9 && t < 0.2 - 1e-9;
+    EXPECT_EQ(row[c.col("dist.0.force.y")], on ? -50.0 : 0.0) << t;
+    EXPECT_EQ(row[c.col("dist.0.torque.z")], on ? 2.0 : 0.0) << t;
+    pushed += on;
+  }
+  EXPECT_EQ(pushed, 100);
+  // The harness spring resists the push: its lateral force rises towards +50 N.
+  double peak = 0;
+  for (const auto& row : c.rows) peak = std::max(peak, row[c.col("harness.force.y")]);
+  EXPECT_GT(peak, 20.0);
+}
+
+TEST(Host, FallReasons) {
+  // A non-foot body on the ground (no height threshold).
+  RunResult r = run(kFall, "joint_pd", "nonfoot", {"termination.min_base_height=-.inf"});
+  ASSERT_EQ(r.outcome, "fell");
+  EXPECT_EQ(r.reason.rfind("link ", 0), 0u) << r.reason;
+  EXPECT_NE(r.reason.find(" touched the ground at t="), std::string::npos) << r.reason;
+  // A foot that must stay in contact but never touches (the robot hangs).
+  r = run(kHang, "joint_pd", "contact", {"termination.must_stay_in_contact=[{links: [lFootFront], from: 0.5}]"});
+  ASSERT_EQ(r.outcome, "fell");
+  EXPECT_EQ(r.reason, "link lAnkle left contact at t=0.500 (must stay in contact from 0.500 s)");
+  // end_on_fall: false keeps running to the end, but the outcome stays "fell".
+  r = run(kFall, "joint_pd", "keepgoing", {"termination.end_on_fall=false", "duration=3"});
+  ASSERT_EQ(r.outcome, "fell");
+  EXPECT_NEAR(r.end_time, 3.0, 1e-9);
+  EXPECT_LT(r.fall_time, 3.0);
+}
+
+TEST(Host, ControllerFailuresAreResults) {
+  RunResult r = run(kHang, testPlugin("nan"), "nan", {"duration=0.1"});
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_EQ(r.reason, "controller returned non-finite torque on joint lHipRoll at t=0.010");
+  EXPECT_EQ(readCsv(fs::path(r.out_dir) / "log.csv").rows.size(), 10u);  // ticks 0..9 logged
+  EXPECT_NE(slurp(fs::path(r.out_dir) / "summary.json").find("\"outcome\": \"failed\""), std::string::npos);
+
+  r = run(kHang, testPlugin("step_error"), "steperr", {"duration=0.1"});
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_EQ(r.reason, "controller step failed at t=0.010: test_plugin: step failed on purpose");
+
+  r = run(kHang, testPlugin("create_fails"), "createfail", {"duration=0.1"});
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_EQ(r.reason, testPlugin("create_fails") + ": create failed: test_plugin: refusing to start on purpose");
+}
+
+TEST(Host, BadNamesAreScenarioErrors) {
+  auto error = [](const std::vector<std::string>& sets) -> std::string {
+    try {
+      run(kHang, "joint_pd", "badname", sets);
+    } catch (const pb::host::ScenarioError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  EXPECT_EQ(error({"initial.q.lFoo=0.1"}), kHang + ": initial.q.lFoo: no actuated joint 'lFoo' in " + kSrc + "/robots/draco2/draco2.urdf");
+  EXPECT_EQ(error({"contacts.frames=[lFootFront, nose]"}),
+            kHang + ": contacts.frames.1: no link 'nose' with a body in " + kSrc + "/robots/draco2/draco2.urdf");
+  EXPECT_EQ(error({"disturbances=[{link: Tail, duration: 1}]"}),
+            kHang + ": disturbances.0.link: no link 'Tail' in " + kSrc + "/robots/draco2/draco2.urdf");
+}
+
+// The CLI: exit codes, and a segfaulting plugin in its own process.
+namespace {
+struct Proc {
+  int status = -1;
+  std::string err;
+};
+Proc shell(const std::string& args, const std::string& name) {
+  const fs::path err = outDir(name + "_stderr");
+  const std::string cmd = std::string(PB_PUSHBENCH) + " " + args + " >/dev/null 2>" + err.string();
+  Proc p;
+  // system() runs /bin/sh -c: the shell reports a signal death as 128 + signal.
+  p.status = std::system(cmd.c_str());
+  p.err = slurp(err);
+  return p;
+}
+}  // namespace
+
+TEST(Cli, ExitCodes) {
+  EXPECT_EQ(WEXITSTATUS(shell("--version", "v").status), 0);
+  EXPECT_EQ(WEXITSTATUS(shell("run --help", "h").status), 0);
+  EXPECT_EQ(WEXITSTATUS(shell("run " + kHang + " --controller joint_pd --set duration=0.05 --out " + outDir("cli0").string(), "ok").status), 0);
+  const Proc bad = shell("run " + kHang + " --controller joint_pd --set physics.friction=-1", "bad");
+  EXPECT_EQ(WEXITSTATUS(bad.status), 2);
+  EXPECT_EQ(bad.err, kHang + ": --set physics.friction: must be >= 0, got -1\n");
+  const Proc notplugin = shell("run " + kHang + " --controller " + testPlugin("wrong_major"), "major");
+  EXPECT_EQ(WEXITSTATUS(notplugin.status), 2);
+  EXPECT_EQ(notplugin.err, testPlugin("wrong_major") + ": ABI major 2, host speaks 1\n");
+  const Proc nan = shell("run " + kHang + " --controller " + testPlugin("nan") + " --out " + outDir("clinan").string(), "nan");
+  EXPECT_EQ(WEXITSTATUS(nan.status), 1);
+  EXPECT_NE(nan.err.find("non-finite torque on joint lHipRoll"), std::string::npos) << nan.err;
+  EXPECT_EQ(WEXITSTATUS(shell("frobnicate", "unk").status), 2);
+}
+
+TEST(Cli, SegfaultingPluginDiesWithAClearReasonAndKeepsTheLog) {
+  const fs::path out = outDir("segv");
+  const std::string cmd = std::string("exec ") + PB_PUSHBENCH + " run " + kHang + " --controller " + testPlugin("segfault") +
+                          " --out " + out.string();
+  // In a child process: the crash must not take the test down.
+  const fs::path err = outDir("segv_stderr");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const rlimit no_core{0, 0};  // a crash test must not leave a core file behind
+    setrlimit(RLIMIT_CORE, &no_core);
+    std::freopen(err.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << status;
+  EXPECT_EQ(WTERMSIG(status), SIGSEGV);
+  EXPECT_EQ(slurp(err), "pushbench: run crashed with SIGSEGV at t=0.020 s; log kept in " + out.string() + "\n");
+  // Flushed every tick: ticks 0..19 are on disk.
+  EXPECT_EQ(readCsv(out / "log.csv").rows.size(), 20u);
+  EXPECT_NE(slurp(out / "summary.json").find("did not finish"), std::string::npos);
+}

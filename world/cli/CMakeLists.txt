@@ -1,0 +1,21 @@
+# The `pushbench` executable (docs/cli.md), written to the top of the build
+# tree so that `build/pushbench run ...` works as the README says.
+if(NOT TARGET pb_host)
+  message(STATUS "pushbench CLI: pb_host (needs pb_world_sim) not available, not built")
+  return()
+endif()
+add_executable(pushbench main.cpp)
+target_link_libraries(pushbench PRIVATE pb_host)
+target_compile_definitions(pushbench PRIVATE PUSHBENCH_VERSION="${PROJECT_VERSION}")
+if(TARGET pb_model_inspect)
+  target_link_libraries(pushbench PRIVATE pb_model_inspect)
+  target_compile_definitions(pushbench PRIVATE PUSHBENCH_HAVE_MODEL_INSPECT=1)
+endif()
+set_target_properties(pushbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The plugins are what the host runs: build them with it.
+foreach(p joint_pd wblc_fixed wblc_adaptive)
+  if(TARGET ${p})
+    add_dependencies(pushbench ${p})
+  endif()
+endforeach()
+install(TARGETS pushbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT host)
