@@ -281,7 +281,9 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
             sj.lower = uj->limits->lower;
             sj.upper = uj->limits->upper;
           }
-          if (uj->limits->effort > 0.0) sj.effort = uj->limits->effort;
+          sj.effort = uj->limits->effort;
+          if (!(std::isfinite(sj.effort) && sj.effort >= 0.0))
+            fail(file, "joint '" + rj->name + "'", "effort limit must be finite and >= 0 (got " + fmt(sj.effort) + ")");
         }
       }
       index[l.name] = static_cast<int>(model.links.size());
