@@ -1,0 +1,110 @@
+// The adaptive tick on Draco2 (target: <= 100 us median, issue 5):
+//   BM_Adaptation     pb_adaptation alone: snapshot (FK, CRBA, CoM, A_G, H_G, J_t) + Algorithm 1
+//   BM_TickFixed      the wblc_fixed controller's step (pb_wblc)
+//   BM_TickAdaptive   the wblc_adaptive controller's step (pb_wblc + Algorithm 1)
+// Standing pose of robot-facts A6 with the contact points on the ground and a
+// small base motion, stepping forward in time.
+#include <benchmark/benchmark.h>
+
+#include <adaptive_controller.hpp>
+#include <fstream>
+#include <pushbench/adaptation/adaptation.hpp>
+#include <sstream>
+
+namespace {
+
+const std::string kSrc = PUSHBENCH_SOURCE_DIR;
+
+std::string readFile(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+pb::wblc::CreateContext context(const std::string& config) {
+  pb::wblc::CreateContext ctx;
+  ctx.urdf_path = kSrc + "/robots/draco2/draco2.urdf";
+  ctx.urdf_text = readFile(ctx.urdf_path);
+  ctx.config_path = kSrc + "/robots/draco2/" + config + ".yaml";
+  ctx.config_text = readFile(ctx.config_path);
+  ctx.control_period = 1e-3;
+  return ctx;
+}
+
+pb::wblc::RobotInput standInput(const pb::model::Model& m) {
+  pb::wblc::RobotInput in;
+  in.q = m.neutral();
+  in.v = Eigen::VectorXd::Zero(m.nv);
+  const double leg[5] = {0.0, 0.0, -0.785, 1.3565, 1.0};
+  const char* names[5] = {"HipYaw", "HipRoll", "HipPitch", "Knee", "Ankle"};
+  for (const char* side : {"l", "r"})
+    for (int k = 0; k < 5; ++k) in.q[7 + m.jointId(std::string(side) + names[k])] = leg[k];
+  pb::model::Data d(m);
+  pb::model::forwardKinematics(m, d, in.q, in.v);
+  double zmin = 1e9;
+  for (const char* f : {"lFootFront", "lFootBack", "rFootFront", "rFootBack"})
+    zmin = std::min(zmin, pb::model::framePlacement(m, d, m.frameId(f)).translation().z());
+  in.q[2] -= zmin;
+  in.v[1] = 0.02;  // a slow lateral sway, so the estimate and z terms are non-trivial
+  in.v[3] = 0.01;
+  return in;
+}
+
+template <class Controller>
+void tickBenchmark(benchmark::State& state, const std::string& config) {
+  Controller c(context(config));
+  pb::wblc::RobotInput in = standInput(c.model());
+  c.reset(in);
+  Eigen::VectorXd tau(c.model().nj);
+  double t = 0.0;
+  for (int k = 0; k < 100; ++k) {  // past the first ticks
+    in.time = t += 1e-3;
+    c.step(in, tau.data());
+  }
+  for (auto _ : state) {
+    in.time = t += 1e-3;
+    in.q[1] += 1e-3 * in.v[1];
+    c.step(in, tau.data());
+    benchmark::DoNotOptimize(tau.data());
+  }
+}
+
+void BM_TickFixed(benchmark::State& s) { tickBenchmark<pb::wblc::WblcController>(s, "wblc"); }
+void BM_TickAdaptive(benchmark::State& s) {
+  tickBenchmark<pb::wblc_adaptive::AdaptiveController>(s, "wblc_adaptive");
+}
+
+void BM_Adaptation(benchmark::State& state) {
+  const pb::model::Model m = pb::model::buildModelFromUrdfFile(kSrc + "/robots/draco2/draco2.urdf");
+  pb::adaptation::Config cfg;
+  cfg.zero_eps_d_joints = {"lAnkle", "rAnkle"};
+  const pb::adaptation::AdaptationModel am(m, cfg, 1e-3);
+  pb::adaptation::AdaptationData ad(am);
+  pb::adaptation::Snapshot s[2] = {pb::adaptation::Snapshot(m, am), pb::adaptation::Snapshot(m, am)};
+  pb::wblc::RobotInput in = standInput(m);
+  Eigen::VectorXd q_des = in.q;
+  q_des.tail(m.nj).array() += 0.01;
+  Eigen::Matrix3Xd F(3, 4), P(3, 4);
+  F.setZero();
+  F.row(2).setConstant(m.total_mass * 9.81 / 4);
+  P.setRandom();
+  pb::adaptation::PlannedContacts pc{&F, &P, nullptr};
+  const Eigen::VectorXd kp = Eigen::VectorXd::Constant(m.nj, 100), kd = Eigen::VectorXd::Constant(m.nj, 20);
+  const Eigen::VectorXd kph = Eigen::VectorXd::Constant(m.nj, 150), kdh = Eigen::VectorXd::Constant(m.nj, 10);
+  int k = 0;
+  for (auto _ : state) {
+    in.q[1] += 1e-3 * in.v[1];
+    pb::adaptation::evaluateSnapshot(m, am, s[k & 1], in.q, in.v);
+    pb::adaptation::adaptGains(m, am, ad, s[(k + 1) & 1], s[k & 1], q_des, pc, kp, kd, kph, kdh);
+    benchmark::DoNotOptimize(ad.kd_h.data());
+    ++k;
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_Adaptation)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TickFixed)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TickAdaptive)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_MAIN();
