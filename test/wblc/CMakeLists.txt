@@ -19,3 +19,16 @@ add_executable(test_wblc_alloc test_wblc_alloc.cpp)
 target_link_libraries(test_wblc_alloc PRIVATE pb_wblc GTest::gtest_main)
 target_compile_definitions(test_wblc_alloc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_wblc_alloc DISCOVERY_TIMEOUT 60)
+
+# Closed loop through the real host: needs the pushbench CLI and the plugin.
+if(TARGET pushbench AND TARGET wblc_fixed)
+  add_executable(test_wblc_closed_loop test_wblc_closed_loop.cpp)
+  target_link_libraries(test_wblc_closed_loop PRIVATE GTest::gtest_main)
+  target_compile_definitions(test_wblc_closed_loop PRIVATE
+    PB_PUSHBENCH_EXE="$<TARGET_FILE:pushbench>"
+    PB_WBLC_FIXED_SO="$<TARGET_FILE:wblc_fixed>"
+    PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PB_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+  add_dependencies(test_wblc_closed_loop pushbench wblc_fixed)
+  gtest_discover_tests(test_wblc_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 170 LABELS closed_loop)
+endif()

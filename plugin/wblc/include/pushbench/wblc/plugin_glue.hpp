@@ -43,6 +43,31 @@ struct CreateContext {
   std::string config_text, config_path;
 };
 
+// ABI state (world-frame base twist, host joint order) -> model RobotInput
+// (q = [p, quat wxyz, joints], v = [R^T v_world, R^T w_world, qd], model order).
+// host_to_model[i] is the model index of host joint i. Does not allocate.
+inline void stateToInput(const pb_state& s, const std::vector<int>& host_to_model, RobotInput& in) {
+  in.time = s.time;
+  Eigen::Quaterniond qb(s.base_orientation[0], s.base_orientation[1], s.base_orientation[2], s.base_orientation[3]);
+  const double norm = qb.norm();
+  if (!(norm > 0.5 && norm < 1.5)) throw std::invalid_argument("plugin: state: base_orientation is not a unit quaternion");
+  qb.normalize();
+  const Eigen::Matrix3d R = qb.toRotationMatrix();
+  const Eigen::Map<const Eigen::Vector3d> vw(s.base_linear_velocity), ww(s.base_angular_velocity);
+  in.q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s.base_position);
+  in.q[3] = qb.w();
+  in.q[4] = qb.x();
+  in.q[5] = qb.y();
+  in.q[6] = qb.z();
+  in.v.head<3>().noalias() = R.transpose() * vw;
+  in.v.segment<3>(3).noalias() = R.transpose() * ww;
+  for (std::size_t i = 0; i < host_to_model.size(); ++i) {
+    const int m = host_to_model[i];
+    in.q[7 + m] = s.q[i];
+    in.v[6 + m] = s.qd[i];
+  }
+}
+
 namespace glue_detail {
 
 inline void copyError(const char* msg, char* error, uint32_t cap) {
@@ -64,25 +89,7 @@ struct Instance {
   void fill(const pb_state* s) {
     if (!s) throw std::invalid_argument("plugin: state: null pointer");
     if (s->num_joints != nj) throw std::invalid_argument("plugin: state: num_joints " + std::to_string(s->num_joints) + ", expected " + std::to_string(nj));
-    in.time = s->time;
-    Eigen::Quaterniond qb(s->base_orientation[0], s->base_orientation[1], s->base_orientation[2], s->base_orientation[3]);
-    const double norm = qb.norm();
-    if (!(norm > 0.5 && norm < 1.5)) throw std::invalid_argument("plugin: state: base_orientation is not a unit quaternion");
-    qb.normalize();
-    const Eigen::Matrix3d R = qb.toRotationMatrix();
-    const Eigen::Map<const Eigen::Vector3d> vw(s->base_linear_velocity), ww(s->base_angular_velocity);
-    in.q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s->base_position);
-    in.q[3] = qb.w();
-    in.q[4] = qb.x();
-    in.q[5] = qb.y();
-    in.q[6] = qb.z();
-    in.v.head<3>().noalias() = R.transpose() * vw;
-    in.v.segment<3>(3).noalias() = R.transpose() * ww;
-    for (uint32_t i = 0; i < nj; ++i) {
-      const int m = host_to_model[i];
-      in.q[7 + m] = s->q[i];
-      in.v[6 + m] = s->qd[i];
-    }
+    stateToInput(*s, host_to_model, in);
   }
 };
 
