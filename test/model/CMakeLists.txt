@@ -37,3 +37,11 @@ if(PUSHBENCH_ORACLE_TESTS)
     message(STATUS "pb_model: DART 6.12 not found, oracle tests skipped")
   endif()
 endif()
+
+# Cross-check with the simulated robot, when world/sim is part of the build.
+if(TARGET pb_world_sim)
+  add_executable(test_model_vs_world test_model_vs_world.cpp)
+  target_link_libraries(test_model_vs_world PRIVATE pb_model pb_world_sim GTest::gtest_main)
+  target_compile_definitions(test_model_vs_world PRIVATE PUSHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_model_vs_world)
+endif()

@@ -22,6 +22,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 namespace pb::model {
@@ -162,21 +163,30 @@ SpatialInertia linkInertia(const urdf::Link& link, const std::string& src) {
 Model buildModelFromUrdfString(const std::string& xml, const std::string& src) {
   const RawInfo raw = checkRawDocument(xml, src);
 
-  // urdfdom reports through console_bridge: capture instead of printing.
-  CaptureHandler capture;
-  const console_bridge::LogLevel old_level = console_bridge::getLogLevel();
-  console_bridge::useOutputHandler(&capture);
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+  // urdfdom reports through console_bridge: capture instead of printing. The
+  // handler is static because console_bridge keeps a pointer to it as its
+  // "previous" handler after the restore; the mutex serialises the global state.
+  static std::mutex console_mutex;
+  static CaptureHandler capture;
   urdf::ModelInterfaceSharedPtr urdf_model;
-  try {
-    urdf_model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    capture.last = e.what();
+  std::string urdf_message;
+  {
+    std::lock_guard<std::mutex> lock(console_mutex);
+    capture.last.clear();
+    const console_bridge::LogLevel old_level = console_bridge::getLogLevel();
+    console_bridge::useOutputHandler(&capture);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+    try {
+      urdf_model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      capture.last = e.what();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    console_bridge::setLogLevel(old_level);
+    urdf_message = capture.last;
   }
-  console_bridge::restorePreviousOutputHandler();
-  console_bridge::setLogLevel(old_level);
   if (!urdf_model) {
-    std::string msg = capture.last.empty() ? "urdfdom could not parse the document" : capture.last;
+    std::string msg = urdf_message.empty() ? "urdfdom could not parse the document" : urdf_message;
     for (char& c : msg)
       if (c == '\n' || c == '\r') c = ' ';
     fail(src, "urdf", msg);
