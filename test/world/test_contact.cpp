@@ -125,6 +125,46 @@ TEST(WorldContact, BoxOnTerrainStepAndFrictionLimit) {
   }
 }
 
+namespace {
+
+// Newton for the whole robot, one substep per step: the contact forces read back
+// (feedback of every contact joint), the harness wrench, gravity and nothing else
+// change the total momentum: M (v_com+ - v_com) / h = sum F_contact + F_harness + M g.
+void expectMomentumBalance(World& w, int steps, const Eigen::VectorXd& tau, double& worst_rel, int& contact_steps) {
+  std::vector<std::string> owners;
+  for (const auto& b : w.bodies()) owners.push_back(b.link);
+  const double m = w.totalMass(), h = 1e-3, mg = m * 9.81;
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::Vector3d p0 = m * w.centerOfMassVelocity();
+    w.setJointTorques(tau);
+    w.step();
+    Eigen::Vector3d f = w.harnessWrench().head<3>() + Eigen::Vector3d(0, 0, -mg);
+    bool any = false;
+    for (const auto& c : w.contacts(owners)) {
+      f += c.force_world;
+      any = any || c.in_contact;
+    }
+    contact_steps += any;
+    const Eigen::Vector3d dp = m * w.centerOfMassVelocity() - p0;
+    worst_rel = std::max(worst_rel, (dp / h - f).norm() / mg);
+  }
+}
+
+}  // namespace
+
+TEST(WorldContact, ContactForcesReadBackBalanceTheMomentumChange) {
+  HarnessSettings hs;
+  hs.enabled = true;
+  hs.release_time = 0.2;
+  World w(writeUrdf("biped", bipedUrdf()), PhysicsSettings(), hs);
+  w.setInitialState(Eigen::Vector3d(0, 0, 0.73), Eigen::Quaterniond::Identity(), Eigen::Vector4d(0.3, 0.6, -0.2, 0.4));
+  double worst = 0.0;
+  int contact_steps = 0;
+  expectMomentumBalance(w, 1500, Eigen::Vector4d(2, -3, 1, 4), worst, contact_steps);
+  EXPECT_GT(contact_steps, 500);
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(WorldContact, Draco2FallsWithoutTorques) {
   const std::string path = std::string(PUSHBENCH_SOURCE_DIR) + "/robots/draco2/draco2.urdf";
   if (!std::ifstream(path)) GTEST_SKIP() << "no " << path;
@@ -156,7 +196,11 @@ TEST(WorldContact, Draco2FallsWithoutTorques) {
     w.setInitialState(Eigen::Vector3d(0, 0, z0), Eigen::Quaterniond::Identity(), q);
     for (int i = 0; i < 200; ++i) w.step();
     EXPECT_NEAR(w.state().base_position.z(), z0, 0.03) << "held by the harness";
-    for (int i = 0; i < 1300; ++i) w.step();
+    double worst = 0.0;
+    int contact_steps = 0;
+    expectMomentumBalance(w, 1300, Eigen::VectorXd::Zero(10), worst, contact_steps);
+    EXPECT_GT(contact_steps, 1000);
+    EXPECT_LT(worst, 1e-9) << "momentum balance with the contact forces read back";
     EXPECT_LT(w.state().base_position.z(), z0 - 0.2) << "falls after release";
     EXPECT_GT(w.state().base_position.z(), 0.0) << "stays above the ground";
   }

@@ -358,23 +358,6 @@ TEST(WorldDynamics, HingeAngleAndTorqueFollowTheUrdfAxisConvention) {
 
 namespace {
 
-// Base box on two two-link legs with sphere feet: contacts, limits and random torques.
-std::string bipedUrdf() {
-  std::string legs;
-  for (const char* side : {"l", "r"}) {
-    const std::string s = side, y = s == "l" ? "0.1" : "-0.1";
-    legs += "<link name=\"" + s + "Thigh\">" + inertial("1", "0 0 -0.15") + "</link>"
-            "<link name=\"" + s + "Shank\">" + inertial("0.8", "0 0 -0.15") +
-            "<collision><origin xyz=\"0 0 -0.3\"/><geometry><sphere radius=\"0.03\"/></geometry></collision></link>"
-            "<joint name=\"" + s + "Hip\" type=\"revolute\"><parent link=\"base\"/><child link=\"" + s + "Thigh\"/>"
-            "<origin xyz=\"0 " + y + " -0.1\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"50\" velocity=\"10\"/></joint>"
-            "<joint name=\"" + s + "Knee\" type=\"revolute\"><parent link=\"" + s + "Thigh\"/><child link=\"" + s + "Shank\"/>"
-            "<origin xyz=\"0 0 -0.3\"/><axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"2\" effort=\"50\" velocity=\"10\"/></joint>";
-  }
-  return robot("<link name=\"base\">" + inertial("5", "0 0 0", "0 0 0", "0.05", "0.05", "0.05") +
-               "<collision><geometry><box size=\"0.2 0.3 0.2\"/></geometry></collision></link>" + legs);
-}
-
 // One step with random torques; the resulting state as raw doubles.
 void stepRandom(World& w, std::mt19937& rng, std::vector<double>& out) {
   std::uniform_real_distribution<double> u(-8.0, 8.0);
