@@ -1,0 +1,103 @@
+// A closed loop without the host's run loop: a scenario's ODE world driven by
+// a WblcController through the plugin glue's state conversion. Used to record
+// realistic QPs (wblc_record_qps) and states for bench_wblc. Disturbances of the
+// scenario are not applied (stand-up runs only).
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pushbench/host/scenario.hpp"
+#include "pushbench/wblc/plugin_glue.hpp"
+#include "pushbench/world/world.hpp"
+
+namespace wblc_bench {
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+struct SimDriver {
+  pb::host::Scenario sc;
+  pb::world::World world;
+  pb::wblc::WblcController ctrl;
+  std::vector<int> host_to_model;
+  std::vector<double> q, qd, tau;
+  Eigen::VectorXd tau_model, tau_host;
+  pb::wblc::RobotInput in;
+  pb_state state{};
+
+  static pb::wblc::CreateContext context(const pb::host::Scenario& s, const pb::world::World& w) {
+    pb::wblc::CreateContext c;
+    c.urdf_text = w.urdfText();
+    c.urdf_path = w.urdfPath();
+    c.joint_names = w.jointNames();
+    c.contact_frames = s.contact_frames;
+    c.gravity = s.physics.gravity;
+    c.control_period = s.physics.control_period;
+    c.config_text = s.controller_config_text;
+    c.config_path = s.controller_config_path;
+    return c;
+  }
+
+  explicit SimDriver(const std::string& scenario_path)
+      : sc(pb::host::loadScenario(scenario_path)),
+        world(sc.robot, sc.physics, sc.harness),
+        ctrl(context(sc, world)) {
+    const auto& names = world.jointNames();
+    Eigen::VectorXd q0 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size()));
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const auto it = sc.initial_q.find(names[i]);
+      if (it != sc.initial_q.end()) q0[static_cast<Eigen::Index>(i)] = it->second;
+      host_to_model.push_back(ctrl.model().jointId(names[i]));
+    }
+    world.setInitialState(sc.base_position, sc.base_orientation, q0);
+    q.resize(names.size());
+    qd.resize(names.size());
+    tau_model = Eigen::VectorXd::Zero(ctrl.model().nj);
+    tau_host = tau_model;
+    in = ctrl.wblc().makeInput();
+    state.struct_size = sizeof state;
+    state.num_joints = static_cast<uint32_t>(names.size());
+    observe();
+    ctrl.reset(in);
+  }
+
+  // World state -> pb_state (as the host fills it) -> RobotInput.
+  void observe() {
+    const pb::world::RobotState s = world.state();
+    state.time = s.time;
+    for (int k = 0; k < 3; ++k) {
+      state.base_position[k] = s.base_position[k];
+      state.base_linear_velocity[k] = s.base_linear_velocity[k];
+      state.base_angular_velocity[k] = s.base_angular_velocity[k];
+    }
+    state.base_orientation[0] = s.base_orientation.w();
+    state.base_orientation[1] = s.base_orientation.x();
+    state.base_orientation[2] = s.base_orientation.y();
+    state.base_orientation[3] = s.base_orientation.z();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      q[i] = s.q[static_cast<Eigen::Index>(i)];
+      qd[i] = s.qd[static_cast<Eigen::Index>(i)];
+    }
+    state.q = q.data();
+    state.qd = qd.data();
+    pb::wblc::stateToInput(state, host_to_model, in);
+  }
+
+  // One control period: controller tick at the current state, then physics.
+  void tick() {
+    observe();
+    ctrl.step(in, tau_model.data());
+    for (std::size_t i = 0; i < host_to_model.size(); ++i) tau_host[static_cast<Eigen::Index>(i)] = tau_model[host_to_model[i]];
+    world.setJointTorques(tau_host);
+    world.step();
+  }
+};
+
+}  // namespace wblc_bench
