@@ -3,11 +3,13 @@
 //   Valkyrie-sized: n = 34 + 12 + 12 = 58, m_eq = 6 + 12, m_in = 2 x 18 + 2 x 28 = 92
 // and dense random problems of the Draco2 size. Each benchmark cycles through
 // 32 problems; counters: p50_us / p90_us = median / 90th percentile of the
-// single-solve times, iters = mean active-set changes per solve.
+// single-solve times, iters = mean iterations per solve (GI: adds + drops,
+// SLSQP: function evaluations), drops = mean GI drops per solve.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <type_traits>
 #include <vector>
 
 #include "pushbench/qp/goldfarb_idnani.hpp"
@@ -42,7 +44,7 @@ void run(benchmark::State& state, Kind kind) {
   std::vector<double> times;
   times.reserve(1 << 16);
   std::size_t i = 0;
-  long iterations = 0, failures = 0;
+  long iterations = 0, failures = 0, drops = 0;
   for (auto _ : state) {
     const Problem& p = ps[i++ % ps.size()];
     const auto t0 = std::chrono::steady_clock::now();
@@ -52,6 +54,7 @@ void run(benchmark::State& state, Kind kind) {
     if (times.size() < times.capacity())
       times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     iterations += r.iterations;
+    if constexpr (std::is_same_v<SolverT, GoldfarbIdnaniSolver>) drops += solver.dropped();
     failures += s != Status::Optimal;
   }
   std::sort(times.begin(), times.end());
@@ -61,6 +64,8 @@ void run(benchmark::State& state, Kind kind) {
   }
   state.counters["iters"] = static_cast<double>(iterations) / std::max<double>(1, i);
   state.counters["failures"] = static_cast<double>(failures);
+  if constexpr (std::is_same_v<SolverT, GoldfarbIdnaniSolver>)
+    state.counters["drops"] = static_cast<double>(drops) / std::max<double>(1, i);
 }
 
 void BM_GoldfarbIdnani_Draco2(benchmark::State& s) { run<GoldfarbIdnaniSolver>(s, Kind::Draco2); }

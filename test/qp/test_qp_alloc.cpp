@@ -75,15 +75,17 @@ TEST(QpAllocation, GoldfarbIdnaniSolveDoesNotAllocate) {
   GoldfarbIdnaniSolver gi(40, 18, 44);
   Result r;
   r.resize(40, 18, 44);
-  int optimal = 0;
+  int optimal = 0, drops = 0;
   for (const Problem& p : problems) {
     const long before = g_allocations.load();
     const Status s = gi.solve(p, r);
     const long count = g_allocations.load() - before;
     EXPECT_EQ(count, 0) << "status " << toString(s);
     optimal += s == Status::Optimal;
+    drops += gi.dropped();
   }
   EXPECT_EQ(optimal, 10);
+  EXPECT_GT(drops, 0);  // the drop path was exercised
   EXPECT_EQ(gi.solve(bad, r), Status::NotConvex);
   EXPECT_EQ(gi.solve(infeasible, r), Status::Infeasible);
 }

@@ -39,8 +39,8 @@ void GoldfarbIdnaniSolver::resize(int n, int m_eq, int m_in) {
   m_in_ = m_in;
   J_.setZero(n, n);
   R_.setZero(n, n);
-  At_eq_.setZero(n, m_eq);
-  At_in_.setZero(n, m_in);
+  np_.setZero(n);
+  Dt_.setZero(m_eq, n);
   x_.setZero(n);
   d_.setZero(n);
   z_.setZero(n);
@@ -123,6 +123,12 @@ double GoldfarbIdnaniSolver::projectNewConstraint(const double* np, int q) {
     const int i0 = first_row_[j];
     d_[j] = dot(J_.col(j).data() + i0, np + i0, n - i0);
   }
+  return rotateD(q, m_eq_);
+}
+
+double GoldfarbIdnaniSolver::rotateD(int q, int eq_from) {
+  const int n = n_;
+  const int m_rest = m_eq_ - eq_from;  // rows of Dt_ rotated along with J
   // Zero d(q+1..n-1) bottom-up with rotations of (j-1, j); rotating
   // J2 = J(:, q..) keeps J2 J2' (= H_A) unchanged, so doing it before knowing
   // whether p is added is harmless. The value carried into rotation j is
@@ -151,6 +157,8 @@ double GoldfarbIdnaniSolver::projectNewConstraint(const double* np, int q) {
     const int i0 = std::min(first_row_[j - 1], first_row_[j]);
     first_row_[j - 1] = first_row_[j] = i0;
     rotateColumns(J_.col(j - 1).data(), J_.col(j).data(), i0, n, c, s);
+    if (m_rest > 0)
+      rotateColumns(Dt_.col(j - 1).data() + eq_from, Dt_.col(j).data() + eq_from, 0, m_rest, c, s);
   }
   const double dq = (q == n - 1 || norm[q + 1] == 0.0) ? d_[q] : scale * norm[q];
   d_[q] = dq;
@@ -159,12 +167,14 @@ double GoldfarbIdnaniSolver::projectNewConstraint(const double* np, int q) {
 }
 
 void GoldfarbIdnaniSolver::backSolveR(int q) {
-  for (int j = 0; j < q; ++j) r_[j] = d_[j];
+  double* __restrict r = r_.data();
+  const double* __restrict d = d_.data();
+  for (int j = 0; j < q; ++j) r[j] = d[j];
   for (int j = q - 1; j >= 0; --j) {
-    const double* rj = R_.col(j).data();
-    r_[j] /= rj[j];
-    const double v = r_[j];
-    for (int i = 0; i < j; ++i) r_[i] -= v * rj[i];
+    const double* __restrict rj = R_.col(j).data();
+    r[j] /= rj[j];
+    const double v = r[j];
+    for (int i = 0; i < j; ++i) r[i] -= v * rj[i];
   }
 }
 
@@ -209,8 +219,12 @@ void GoldfarbIdnaniSolver::finish(const Problem& p, Result& result, Status statu
   result.active.setZero();
   result.multipliers_in.setZero();
   result.multipliers_eq.setZero();
-  if (!x_.allFinite() || status == Status::NotConvex) x_.setZero();
-  if (!x_.allFinite()) result.status = Status::NumericalError;
+  if (!x_.allFinite() || !u_.head(q).allFinite()) {  // overflow in a near-dependent step
+    result.status = Status::NumericalError;
+    x_.setZero();
+    q = 0;
+  }
+  if (status == Status::NotConvex) x_.setZero();
   result.x = x_;
   Hx_.noalias() = p.H * x_;
   result.objective = 0.5 * x_.dot(Hx_) + p.c.dot(x_);
@@ -243,28 +257,38 @@ Status GoldfarbIdnaniSolver::solve(const Problem& p, Result& result) {
   in_active_.setZero();
   R_.setZero();
   int q = 0, iterations = 0;
+  drops_ = 0;
   x_.setZero();
 
   if (!factorize(p.H)) {
     finish(p, result, Status::NotConvex, 0, 0);
     return result.status;
   }
-  if (m_eq > 0) At_eq_ = p.A_eq.transpose();
-  if (m_in > 0) At_in_ = p.A_in.transpose();
 
   // Unconstrained minimum x = -H^-1 c = -J J' c.
   d_.noalias() = J_.transpose() * p.c;
   x_.noalias() = -J_ * d_;
 
   // Equalities first: full steps, their multipliers may take any sign and no
-  // inequality is active yet, so no dual step-length limit applies.
+  // inequality is active yet, so no dual step-length limit applies. Row i of
+  // Dt = A_eq J is J'a_i; the rotations of each add are applied to the rows of
+  // the equalities still to come, which replaces recomputing J'a_i.
+  if (m_eq > 0) {
+    for (int j = 0; j < n; ++j) {
+      const int i0 = first_row_[j];
+      if (i0 == n - 1 || J_.col(j).tail(n - i0 - 1).isZero(0.0))
+        Dt_.col(j) = p.A_eq.col(j) * J_(j, j);  // diagonal J: a column scaling
+      else
+        Dt_.col(j).noalias() = p.A_eq.middleCols(i0, n - i0) * J_.col(j).tail(n - i0);
+    }
+  }
   for (int i = 0; i < m_eq; ++i) {
-    const double* np = At_eq_.col(i).data();
-    const double h = projectNewConstraint(np, q);
-    const double s = dot(np, x_.data(), n) - p.b_eq[i];
+    for (int j = 0; j < n; ++j) d_[j] = Dt_(i, j);
+    const double h = rotateD(q, i + 1);
+    const double s = p.A_eq.row(i).dot(x_) - p.b_eq[i];
     const double dnorm = d_.norm();
     if (!(std::abs(h) > dependence_tol * dnorm)) {
-      const double scale = std::abs(p.b_eq[i]) + At_eq_.col(i).norm() * x_.norm();
+      const double scale = std::abs(p.b_eq[i]) + p.A_eq.row(i).norm() * x_.norm();
       const bool consistent = std::abs(s) <= 1e3 * feasibility_tol * scale;
       if (consistent && skip_redundant_equalities) continue;
       finish(p, result, consistent ? Status::NumericalError : Status::Infeasible, q, iterations);
@@ -282,12 +306,12 @@ Status GoldfarbIdnaniSolver::solve(const Problem& p, Result& result) {
   }
   const int q_eq = q;
 
-  for (int i = 0; i < m_in; ++i) row_norm_[i] = At_in_.col(i).norm();
+  if (m_in > 0) row_norm_ = p.A_in.rowwise().norm();
 
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (;;) {
     // Step 1: the most violated inequality (slack scaled by the row norm).
-    s_.noalias() = At_in_.transpose() * x_;
+    s_.noalias() = p.A_in * x_;
     s_ -= p.b_in;
     const double xnorm = x_.norm();
     int ip = -1;
@@ -311,7 +335,8 @@ Status GoldfarbIdnaniSolver::solve(const Problem& p, Result& result) {
       return result.status;
     }
 
-    const double* np = At_in_.col(ip).data();
+    np_ = p.A_in.row(ip).transpose();  // contiguous copy of the normal
+    const double* np = np_.data();
     double sp = s_[ip];
     double up = 0.0;  // multiplier of the candidate p
     for (;;) {
@@ -347,6 +372,7 @@ Status GoldfarbIdnaniSolver::solve(const Problem& p, Result& result) {
         in_active_[active_[k] - m_eq] = 0;
         dropConstraint(k, q);
         --q;
+        ++drops_;
         continue;
       }
       // Full step t2 makes p active.
@@ -368,6 +394,7 @@ Status GoldfarbIdnaniSolver::solve(const Problem& p, Result& result) {
       in_active_[active_[k] - m_eq] = 0;
       dropConstraint(k, q);
       --q;
+      ++drops_;
     }
   }
 }

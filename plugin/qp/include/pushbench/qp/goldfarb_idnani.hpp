@@ -43,21 +43,28 @@ class GoldfarbIdnaniSolver final : public Solver {
   // (multiplier 0) and the solve continues.
   bool skip_redundant_equalities = false;
 
+  // Inequalities dropped from the active set during the last solve
+  // (Result::iterations counts adds and drops).
+  int dropped() const { return drops_; }
+
  private:
   bool factorize(const Eigen::MatrixXd& H);  // J = L^-T; false if not PD
   // d = J'n_p, rotated so that d(q+1..) = 0; returns d(q) = +-|J2'n_p|.
   double projectNewConstraint(const double* np, int q);
+  // The rotation part of projectNewConstraint for a given d_; also rotates
+  // the rows eq_from.. of Dt_ (the equalities not yet added).
+  double rotateD(int q, int eq_from);
   void backSolveR(int q);                    // r = R^-1 d(0..q-1)
   void addConstraint(int q);                 // R(:,q) = d(0..q)
   void dropConstraint(int k, int q);         // remove active position k of q
   void finish(const Problem& problem, Result& result, Status status, int q, int iterations);
 
   int n_ = -1, m_eq_ = -1, m_in_ = -1;
+  int drops_ = 0;
   Eigen::MatrixXd J_;      // [n x n] L^-T Q
   Eigen::MatrixXd R_;      // [n x n] upper triangular, first q columns used
-  Eigen::MatrixXd At_eq_;  // [n x m_eq] A_eq' (contiguous normals)
-  Eigen::MatrixXd At_in_;  // [n x m_in] A_in'
-  Eigen::VectorXd x_, d_, z_, r_, u_, s_, row_norm_, Hx_;
+  Eigen::MatrixXd Dt_;     // [m_eq x n] A_eq J, kept rotated during the equality phase
+  Eigen::VectorXd x_, d_, z_, r_, u_, s_, row_norm_, Hx_, np_;
   Eigen::VectorXi active_;     // [n] constraint id per active position: eq i -> i, in i -> m_eq + i
   Eigen::VectorXi in_active_;  // [m_in] 1 if inequality i is active
   Eigen::VectorXi first_row_;  // [n] J(i, j) == 0 for i < first_row_[j]
