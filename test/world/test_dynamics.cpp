@@ -290,6 +290,37 @@ TEST(WorldDynamics, PendulumPeriodMatchesSmallAngleTheory) {
   EXPECT_NEAR(measured, period, 0.01 * period);
 }
 
+TEST(WorldDynamics, ViscousJointDampingDecaysTheRate) {
+  // Zero gravity, bob on a hinge of a held 1000 kg base: after a torque impulse the
+  // rate decays as (1 - h d / I)^n (explicit damping torque -d qd each substep).
+  // The held base still recoils (m / M = 1e-3): measured 1.0e-3 relative, tolerance 2e-3.
+  const std::string text = robot(
+      "<link name=\"base\">" + inertial("1000", "0 0 0", "0 0 0", "4000", "4000", "4000") + "</link>"
+      "<link name=\"bob\">" + inertial("1", "0 0 -0.5", "0 0 0", "1e-4", "1e-4", "1e-4") + "</link>"
+      "<joint name=\"pivot\" type=\"continuous\"><parent link=\"base\"/><child link=\"bob\"/><axis xyz=\"0 1 0\"/></joint>");
+  PhysicsSettings p = zeroGravity();
+  p.joint_damping = 0.5;
+  p.substeps = 2;
+  HarnessSettings hs;
+  hs.enabled = true;
+  hs.stiffness = 1e7;
+  hs.damping = 2e5;
+  hs.angular_stiffness = 1e8;  // the base barely reacts (the harness is implicit, so this is stable)
+  hs.angular_damping = 1e6;
+  World w(writeUrdf("damping", text), p, hs);
+  w.setInitialState(Eigen::Vector3d(0, 0, 2), Eigen::Quaterniond::Identity(), Eigen::VectorXd::Zero(1));
+  w.setJointTorques(Eigen::VectorXd::Constant(1, 10.0));
+  w.step();
+  w.setJointTorques(Eigen::VectorXd::Zero(1));
+  const double qd0 = w.state().qd[0];
+  ASSERT_GT(qd0, 0.0);
+  const int n = 500;
+  for (int i = 0; i < n; ++i) w.step();
+  const double inertia = 0.25 + 1e-4, h = 0.5e-3;
+  const double expected = qd0 * std::pow(1.0 - h * p.joint_damping / inertia, 2 * n);  // ~ e^-1
+  EXPECT_NEAR(w.state().qd[0], expected, 2e-3 * expected);
+}
+
 TEST(WorldDynamics, HingeAngleAndTorqueFollowTheUrdfAxisConvention) {
   // Tilted unnormalised axis and a rotated joint origin; independent FK below.
   const std::string text = robot(
