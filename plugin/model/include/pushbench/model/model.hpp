@@ -120,7 +120,7 @@ struct Data {
   // intermediate results kept by the algorithms (read-only for callers)
   std::vector<Eigen::Isometry3d> liMi;    // body pose in its parent body frame (forwardKinematics)
   std::vector<Eigen::Vector3d> axis_world;  // joint axis in world axes, [nbodies], entry 0 unused
-  std::vector<SpatialInertia> Ycrb;       // composite inertias, body frames (crba)
+  std::vector<SpatialInertia> Ycrb;       // composite inertias about the base origin, world axes (crba)
   std::vector<SpatialInertia> Y_G;        // composite inertias about the CoM, world axes (centroidalMomentum)
   std::vector<Vector6d> h_sub;            // subtree momenta about the CoM, world axes (centroidalMomentum)
   std::vector<Vector6d> v_G;              // body velocities as world twists at the CoM point (centroidalMomentum)
