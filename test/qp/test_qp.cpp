@@ -227,6 +227,39 @@ TEST(QpWblcShaped, TorqueLimitsBind) {
   EXPECT_GE(total_active, 6);
 }
 
+TEST(QpRobustness, IllConditionedHessian) {
+  // cond(H) = 1e8: GI still meets the KKT tolerance and agrees with SLSQP.
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    Problem p = testing::randomFeasible(40, 18, 44, seed);
+    testing::Rng rng(1000 + seed);
+    p.H = testing::randomSpd(40, 1e-4, 1e4, rng);
+    expectAgreement(p, "cond 1e8 seed " + std::to_string(seed));
+  }
+}
+
+TEST(QpRobustness, ScalingCostOrConstraintsKeepsSolution) {
+  const Problem base = testing::draco2Like(3);
+  GoldfarbIdnaniSolver gi;
+  Result r0, r;
+  ASSERT_EQ(gi.solve(base, r0), Status::Optimal);
+  for (double k : {1e-6, 1e6}) {
+    Problem a = base;  // same minimizer, multipliers scale by k
+    a.H *= k;
+    a.c *= k;
+    ASSERT_EQ(gi.solve(a, r), Status::Optimal) << k;
+    EXPECT_LT(relErr(r.x, r0.x), 1e-10) << k;
+    EXPECT_LT(relErr(r.multipliers_in / k, r0.multipliers_in), 1e-9) << k;
+    Problem b = base;  // same feasible set, multipliers scale by 1/k
+    b.A_eq *= k;
+    b.b_eq *= k;
+    b.A_in *= k;
+    b.b_in *= k;
+    ASSERT_EQ(gi.solve(b, r), Status::Optimal) << k;
+    EXPECT_LT(relErr(r.x, r0.x), 1e-10) << k;
+    EXPECT_EQ(r.active, r0.active) << k;
+  }
+}
+
 // --- statuses -----------------------------------------------------------------
 
 void expectStatus(const Problem& p, Status expected, const std::string& what) {
