@@ -258,3 +258,80 @@ TEST(WblcGlue, AbiTableRunsWblcFixed) {
   EXPECT_EQ(api.create(&ci, err, sizeof err), nullptr);
   EXPECT_NE(std::string(err).find("qp.kp_h: expected a number, got 'nope'"), std::string::npos) << err;
 }
+
+TEST(WblcDraco, MassWeightedJointPd) {
+  auto w = makeDraco("", "  form: plain\n", "  form: mass_weighted\n");
+  RobotInput in = draco_test::standInput(*w);
+  w->reset(in);
+  in.q[7 + 2] += 0.03;
+  in.v[6 + 4] = 0.2;
+  in.time = 3.0;
+  Eigen::VectorXd tau(w->model().nj);
+  ASSERT_TRUE(w->step(in, tau.data()));
+  const auto& m = w->model();
+  const TickOutput& o = w->last();
+  pm::Data d(m);
+  pm::forwardKinematics(m, d, in.q, in.v);
+  pm::crba(m, d, in.q);
+  Eigen::VectorXd pd = Eigen::VectorXd::Zero(m.nv);
+  const Eigen::VectorXd e = pm::difference(m, in.q, o.q_des).tail(m.nj);
+  pd.tail(m.nj) = w->jointKp().cwiseProduct(e) + w->jointKd().cwiseProduct(o.qd_des.tail(m.nj) - in.v.tail(m.nj));
+  const Eigen::VectorXd expect = (d.M.selfadjointView<Eigen::Upper>() * pd).tail(m.nj);
+  EXPECT_LT((o.tau_cmd - o.tau_ff - expect).norm(), 1e-8 * (1.0 + expect.norm()));
+}
+
+// Valkyrie: surface contacts (6-D wrenches in the CWC) on the real 28-DoF model.
+TEST(WblcValkyrie, SurfaceContactTickSatisfiesDynamicsAndCwc) {
+  const std::string up = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
+  const std::string cp = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/wblc.yaml";
+  // CoM held at its reset value (move far ahead): small errors, quasi-static support.
+  std::string cfg = draco_test::readFile(cp);
+  cfg.replace(cfg.find("start: 0.0, duration: 2.0"), 25, "start: 100., duration: 2.0");
+  auto w = makeWblc(cfg, cp, draco_test::readFile(up), up, Eigen::Vector3d(0, 0, -9.81), 1e-3);
+  const auto& m = w->model();
+  RobotInput in = w->makeInput();
+  for (const char* side : {"left", "right"}) {
+    in.q[7 + m.jointId(std::string(side) + "HipPitch")] = -0.6;
+    in.q[7 + m.jointId(std::string(side) + "KneePitch")] = 1.2;
+    in.q[7 + m.jointId(std::string(side) + "AnklePitch")] = -0.6;
+  }
+  {
+    pm::Data d(m);
+    pm::forwardKinematics(m, d, in.q, in.v);
+    in.q[2] -= pm::framePlacement(m, d, m.frameId("leftCOP_Frame")).translation().z();
+  }
+  w->reset(in);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (int i = 0; i < in.v.size(); ++i) in.v[i] = u(rng);
+  in.time = 1.5;
+  Eigen::VectorXd tau(m.nj);
+  ASSERT_TRUE(w->step(in, tau.data()));
+  const TickOutput& o = w->last();
+  pm::Data d(m);
+  pm::forwardKinematics(m, d, in.q, in.v);
+  Eigen::VectorXd gen = pm::rnea(m, d, in.q, in.v, o.qdd_star);
+  pm::Matrix6Xd J6(6, m.nv);
+  const auto cwc = surfaceWrenchCone(0.636, 0.135, 0.08);
+  Eigen::Vector3d fsum = Eigen::Vector3d::Zero();
+  for (const ContactOutput& c : o.contacts) {
+    const int fid = m.frameId(c.frame);
+    pm::frameJacobian(m, d, fid, J6);
+    pm::Vector6d wrench;
+    wrench << c.force, c.torque;
+    gen -= J6.transpose() * wrench;
+    fsum += c.force;
+    // The wrench, in the contact frame, is inside the CWC and below the cap.
+    const Eigen::Matrix3d R = pm::framePlacement(m, d, fid).rotation();
+    pm::Vector6d wl;
+    wl << R.transpose() * c.force, R.transpose() * c.torque;
+    EXPECT_GE((cwc * wl).minCoeff(), -1e-6) << c.frame;
+    EXPECT_LE(wl[2], 1500.0 + 1e-6);
+    EXPECT_GT(wl[2], 0.2 * m.total_mass * 9.81);  // both feet carry load
+  }
+  const double scale = 1.0 + o.tau_ff.norm();
+  EXPECT_LT(gen.head<6>().norm(), 1e-7 * scale);
+  EXPECT_LT((gen.tail(m.nj) - o.tau_ff).norm(), 1e-7 * scale);
+  pm::centerOfMass(m, d);
+  EXPECT_LT((fsum - m.total_mass * (d.J_com * o.qdd_star + d.dJcom_v - m.gravity)).norm(), 1e-6 * m.total_mass * 9.81);
+}

@@ -1,0 +1,34 @@
+# WBLC (fixed gains) for Valkyrie: surface contacts with the full contact wrench
+# cone (Caron et al. 2015). Keys: docs/wblc.md. Figures: paper-notes section 1
+# (rectangle 0.27 x 0.16 m centred on the COP frames, friction 0.636, cap 1500 N).
+joint_pd:
+  form: plain
+  kp: 100
+  kd: 20
+qp:
+  solver: goldfarb_idnani
+  kp_h: 150
+  kd_h: 10
+  w_qddot: 100
+  w_force: 0.1
+  w_force_normal: 0.001
+  w_contact_acc: 1000
+  torque_limits: true
+ik:
+  pinv_threshold: 1.0e-3
+tasks:
+  - {name: com, type: com, kp: 100, kd: 20}
+  - {name: pelvis, type: base_orientation, kp: 100, kd: 20}
+  - {name: posture, type: joint_posture, kp: 100, kd: 20}   # torso, neck and arms hold their reset pose
+contacts:
+  defaults: {type: surface, mu: 0.636, f_min: 0.0, f_max: 1500.0, half_length: 0.135, half_width: 0.08}
+  list:
+    - {frame: leftCOP_Frame}
+    - {frame: rightCOP_Frame}
+reference:
+  com:
+    xy: feet_center
+    height: 0.9665     # the nominal pose's CoM height above the COP frames (docs/robots.md)
+    move: {start: 0.0, duration: 2.0, shape: min_jerk}
+  contact_ramps:
+    - {frames: all, start: 0.0, duration: 1.0, from: 0.0, to: 1.0}
