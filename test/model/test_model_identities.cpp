@@ -339,4 +339,12 @@ TEST(ModelErrors, BadStateSizesThrow) {
   Matrix6Xd J(6, m.nv);
   EXPECT_THROW(frameJacobian(m, d, 999, J), ModelError);
   EXPECT_THROW(rnea(m, d, q, v, Eigen::VectorXd::Zero(2)), ModelError);
+  // Data built for another model.
+  const Model other = buildModelFromUrdfString(randomTreeUrdf(25, {5, 0.0, true}), "random25");
+  Data wrong(other);
+  EXPECT_THROW(forwardKinematics(m, wrong, q, v), ModelError);
+  EXPECT_THROW(centerOfMass(m, wrong), ModelError);
+  EXPECT_THROW(centroidalMomentum(m, wrong), ModelError);
+  EXPECT_THROW(crba(m, wrong, q), ModelError);
+  EXPECT_THROW(frameJacobian(m, wrong, 0, J), ModelError);
 }

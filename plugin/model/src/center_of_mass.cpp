@@ -7,6 +7,7 @@
 namespace pb::model {
 
 void centerOfMass(const Model& model, Data& data) {
+  detail::checkData(model, data, "centerOfMass");
   const int nb = static_cast<int>(model.parent.size());
   const double M = model.total_mass;
   // scratch6[i] = [m_sub * c_sub (world, 3); m_sub; unused (2)]

@@ -43,6 +43,7 @@ Vector6d jointTwist(const Data& data, const Eigen::Vector3d& G, int body) {
 }  // namespace
 
 void centroidalMomentum(const Model& model, Data& data) {
+  detail::checkData(model, data, "centroidalMomentum");
   const int nb = static_cast<int>(model.parent.size());
   Eigen::Vector3d G = Eigen::Vector3d::Zero();
   for (int i = 0; i < nb; ++i) G.noalias() += model.inertias[i].mass * (data.oMb[i] * model.inertias[i].com);

@@ -25,6 +25,8 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::VectorXd& q,
   detail::checkSize("forwardKinematics", "q", q.size(), model.nq);
   detail::checkSize("forwardKinematics", "v", v.size(), model.nv);
   if (!q.allFinite() || !v.allFinite()) throw ModelError("pb_model: forwardKinematics: q or v is not finite");
+  detail::checkSize("forwardKinematics", "data (built for another model?) bodies", static_cast<Eigen::Index>(data.oMb.size()),
+                    static_cast<Eigen::Index>(model.parent.size()));
   const int nb = static_cast<int>(model.parent.size());
 
   Eigen::Isometry3d& oM0 = data.oMb[0];
@@ -73,6 +75,8 @@ namespace pb::model::detail {
 void forwardPoses(const Model& model, Data& data, const Eigen::VectorXd& q) {
   checkSize("forwardKinematics", "q", q.size(), model.nq);
   if (!q.allFinite()) throw ModelError("pb_model: forwardKinematics: q is not finite");
+  checkSize("forwardKinematics", "data (built for another model?) bodies", static_cast<Eigen::Index>(data.oMb.size()),
+            static_cast<Eigen::Index>(model.parent.size()));
   const int nb = static_cast<int>(model.parent.size());
   Eigen::Isometry3d& oM0 = data.oMb[0];
   oM0.linear() = baseRotation(q);
@@ -96,14 +100,17 @@ void forwardPoses(const Model& model, Data& data, const Eigen::VectorXd& q) {
 }
 
 void ensurePoses(const Model& model, Data& data, const Eigen::VectorXd& q) {
+  checkData(model, data, "model algorithm");
   checkSize("model algorithm", "q", q.size(), model.nq);
-  if (!(data.q_fk.array() == q.array()).all()) forwardPoses(model, data, q);
+  if (data.q_fk.size() != q.size() || !(data.q_fk.array() == q.array()).all()) forwardPoses(model, data, q);
 }
 
 void ensureKinematics(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  checkData(model, data, "model algorithm");
   checkSize("model algorithm", "q", q.size(), model.nq);
   checkSize("model algorithm", "v", v.size(), model.nv);
-  if (!(data.q_fk.array() == q.array()).all() || !(data.v_fk.array() == v.array()).all())
+  if (data.q_fk.size() != q.size() || data.v_fk.size() != v.size() || !(data.q_fk.array() == q.array()).all() ||
+      !(data.v_fk.array() == v.array()).all())
     forwardKinematics(model, data, q, v);
 }
 

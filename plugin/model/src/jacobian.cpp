@@ -52,12 +52,14 @@ Vector6d classicalBias(const Data& data, int body, const Eigen::Vector3d& r) {
 
 Eigen::Isometry3d framePlacement(const Model& model, const Data& data, int frame_id) {
   checkFrame(model, frame_id, "framePlacement");
+  detail::checkData(model, data, "framePlacement");
   const Frame& f = model.frames[frame_id];
   return data.oMb[f.body] * f.placement;
 }
 
 void frameJacobian(const Model& model, const Data& data, int frame_id, Eigen::Ref<Matrix6Xd> J) {
   checkFrame(model, frame_id, "frameJacobian");
+  detail::checkData(model, data, "frameJacobian");
   detail::checkSize("frameJacobian", "J columns", J.cols(), model.nv);
   const Frame& f = model.frames[frame_id];
   const Eigen::Vector3d p = data.oMb[f.body] * f.placement.translation();
@@ -67,6 +69,7 @@ void frameJacobian(const Model& model, const Data& data, int frame_id, Eigen::Re
 
 Vector6d frameJdotV(const Model& model, const Data& data, int frame_id) {
   checkFrame(model, frame_id, "frameJdotV");
+  detail::checkData(model, data, "frameJdotV");
   const Frame& f = model.frames[frame_id];
   return classicalBias(data, f.body, f.placement.translation());
 }
@@ -74,6 +77,7 @@ Vector6d frameJdotV(const Model& model, const Data& data, int frame_id) {
 void pointJacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& point_in_body,
                    Eigen::Ref<Matrix3Xd> J) {
   checkBody(model, body, "pointJacobian");
+  detail::checkData(model, data, "pointJacobian");
   detail::checkSize("pointJacobian", "J columns", J.cols(), model.nv);
   const Eigen::Vector3d p = data.oMb[body] * point_in_body;
   fillJacobian(model, data, body, p, J, static_cast<Matrix3Xd*>(nullptr));
@@ -81,6 +85,7 @@ void pointJacobian(const Model& model, const Data& data, int body, const Eigen::
 
 Eigen::Vector3d pointJdotV(const Model& model, const Data& data, int body, const Eigen::Vector3d& point_in_body) {
   checkBody(model, body, "pointJdotV");
+  detail::checkData(model, data, "pointJdotV");
   return classicalBias(data, body, point_in_body).head<3>();
 }
 

@@ -124,6 +124,12 @@ Vector6d logSE3(const Matrix3d& R, const Vector3d& p);
 }  // namespace pb::model::detail
 
 namespace pb::model::detail {
+// Data built for another model would index out of bounds: one size check.
+inline void checkData(const Model& model, const Data& data, const char* where) {
+  checkSize(where, "data (built for another model?) bodies", static_cast<Eigen::Index>(data.oMb.size()),
+            static_cast<Eigen::Index>(model.parent.size()));
+}
+
 // forward_kinematics.cpp: refresh poses / kinematics only when (q[, v]) differ
 // from the state forwardKinematics last ran at.
 void forwardPoses(const Model& model, Data& data, const Eigen::VectorXd& q);

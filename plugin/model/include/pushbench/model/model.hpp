@@ -145,9 +145,11 @@ void differenceInPlace(const Model& model, const Eigen::Ref<const Eigen::VectorX
 // ---- algorithms (each in its own source file) -----------------------------
 // forward_kinematics.cpp: body poses, velocities and bias accelerations.
 void forwardKinematics(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
-// crba.cpp: data.M. Needs forwardKinematics(q) (poses only are used).
+// crba.cpp: data.M. Uses the poses of the last forwardKinematics if it ran at this q
+// (otherwise recomputes them).
 const Eigen::MatrixXd& crba(const Model& model, Data& data, const Eigen::VectorXd& q);
 // rnea.cpp: inverse dynamics tau = M a + b; also nonLinearEffects and gravity.
+// Reuse forwardKinematics results at the same (q, v), recompute otherwise.
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
 const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
 const Eigen::VectorXd& computeGravity(const Model& model, Data& data, const Eigen::VectorXd& q);
@@ -165,7 +167,8 @@ Eigen::Vector3d pointJdotV(const Model& model, const Data& data, int body, const
 // center_of_mass.cpp: com, vcom, J_com, dJcom_v. After forwardKinematics(q, v).
 void centerOfMass(const Model& model, Data& data);
 
-// centroidal.cpp: A_G, h_G, dAG_v, and H_G. After forwardKinematics(q, v) and centerOfMass.
+// centroidal.cpp: A_G, h_G, dAG_v, and H_G. After forwardKinematics(q, v)
+// (centroidalMomentum also refreshes data.com).
 void centroidalMomentum(const Model& model, Data& data);
 // H_G (paper eq. 23), analytic, O(n). Reuses forwardKinematics/centerOfMass/
 // centroidalMomentum results when they were computed at this (q, v); otherwise
