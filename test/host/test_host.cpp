@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pushbench/host/compare.hpp"
 #include "pushbench/host/runner.hpp"
 #include "pushbench/world/world.hpp"
 
@@ -264,4 +265,48 @@ TEST(Cli, SegfaultingPluginDiesWithAClearReasonAndKeepsTheLog) {
   // Flushed every tick: ticks 0..19 are on disk.
   EXPECT_EQ(readCsv(out / "log.csv").rows.size(), 20u);
   EXPECT_NE(slurp(out / "summary.json").find("did not finish"), std::string::npos);
+}
+
+TEST(Compare, SplitValuesRespectsBrackets) {
+  EXPECT_EQ(pb::host::splitValues("1,2.5,-3"), (std::vector<std::string>{"1", "2.5", "-3"}));
+  EXPECT_EQ(pb::host::splitValues("[0,-10,0],[0,-20,0]"), (std::vector<std::string>{"[0,-10,0]", "[0,-20,0]"}));
+  EXPECT_EQ(pb::host::splitValues("{a: 1, b: 2},'x,y'"), (std::vector<std::string>{"{a: 1, b: 2}", "'x,y'"}));
+  EXPECT_EQ(pb::host::splitValues("5"), (std::vector<std::string>{"5"}));
+}
+
+// A crashing and a NaN-producing plugin fail their own runs; the good one finishes.
+TEST(Compare, EachControllerInItsOwnProcess) {
+  const fs::path out = outDir("compare");
+  const Proc p = shell("compare " + kHang + " --controller joint_pd --controller " + testPlugin("segfault") +
+                           " --controller " + testPlugin("nan") + " --set duration=0.3 --set metrics.window=[0,0.3] --out " +
+                           out.string(),
+                       "compare");
+  EXPECT_EQ(WEXITSTATUS(p.status), 1) << p.err;  // some run failed
+  const std::string csv = slurp(out / "compare.csv");
+  EXPECT_NE(csv.find("\njoint_pd,completed,0.29999999999999999,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\npbtest_segfault,crashed,0.02,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("killed by SIGSEGV at t=0.020 s"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\npbtest_nan,failed,"), std::string::npos) << csv;
+  for (const char* f : {"com_x.svg", "com_y.svg", "com_z.svg", "force_estimate.svg"})
+    EXPECT_EQ(slurp(out / f).rfind("<svg ", 0), 0u) << f;
+  EXPECT_NE(slurp(out / "compare.md").find("| joint_pd | completed |"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "joint_pd" / "log.csv"));
+}
+
+// The largest push survived: a hanging robot with a harness "survives" any
+// push unless the base-height rule catches the swing; 0 N and 20 N stay up,
+// 3000 N knocks the base below 1.05 m.
+TEST(Compare, SweepFindsTheLargestAmplitudeSurvived) {
+  const fs::path out = outDir("sweep");
+  const Proc p = shell("sweep " + kHang +
+                           " --controller joint_pd --set duration=0.4 --set termination.min_base_height=1.05"
+                           " --set 'disturbances=[{link: Torso, force: [0, 0, 0], start: 0.1, duration: 0.2}]'"
+                           " --set 'disturbances.0.force=[0,0,0],[0,0,-20],[0,0,-3000]' -j 2 --out " +
+                           out.string(),
+                       "sweep");
+  EXPECT_EQ(WEXITSTATUS(p.status), 0) << p.err;
+  const std::string md = slurp(out / "sweep.md");
+  EXPECT_NE(md.find("| joint_pd | 20 | 2/3 |"), std::string::npos) << md;
+  const std::string csv = slurp(out / "sweep.csv");
+  EXPECT_NE(csv.find("joint_pd,run2,\"[0,0,-3000]\",3000,fell,"), std::string::npos) << csv;
 }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "pushbench/host/compare.hpp"
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/runner.hpp"
 #include "pushbench/host/scenario.hpp"
@@ -272,6 +273,8 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmdRun(argc - 2, argv + 2);
     if (cmd == "list") return cmdList(argc - 2, argv + 2);
     if (cmd == "model") return cmdModel(argc - 2, argv + 2);
+    if (cmd == "compare") return pb::host::compareCommand(argc - 2, argv + 2);
+    if (cmd == "sweep") return pb::host::sweepCommand(argc - 2, argv + 2);
     throw UsageError("unknown command '" + cmd + "' (pushbench --help)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "pushbench: %s\n", e.what());

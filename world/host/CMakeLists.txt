@@ -6,7 +6,8 @@ add_library(pb_host_core STATIC
   src/scenario.cpp
   src/metrics.cpp
   src/json.cpp
-  src/csv_log.cpp)
+  src/csv_log.cpp
+  src/svg_plot.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)
@@ -18,6 +19,7 @@ target_compile_definitions(pb_host_core PRIVATE
 
 if(TARGET pb_world_sim)
   add_library(pb_host STATIC
-    src/runner.cpp)
+    src/runner.cpp
+    src/compare.cpp)
   target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)
 endif()

@@ -345,7 +345,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
                  has_est ? Eigen::Vector3d(tv[est_force[0]], tv[est_force[1]], tv[est_force[2]]) : nan3, true_force);
 
     // --- Termination, on the state after the step.
-    rs = world.state();
+    world.readState(rs);
     const double t1 = rs.time;
     if (fall_reason.empty()) {
       if (rs.base_position.z() < sc.termination.min_base_height) {
@@ -383,6 +383,8 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   timings(tick_us, r);
   r.real_time_factor = wall > 0 ? world.time() / wall : NAN;
   r.metrics = computeMetrics(samples, sc.metrics, disturbance_end, sc.physics.control_period);
+  r.solver_messages = static_cast<long>(world.solverMessageCount());
+  r.last_solver_message = world.lastSolverMessage();
   return fall_reason.empty() ? finish("completed", "") : finish("fell", fall_reason);
 }
 
@@ -409,6 +411,7 @@ std::string summaryJson(const Scenario& sc, const RunResult& r) {
   }
   j.endObject();
   j.value("clamps_total", total);
+  j.value("solver_messages", r.solver_messages).value("last_solver_message", r.last_solver_message);
   const Metrics& m = r.metrics;
   auto vec = [&](const char* key, const Eigen::Vector3d& v) {
     j.beginArray(key).value(nullptr, v.x()).value(nullptr, v.y()).value(nullptr, v.z()).endArray();

@@ -375,7 +375,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
     checkKeys(c, ph, p,
               {"control_period", "substeps", "stepper", "quickstep_iterations", "gravity", "friction",
                "contact_stiffness", "contact_damping", "max_contacts_per_pair", "joint_erp", "joint_cfm",
-               "joint_damping", "ground_plane", "terrain", "seed"});
+               "joint_damping", "ground_plane", "terrain", "seed", "skip_mesh_collisions"});
     auto& P = s.physics;
     P.control_period = number(c, ph, "control_period", p, P.control_period, 0.0, 0.1, true);
     P.substeps = static_cast<int>(integer(c, ph, "substeps", p, P.substeps, 1, 1000));
@@ -396,6 +396,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
     P.joint_cfm = number(c, ph, "joint_cfm", p, P.joint_cfm, 0.0);
     P.joint_damping = number(c, ph, "joint_damping", p, P.joint_damping, 0.0);
     P.ground_plane = boolean(c, ph, "ground_plane", p, P.ground_plane);
+    P.skip_mesh_collisions = boolean(c, ph, "skip_mesh_collisions", p, P.skip_mesh_collisions);
     P.seed = static_cast<uint32_t>(integer(c, ph, "seed", p, P.seed, 0, 4294967295L));
     if (const YAML::Node tr = ph["terrain"]; tr.IsDefined()) {
       if (!tr.IsSequence()) c.fail(tr, p + ".terrain", "must be a list of boxes, got " + typeName(tr));

@@ -32,6 +32,8 @@ struct RunResult {
   double tick_median_us = NAN, tick_p99_us = NAN, tick_max_us = NAN, real_time_factor = NAN;
   std::vector<std::string> joint_names;
   std::vector<long> clamps;  // per joint: ticks whose torque was clamped
+  long solver_messages = 0;        // ODE warnings during the run (e.g. LCP internal error)
+  std::string last_solver_message;
   Metrics metrics;
 };
 

@@ -1,0 +1,117 @@
+#include "pushbench/host/svg_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace pb::host {
+
+namespace {
+
+const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
+                         "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+// "Nice" tick step (1, 2 or 5 x 10^k) giving about n ticks over [lo, hi].
+double tickStep(double lo, double hi, int n) {
+  const double raw = (hi - lo) / n;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
+}
+
+}  // namespace
+
+std::string svgPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
+                    const std::vector<Series>& series) {
+  const double W = 900, H = 420, L = 80, R = 200, T = 40, B = 50;  // canvas and margins
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const auto& s : series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        x0 = std::min(x0, s.x[i]);
+        x1 = std::max(x1, s.x[i]);
+        y0 = std::min(y0, s.y[i]);
+        y1 = std::max(y1, s.y[i]);
+      }
+  if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  if (x1 - x0 < 1e-12) x1 = x0 + 1;
+  if (y1 - y0 < 1e-12 * std::max(1.0, std::abs(y0))) {
+    const double pad = std::max(1e-6, 0.05 * std::abs(y0));
+    y0 -= pad;
+    y1 += pad;
+  } else {
+    const double pad = 0.05 * (y1 - y0);
+    y0 -= pad;
+    y1 += pad;
+  }
+  auto px = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - R); };
+  auto py = [&](double y) { return H - B - (y - y0) / (y1 - y0) * (H - T - B); };
+
+  std::string o = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(W) + "\" height=\"" + num(H) +
+                  "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o += "<text x=\"" + num(W / 2 - R / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" + esc(title) + "</text>\n";
+  // Grid and ticks.
+  const double sx = tickStep(x0, x1, 8), sy = tickStep(y0, y1, 6);
+  for (double x = std::ceil(x0 / sx) * sx; x <= x1 + 1e-9 * sx; x += sx) {
+    o += "<line x1=\"" + num(px(x)) + "\" y1=\"" + num(T) + "\" x2=\"" + num(px(x)) + "\" y2=\"" + num(H - B) +
+         "\" stroke=\"#e0e0e0\"/>\n<text x=\"" + num(px(x)) + "\" y=\"" + num(H - B + 16) + "\" text-anchor=\"middle\">" +
+         num(std::abs(x) < 1e-12 * sx ? 0.0 : x) + "</text>\n";
+  }
+  for (double y = std::ceil(y0 / sy) * sy; y <= y1 + 1e-9 * sy; y += sy) {
+    o += "<line x1=\"" + num(L) + "\" y1=\"" + num(py(y)) + "\" x2=\"" + num(W - R) + "\" y2=\"" + num(py(y)) +
+         "\" stroke=\"#e0e0e0\"/>\n<text x=\"" + num(L - 6) + "\" y=\"" + num(py(y) + 4) + "\" text-anchor=\"end\">" +
+         num(std::abs(y) < 1e-12 * sy ? 0.0 : y) + "</text>\n";
+  }
+  o += "<rect x=\"" + num(L) + "\" y=\"" + num(T) + "\" width=\"" + num(W - L - R) + "\" height=\"" + num(H - T - B) +
+       "\" fill=\"none\" stroke=\"black\"/>\n";
+  o += "<text x=\"" + num((L + W - R) / 2) + "\" y=\"" + num(H - 10) + "\" text-anchor=\"middle\">" + esc(x_label) + "</text>\n";
+  o += "<text x=\"16\" y=\"" + num((T + H - B) / 2) + "\" text-anchor=\"middle\" transform=\"rotate(-90 16 " +
+       num((T + H - B) / 2) + ")\">" + esc(y_label) + "</text>\n";
+  // Series: at most ~2000 points each (a plot has fewer pixels than that).
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const auto& s = series[k];
+    const std::string color = kColors[k % (sizeof(kColors) / sizeof(kColors[0]))];
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    const std::size_t stride = std::max<std::size_t>(1, n / 2000);
+    std::string pts;
+    auto flush = [&]() {
+      if (!pts.empty())
+        o += "<polyline fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.5\"" +
+             (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + " points=\"" + pts + "\"/>\n";
+      pts.clear();
+    };
+    for (std::size_t i = 0; i < n; i += stride) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        flush();
+        continue;
+      }
+      pts += num(px(s.x[i])) + "," + num(py(s.y[i])) + " ";
+    }
+    flush();
+    const double ly = T + 14 + 18 * static_cast<double>(k);
+    o += "<line x1=\"" + num(W - R + 12) + "\" y1=\"" + num(ly - 4) + "\" x2=\"" + num(W - R + 36) + "\" y2=\"" +
+         num(ly - 4) + "\" stroke=\"" + color + "\" stroke-width=\"2\"" + (s.dashed ? " stroke-dasharray=\"6 4\"" : "") +
+         "/>\n<text x=\"" + num(W - R + 42) + "\" y=\"" + num(ly) + "\">" + esc(s.label) + "</text>\n";
+  }
+  return o + "</svg>\n";
+}
+
+}  // namespace pb::host
