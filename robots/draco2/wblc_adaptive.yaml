@@ -13,7 +13,7 @@ adaptation:
   eps_p_bounds: [-100, 350]       # Condition 3, the paper's Draco values
   eps_d_bounds: [-10, 60]
   zero_eps_d_joints: [lAnkle, rAnkle]  # reference: no damping adaptation at the (nearly limp) ankles
-  sigma_a: true                   # Sigma_a = S^T S in (28), as printed in the paper
+  sigma_a: false                  # reference M^-1 J_t^T; the paper's Sigma_a = S^T S gives Z = 0 for a Torso push
   z_terms: on                     # off = the honest third configuration (only the zeta^d re-tuning)
   gate_condition1: true           # Algorithm 1: adapt only if Conditions 1 and 2 hold
   gate_condition2: true

@@ -319,6 +319,32 @@ void checkZAgainstFd(bool sigma_a) {
 }  // namespace
 
 TEST(ClosedLoopTerms, ZMatchesFiniteDifferenceOfPsiWithSigmaA) { checkZAgainstFd(true); }
+
+// Why sigma_a defaults to false: for a disturbance on the floating-base link
+// J_t has zero joint columns, so Sigma_a J_t^T = 0 and Z vanishes identically.
+TEST(ClosedLoopTerms, SigmaAKillsZForAWrenchOnTheBaseLink) {
+  const model::Model m = tinyModel();
+  for (bool sigma_a : {true, false}) {
+    Config cfg;  // disturbance point: the root link "base"
+    cfg.disturbance_offset = Vector3d(0.02, 0.0, 0.1);
+    cfg.sigma_a = sigma_a;
+    AdaptationModel am(m, cfg, 1e-3);
+    AdaptationData ad(am);
+    Snapshot prev(m, am);
+    VectorXd qP, vP;
+    genericState(m, qP, vP, 9);
+    std::srand(2);
+    adaptation::evaluateSnapshot(m, am, prev, qP, vP);
+    EXPECT_EQ(prev.J_t.rightCols(m.nj).norm(), 0.0);
+    adaptation::linearisationGains(m, am, ad, prev, model::integrate(m, qP, 0.02 * VectorXd::Random(m.nv), 1.0));
+    adaptation::closedLoopTerms(am, ad, prev);
+    if (sigma_a) {
+      EXPECT_EQ(ad.z_p.norm(), 0.0);
+    } else {
+      EXPECT_GT(ad.z_p.norm(), 1.0);
+    }
+  }
+}
 TEST(ClosedLoopTerms, ZMatchesFiniteDifferenceOfPsiWithoutSigmaA) { checkZAgainstFd(false); }
 
 // (22) is the linearisation of the actual estimator (16): with the "physical"
@@ -509,7 +535,7 @@ damping_ratio: 1.0
 eps_p_bounds: [-50, 200]
 eps_d_bounds: [-5, 30]
 zero_eps_d_joints: [l_knee, r_knee]
-sigma_a: false
+sigma_a: true
 z_terms: off
 gate_condition1: false
 gate_condition2: true
@@ -525,7 +551,7 @@ z_filter_window: 0.005
   EXPECT_DOUBLE_EQ(c.eps_p_max, 200);
   EXPECT_DOUBLE_EQ(c.eps_d_min, -5);
   EXPECT_EQ(c.zero_eps_d_joints.size(), 2u);
-  EXPECT_FALSE(c.sigma_a);
+  EXPECT_TRUE(c.sigma_a);
   EXPECT_FALSE(c.z_terms);
   EXPECT_FALSE(c.gate_condition1);
   const AdaptationModel am(tinyModel(), c, 1e-3);
@@ -539,7 +565,7 @@ z_filter_window: 0.005
   EXPECT_DOUBLE_EQ(d.eps_d_min, -10);
   EXPECT_DOUBLE_EQ(d.eps_d_max, 60);
   EXPECT_DOUBLE_EQ(d.damping_ratio, 1.5);
-  EXPECT_TRUE(d.sigma_a && d.z_terms);
+  EXPECT_TRUE(!d.sigma_a && d.z_terms);
   const AdaptationModel ad(tinyModel(), d, 1e-3);
   EXPECT_DOUBLE_EQ(ad.eta_f, 2000.0);
   EXPECT_DOUBLE_EQ(ad.xi_f, 100.0);

@@ -62,9 +62,11 @@ struct Config {
   double eps_p_min = -100.0, eps_p_max = 350.0;
   double eps_d_min = -10.0, eps_d_max = 60.0;
   std::vector<std::string> zero_eps_d_joints;  // eps_d forced to 0 there (e.g. ankles)
-  // Sigma_a = S^T S in (28): keep only the actuated rows of J_t^T (paper).
-  // false = the reference implementation's M^-1 J_t^T.
-  bool sigma_a = true;
+  // Sigma_a = S^T S in (28): keep only the actuated rows of J_t^T (as the
+  // paper prints it). Default false = the reference implementation's
+  // M^-1 J_t^T: with Sigma_a, a wrench on the floating-base link (the paper's
+  // pelvis pushes) has J_t zero in every joint column, so Z = 0 identically.
+  bool sigma_a = false;
   // false: z = 0 (only the nominal re-tuning of (35) to zeta^d remains).
   bool z_terms = true;
   // Algorithm 1 applies eps only if these conditions hold (else nominal gains).
