@@ -32,7 +32,7 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 
 TEST(WblcAlloc, StepDoesNotAllocate) {
-  for (const char* solver : {"goldfarb_idnani"}) {
+  for (const char* solver : {"goldfarb_idnani"}) {  // (SLSQP is a reference backend, not for the loop)
     std::string cfg = draco_test::readFile(draco_test::configPath());
     auto w = pb::wblc::makeWblc(cfg, draco_test::configPath(), draco_test::readFile(draco_test::urdfPath()),
                                 draco_test::urdfPath(), Eigen::Vector3d(0, 0, -9.81), 1e-3);
@@ -51,4 +51,31 @@ TEST(WblcAlloc, StepDoesNotAllocate) {
     EXPECT_EQ(g_allocs.load(), 0) << solver;
     EXPECT_TRUE(tau.allFinite());
   }
+}
+
+TEST(WblcAlloc, ValkyrieSurfaceContactsStepDoesNotAllocate) {
+  const std::string up = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
+  const std::string cp = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/wblc.yaml";
+  auto w = pb::wblc::makeWblc(draco_test::readFile(cp), cp, draco_test::readFile(up), up, Eigen::Vector3d(0, 0, -9.81), 1e-3);
+  pb::wblc::RobotInput in = w->makeInput();
+  const auto& m = w->model();
+  for (const char* side : {"left", "right"}) {
+    in.q[7 + m.jointId(std::string(side) + "HipPitch")] = -0.6;
+    in.q[7 + m.jointId(std::string(side) + "KneePitch")] = 1.2;
+    in.q[7 + m.jointId(std::string(side) + "AnklePitch")] = -0.6;
+  }
+  in.q[2] = 1.01;
+  w->reset(in);
+  Eigen::VectorXd tau(m.nj);
+  w->step(in, tau.data());
+  g_allocs = 0;
+  g_counting = true;
+  for (int k = 0; k < 30; ++k) {
+    in.time = 0.1 * k;
+    in.v[10] = 0.01 * k;
+    w->step(in, tau.data());
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocs.load(), 0);
+  EXPECT_TRUE(tau.allFinite());
 }
