@@ -239,6 +239,13 @@ TEST(Cli, ExitCodes) {
   EXPECT_EQ(WEXITSTATUS(nan.status), 1);
   EXPECT_NE(nan.err.find("non-finite torque on joint lHipRoll"), std::string::npos) << nan.err;
   EXPECT_EQ(WEXITSTATUS(shell("frobnicate", "unk").status), 2);
+  for (const char* help : {"--help", "list --help", "compare --help", "sweep --help", "model --help"})
+    EXPECT_EQ(WEXITSTATUS(shell(help, "help").status), 0) << help;
+  EXPECT_EQ(WEXITSTATUS(shell("run " + kHang + " --controller joint_pd --bogus", "bogus").status), 2);
+  // `list` shows joint_pd with its description (stdout captured here).
+  const std::string listing = outDir("list").string();
+  ASSERT_EQ(std::system((std::string(PB_PUSHBENCH) + " list > " + listing).c_str()), 0);
+  EXPECT_NE(slurp(listing).find("joint_pd         1.0.0    joint-space PD"), std::string::npos) << slurp(listing);
 }
 
 TEST(Cli, SegfaultingPluginDiesWithAClearReasonAndKeepsTheLog) {

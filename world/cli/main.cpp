@@ -154,8 +154,8 @@ void printResult(const pb::host::Scenario& sc, const pb::host::RunResult& r) {
   long clamps = 0;
   for (long c : r.clamps) clamps += c;
   const auto& m = r.metrics;
-  std::printf("  metrics over [%s, %s] s: IAE %s m s, d_max %s m, peak deviation %s m, settling %s s, clamps %ld\n",
-              fmt(m.window_t0).c_str(), fmt(m.window_t1).c_str(), fmt(m.iae).c_str(), fmt(m.d_max).c_str(),
+  std::printf("  metrics over [%s, %s] s%s: IAE %s m s, d_max %s m, peak deviation %s m, settling %s s, clamps %ld\n",
+              fmt(sc.metrics.t0).c_str(), fmt(sc.metrics.t1).c_str(), m.window_complete ? "" : " (window not completed)", fmt(m.iae).c_str(), fmt(m.d_max).c_str(),
               fmt(m.peak_deviation).c_str(), fmt(m.settling_time).c_str(), clamps);
   std::printf("  log: %s/log.csv  summary: %s/summary.json\n", r.out_dir.c_str(), r.out_dir.c_str());
 }

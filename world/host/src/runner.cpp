@@ -38,6 +38,7 @@ void writeFile(const fs::path& p, const std::string& text) {
 
 // Tick-time statistics in µs: nearest-rank percentiles.
 void timings(std::vector<double> us, RunResult& r) {
+  r.ticks = static_cast<long>(us.size());
   if (us.empty()) return;
   std::sort(us.begin(), us.end());
   const std::size_t n = us.size();
@@ -379,7 +380,6 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  r.ticks = static_cast<long>(tick_us.size());
   timings(tick_us, r);
   r.real_time_factor = wall > 0 ? world.time() / wall : NAN;
   r.metrics = computeMetrics(samples, sc.metrics, disturbance_end, sc.physics.control_period);
