@@ -379,3 +379,16 @@ TEST(AdaptivePlugin, ZTermsOffRetunesOnly) {
   EXPECT_EQ(pa.api->create(&ci, err, sizeof err), nullptr);
   EXPECT_STREQ(err, (path + ": adaptation.xi: must be >= 0").c_str());
 }
+
+// Given a plain WBLC config (as `pushbench compare` passes the same one to
+// every controller), the plugin takes the robot's adaptation section from
+// wblc_adaptive.yaml beside it: here the ankle eps_d mask. Without that mask
+// Draco2 falls during the CoM move (measured; docs/adaptation.md).
+TEST(AdaptivePlugin, PlainWblcConfigUsesTheSiblingAdaptationSection) {
+  Plugin pa("wblc_adaptive");
+  WorldRun r(pa.api, "wblc");
+  for (int k = 0; k < 5; ++k) r.tick();
+  EXPECT_EQ(r.channel("adapt.ed.lAnkle"), 0.0);
+  EXPECT_EQ(r.channel("adapt.ed.rAnkle"), 0.0);
+  EXPECT_NEAR(r.channel("adapt.ed.lKnee"), 3.0 * std::sqrt(250.0) - 30.0 + r.channel("adapt.zd.lKnee"), 1e-9);
+}

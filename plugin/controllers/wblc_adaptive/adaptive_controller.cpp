@@ -40,7 +40,25 @@ SplitConfig splitConfig(const std::string& text, const std::string& path) {
   const std::string source = path.empty() ? std::string("wblc_adaptive config") : path;
   YAML::Node root = loadYaml(text, source);
   SplitConfig out;
-  out.adaptation = pa::parseConfig(root["adaptation"], source);
+  if (root["adaptation"]) {
+    out.adaptation = pa::parseConfig(root["adaptation"], source);
+    out.adaptation_source = source;
+  } else {
+    // A plain WBLC config (e.g. a scenario shared with wblc_fixed): take the
+    // robot's adaptation section from wblc_adaptive.yaml beside it, if any.
+    const auto slash = path.find_last_of('/');
+    const std::string sibling = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) + "wblc_adaptive.yaml";
+    std::ifstream in(sibling);
+    if (!path.empty() && sibling != path && in) {
+      std::stringstream ss;
+      ss << in.rdbuf();
+      const YAML::Node sib = loadYaml(ss.str(), sibling);
+      out.adaptation = pa::parseConfig(sib["adaptation"], sibling);
+      out.adaptation_source = sibling;
+    } else {
+      out.adaptation_source = "defaults";
+    }
+  }
   YAML::Node wblc(YAML::NodeType::Map);
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();

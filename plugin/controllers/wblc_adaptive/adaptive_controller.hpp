@@ -5,7 +5,11 @@
 // Configuration: the WBLC keys (docs/wblc.md) plus
 //   base: <file>      optional, a WBLC config (relative to this file) that the
 //                     other keys are deep-merged over (maps merge, the rest replaces)
-//   adaptation: {...} pb_adaptation's keys (docs/adaptation.md); absent = defaults
+//   adaptation: {...} pb_adaptation's keys (docs/adaptation.md). Absent: the
+//                     `adaptation:` section of wblc_adaptive.yaml in the same
+//                     folder as the config, if that file exists, else the defaults
+//                     (so a scenario shared with wblc_fixed still gets the robot's
+//                     adaptation settings).
 #pragma once
 
 #include <chrono>
@@ -22,6 +26,7 @@ struct SplitConfig {
   std::string wblc_text;
   std::string wblc_source;  // file named in the WBLC's messages
   pb::adaptation::Config adaptation;
+  std::string adaptation_source;  // file the adaptation section came from, or "defaults"
 };
 SplitConfig splitConfig(const std::string& text, const std::string& path);
 
