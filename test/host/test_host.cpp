@@ -317,3 +317,40 @@ TEST(Compare, SweepFindsTheLargestAmplitudeSurvived) {
   const std::string csv = slurp(out / "sweep.csv");
   EXPECT_NE(csv.find("joint_pd,run2,\"[0,0,-3000]\",3000,fell,"), std::string::npos) << csv;
 }
+
+// Newton through the whole pipeline: a free robot (no gravity, no ground, no
+// harness, zero joint torques) pushed on the torso gains exactly the applied
+// impulse; internal joint forces cannot change its total momentum. After the
+// push the CoM moves at v = impulse / m (semi-implicit Euler: the position
+// difference of two ticks is h times the new velocity).
+TEST(Host, PushOnAFreeRobotChangesMomentumByTheImpulse) {
+  const Eigen::Vector3d F(3, -12, 5);
+  const double start = 0.05, T = 0.1, dt = 1e-3;
+  for (const std::string shape : {"constant", "impact"}) {
+    const RunResult r = run(kFall, "joint_pd", "newton_" + shape,
+                            {"duration=0.3", "physics.gravity=[0,0,0]", "physics.ground_plane=false",
+                             "harness.enabled=false", "termination.min_base_height=-.inf",
+                             "disturbances=[{link: Torso, point: [0.05, 0.02, 0.1], force: [3, -12, 5], shape: " + shape +
+                                 ", start: 0.05, duration: 0.1}]"});
+    ASSERT_EQ(r.outcome, "completed") << r.reason;
+    const Scenario sc = pb::host::loadScenario(kFall);
+    const double m = pb::world::World(sc.robot, sc.physics, sc.harness).totalMass();
+    // Impulse of the tick-sampled profile, from the shape's definition.
+    double s_sum = 0;
+    for (long k = 0; k < 300; ++k) {
+      const double t = k * dt;
+      if (t < start - 1e-9 || t >= start + T - 1e-9) continue;
+      s_sum += (shape == "constant" ? 1.0 : std::sin(M_PI * (t - start) / T)) * dt;
+    }
+    const Eigen::Vector3d v_expected = F * s_sum / m;
+    const Csv c = readCsv(fs::path(r.out_dir) / "log.csv");
+    const std::size_t cx = c.col("com.x");
+    for (std::size_t k = 200; k + 1 < c.rows.size(); k += 20) {
+      const Eigen::Vector3d v((c.rows[k + 1][cx] - c.rows[k][cx]) / dt, (c.rows[k + 1][cx + 1] - c.rows[k][cx + 1]) / dt,
+                              (c.rows[k + 1][cx + 2] - c.rows[k][cx + 2]) / dt);
+      EXPECT_NEAR((v - v_expected).norm(), 0.0, 1e-6 * v_expected.norm()) << shape << " t=" << c.rows[k][0]
+                                                                            << " v=" << v.transpose()
+                                                                            << " expected " << v_expected.transpose();
+    }
+  }
+}
