@@ -125,6 +125,32 @@ TEST(WorldContact, BoxOnTerrainStepAndFrictionLimit) {
   }
 }
 
+TEST(WorldContact, BoxRestsOnATiltedTerrainBox) {
+  // A ramp tilted 20 deg about y (mu 0.9 > tan 20 deg): the box sticks aligned with it,
+  // carrying m g cos(th) normal to the ramp and m g sin(th) along it.
+  const double th = 20.0 * M_PI / 180.0, mg = 10 * 9.81;
+  PhysicsSettings p;
+  p.ground_plane = false;
+  TerrainBox ramp;
+  ramp.name = "ramp";
+  ramp.size = Eigen::Vector3d(3, 3, 0.2);
+  ramp.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()));
+  ramp.center = Eigen::Vector3d(0, 0, 0) - ramp.orientation * Eigen::Vector3d(0, 0, 0.1);  // top face through the origin
+  p.terrain.push_back(ramp);
+  World w(writeUrdf("box", boxUrdf()), p, HarnessSettings());
+  const Eigen::Vector3d n = ramp.orientation * Eigen::Vector3d::UnitZ();
+  w.setInitialState(0.1005 * n, ramp.orientation, Eigen::VectorXd());
+  for (int i = 0; i < 1000; ++i) w.step();
+  const auto s = w.state();
+  EXPECT_LT(s.base_linear_velocity.norm(), 1e-4);
+  EXPECT_LT(s.base_orientation.angularDistance(ramp.orientation), 1e-3);
+  EXPECT_NEAR(s.base_position.dot(n), 0.1, 1e-4);
+  const Eigen::Vector3d f = w.contacts({"box"})[0].force_world;
+  EXPECT_NEAR(f.dot(n), mg * std::cos(th), 0.02 * mg);
+  EXPECT_NEAR((f - f.dot(n) * n).norm(), mg * std::sin(th), 0.02 * mg);
+  EXPECT_NEAR(f.z(), mg, 0.02 * mg);
+}
+
 namespace {
 
 // Newton for the whole robot, one substep per step: the contact forces read back
