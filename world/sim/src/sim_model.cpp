@@ -8,7 +8,6 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -35,7 +34,6 @@ std::string fmt(double v) {
 // A raw attribute as a finite-or-not double; returns false if it is not a number at all.
 bool parseNumber(const char* text, double& out) {
   if (text == nullptr) return false;
-  errno = 0;
   char* end = nullptr;
   out = std::strtod(text, &end);
   if (end == text) return false;
