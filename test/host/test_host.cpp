@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -25,11 +26,23 @@ const std::string kSrc = PB_SOURCE_DIR;
 const std::string kHang = kSrc + "/scenarios/draco2_hang.yaml";
 const std::string kFall = kSrc + "/scenarios/draco2_fall.yaml";
 
+// Per process: several build trees may run this suite at the same time.
 fs::path outDir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("pb_test_host_" + name);
+  fs::path p = fs::temp_directory_path() / ("pb_test_host_" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
+  fs::create_directories(p.parent_path());
   return p;
 }
+
+// Remove this process's run folders when every test passed (keep them to debug a failure).
+class CleanUp : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Passed())
+      fs::remove_all(fs::temp_directory_path() / ("pb_test_host_" + std::to_string(::getpid())));
+  }
+};
+const auto* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
 
 RunResult run(const std::string& scenario, const std::string& controller, const std::string& name,
               const std::vector<std::string>& sets = {}) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 #include "pushbench/host/scenario.hpp"
 
@@ -162,7 +163,8 @@ TEST(Scenario, SetValuesAreValidatedLikeTheFile) {
 }
 
 TEST(Scenario, ControllerMapIsDeepMergedOverTheConfigFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "pb_test_scenario_merge";
+  // Per process: several build trees may run this suite at the same time.
+  const auto dir = std::filesystem::temp_directory_path() / ("pb_test_scenario_merge_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "ctrl.yaml") << "kp: 1\ncom: {amplitude: 0.03, frequency: 0.5}\ngains: [1, 2]\n";
   const Scenario s = parseScenario(
@@ -175,6 +177,7 @@ TEST(Scenario, ControllerMapIsDeepMergedOverTheConfigFile) {
   EXPECT_DOUBLE_EQ(c["com"]["amplitude"].as<double>(), 0.02);  // nested override
   EXPECT_DOUBLE_EQ(c["com"]["frequency"].as<double>(), 0.5);   // nested key kept
   ASSERT_EQ(c["gains"].size(), 1u);                         // lists are replaced, not merged
+  std::filesystem::remove_all(dir);
   EXPECT_EQ(errorOf("robot: r.urdf\ncontroller_config: /nonexistent/c.yaml\n"),
             "scenarios/x.yaml:2: controller_config: cannot read '/nonexistent/c.yaml'");
 }
