@@ -88,7 +88,7 @@ metrics: {window: [1, 6], settling_band: 0.01, rms_window: [2, .inf]}
   ASSERT_EQ(s.termination.must_stay_in_contact.size(), 1u);
   EXPECT_DOUBLE_EQ(s.termination.must_stay_in_contact[0].to, 3);
   EXPECT_DOUBLE_EQ(s.metrics.rms_t0, 2);
-  EXPECT_TRUE(std::isinf(s.metrics.rms_t1));
+  EXPECT_DOUBLE_EQ(s.metrics.rms_t1, 8);  // .inf: until the end of the run
 }
 
 TEST(Scenario, UnknownKeysNameFileLineAndKey) {

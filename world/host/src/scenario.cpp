@@ -507,6 +507,9 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
   } else {
     s.metrics.rms_t1 = s.duration;
   }
+  // ".inf" as a window end means "until the end of the run".
+  if (std::isinf(s.metrics.t1)) s.metrics.t1 = s.duration;
+  if (std::isinf(s.metrics.rms_t1)) s.metrics.rms_t1 = s.duration;
 
   YAML::Emitter e;
   e << root;
