@@ -335,3 +335,41 @@ TEST(WblcValkyrie, SurfaceContactTickSatisfiesDynamicsAndCwc) {
   pm::centerOfMass(m, d);
   EXPECT_LT((fsum - m.total_mass * (d.J_com * o.qdd_star + d.dJcom_v - m.gravity)).norm(), 1e-6 * m.total_mass * 9.81);
 }
+
+TEST(WblcDraco, ContactCapRampsUnloadAFoot) {
+  // Ramp the left foot's cap 1 -> 0 over [3, 4] s (a contact transition): its planned
+  // forces follow the cap and the right foot takes the load.
+  const std::string ramp = "    - {frames: all, start: 0.0, duration: 2.0, from: 0.0, to: 1.0}";
+  auto w = makeDraco("", ramp,
+                     ramp + "\n    - {frames: [lFootFront, lFootBack], start: 3.0, duration: 1.0, from: 1.0, to: 0.0}");
+  const WblcConfig& c = w->config();
+  EXPECT_DOUBLE_EQ(contactCapScale(c, 0, 1.0), 0.5);   // first ramp, all contacts
+  EXPECT_DOUBLE_EQ(contactCapScale(c, 0, 3.25), 0.75);  // second ramp overrides for the left foot
+  EXPECT_DOUBLE_EQ(contactCapScale(c, 2, 3.25), 1.0);   // right foot untouched
+  EXPECT_DOUBLE_EQ(contactCapScale(c, 1, 9.0), 0.0);
+  RobotInput in = draco_test::standInput(*w);
+  w->reset(in);
+  Eigen::VectorXd tau(w->model().nj);
+  const double mg = w->model().total_mass * 9.81;
+  for (double t : {3.9, 4.5}) {
+    in.time = t;
+    ASSERT_TRUE(w->step(in, tau.data()));
+    double right_z = 0.0;
+    for (const ContactOutput& o : w->last().contacts) {
+      EXPECT_LE(o.force.z(), o.cap + 1e-7) << o.frame;
+      if (o.frame[0] == 'l') {
+        EXPECT_NEAR(o.cap, t < 4.0 ? 100.0 : 0.0, 1e-9);
+      } else {
+        right_z += o.force.z();
+      }
+    }
+    if (t > 4.0) {
+      for (const ContactOutput& o : w->last().contacts) {
+        if (o.frame[0] == 'l') {
+          EXPECT_LT(o.force.norm(), 1e-7);
+        }
+      }
+      EXPECT_GT(right_z, 0.5 * mg);
+    }
+  }
+}
