@@ -1,7 +1,8 @@
 // bench_qp: both QP backends on WBLC-shaped problems (test/qp/random_qp.hpp):
 //   Draco2-sized:   n = 16 + 12 + 12 = 40, m_eq = 6 + 12, m_in = 4 x 6 + 2 x 10 = 44
 //   Valkyrie-sized: n = 34 + 12 + 12 = 58, m_eq = 6 + 12, m_in = 2 x 18 + 2 x 28 = 92
-// and dense random problems of the Draco2 size. Each benchmark cycles through
+// dense random problems of the Draco2 size, and the QPs recorded from WBLC
+// runs in test/qp/data/wblc_*.qp (if any). Each benchmark cycles through
 // 32 problems; counters: p50_us / p90_us = median / 90th percentile of the
 // single-solve times, iters = mean iterations per solve (GI: adds + drops,
 // SLSQP: function evaluations), drops = mean GI drops per solve.
@@ -9,6 +10,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -20,15 +23,26 @@ namespace {
 
 using namespace pb::qp;
 
-enum class Kind { Draco2, Valkyrie, DenseRandom };
+enum class Kind { Draco2, Valkyrie, DenseRandom, Recorded };
 
 std::vector<Problem> problems(Kind kind) {
   std::vector<Problem> ps;
+  if (kind == Kind::Recorded) {  // test/qp/data/wblc_*.qp, recorded from closed-loop WBLC runs
+    std::vector<std::string> files;
+    if (std::filesystem::is_directory(PB_QP_DATA_DIR))
+      for (const auto& e : std::filesystem::directory_iterator(PB_QP_DATA_DIR))
+        if (e.path().extension() == ".qp" && e.path().filename().string().rfind("wblc_", 0) == 0)
+          files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) ps.push_back(loadProblem(f));
+    return ps;
+  }
   for (unsigned seed = 1; seed <= 32; ++seed) {
     switch (kind) {
       case Kind::Draco2: ps.push_back(testing::draco2Like(seed)); break;
       case Kind::Valkyrie: ps.push_back(testing::valkyrieLike(seed)); break;
       case Kind::DenseRandom: ps.push_back(testing::randomFeasible(40, 18, 44, seed)); break;
+      case Kind::Recorded: break;  // handled above
     }
   }
   return ps;
@@ -37,6 +51,10 @@ std::vector<Problem> problems(Kind kind) {
 template <class SolverT>
 void run(benchmark::State& state, Kind kind) {
   const std::vector<Problem> ps = problems(kind);
+  if (ps.empty()) {
+    state.SkipWithError("no recorded problems (test/qp/data/wblc_*.qp)");
+    return;
+  }
   SolverT solver;
   solver.resize(ps[0].n(), static_cast<int>(ps[0].b_eq.size()), static_cast<int>(ps[0].b_in.size()));
   Result r;
@@ -71,6 +89,8 @@ void run(benchmark::State& state, Kind kind) {
 void BM_GoldfarbIdnani_Draco2(benchmark::State& s) { run<GoldfarbIdnaniSolver>(s, Kind::Draco2); }
 void BM_GoldfarbIdnani_Valkyrie(benchmark::State& s) { run<GoldfarbIdnaniSolver>(s, Kind::Valkyrie); }
 void BM_GoldfarbIdnani_Dense40(benchmark::State& s) { run<GoldfarbIdnaniSolver>(s, Kind::DenseRandom); }
+void BM_GoldfarbIdnani_Recorded(benchmark::State& s) { run<GoldfarbIdnaniSolver>(s, Kind::Recorded); }
+void BM_NloptSlsqp_Recorded(benchmark::State& s) { run<NloptSlsqpSolver>(s, Kind::Recorded); }
 void BM_NloptSlsqp_Draco2(benchmark::State& s) { run<NloptSlsqpSolver>(s, Kind::Draco2); }
 void BM_NloptSlsqp_Valkyrie(benchmark::State& s) { run<NloptSlsqpSolver>(s, Kind::Valkyrie); }
 void BM_NloptSlsqp_Dense40(benchmark::State& s) { run<NloptSlsqpSolver>(s, Kind::DenseRandom); }
@@ -78,6 +98,8 @@ void BM_NloptSlsqp_Dense40(benchmark::State& s) { run<NloptSlsqpSolver>(s, Kind:
 BENCHMARK(BM_GoldfarbIdnani_Draco2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GoldfarbIdnani_Valkyrie)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GoldfarbIdnani_Dense40)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GoldfarbIdnani_Recorded)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NloptSlsqp_Recorded)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NloptSlsqp_Draco2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NloptSlsqp_Valkyrie)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NloptSlsqp_Dense40)->Unit(benchmark::kMicrosecond);
