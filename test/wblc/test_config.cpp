@@ -73,7 +73,9 @@ TEST(WblcConfig, ErrorsNameFileKeyAndProblem) {
   EXPECT_EQ(errorOf(std::string(kMinimal) + "reference: {contact_ramps: [{frames: [b]}]}\n"),
             "x.yaml: reference.contact_ramps[0].frames: 'b' is not a configured contact");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: foot}]\ncontacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0].type: 'foot' is not one of com | base_orientation | joint_posture");
+            "x.yaml: tasks[0].type: 'foot' is not one of com | base_orientation | frame_position | frame_orientation | joint_posture");
+  EXPECT_EQ(errorOf("tasks: [{name: c, type: frame_position}]\ncontacts: {list: [{frame: a}]}\n"),
+            "x.yaml: tasks[0]: a frame_position task needs a 'frame'");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: com}]\ncontacts: {list: [{frame: a, type: surface}]}\n"),
             "x.yaml: contacts.list[0]: a surface contact needs half_length > 0 and half_width > 0");
   EXPECT_EQ(errorOf("tasks: [\n"), errorOf("tasks: [\n"));  // deterministic

@@ -373,3 +373,50 @@ TEST(WblcDraco, ContactCapRampsUnloadAFoot) {
     }
   }
 }
+
+TEST(WblcDraco, SwingFootTasksAreMetByTheIk) {
+  // Single support on the right foot; the left foot has position + orientation
+  // tasks. Contacts (rank 5) + CoM 3 + foot 6 = 14 <= nv = 16: all feasible, so
+  // eq. (3) meets each task exactly at first order and the stance foot stays still.
+  const std::string cfg = R"(
+tasks:
+  - {name: com, type: com, kp: 100, kd: 20}
+  - {name: lfoot_pos, type: frame_position, frame: lFootCenter, kp: 100, kd: 20}
+  - {name: lfoot_ori, type: frame_orientation, frame: lFootCenter, kp: 100, kd: 20}
+  - {name: torso, type: base_orientation, kp: 100, kd: 20}
+contacts:
+  list: [{frame: rFootFront}, {frame: rFootBack}]
+reference:
+  com: {move: {start: 100.0}}
+)";
+  auto w = makeWblc(cfg, "single.yaml", draco_test::readFile(draco_test::urdfPath()), draco_test::urdfPath(),
+                    Eigen::Vector3d(0, 0, -9.81), 1e-3);
+  RobotInput in = draco_test::standInput(*w);
+  w->reset(in);  // targets: the poses at reset
+  const auto& m = w->model();
+  in.q[7 + m.jointId("lKnee")] += 0.05;  // the left foot is now off its target
+  in.q[7 + m.jointId("lHipRoll")] += 0.02;
+  in.time = 1.0;
+  Eigen::VectorXd tau(m.nj);
+  ASSERT_TRUE(w->step(in, tau.data()));
+  const Eigen::VectorXd& dq = w->kinematicWbc().dq;
+  pm::Data d(m), d0(m);
+  pm::forwardKinematics(m, d, in.q, in.v);
+  const int lf = m.frameId("lFootCenter");
+  pm::Matrix6Xd J(6, m.nv);
+  pm::frameJacobian(m, d, lf, J);
+  // Target = the pose at the reset state.
+  const RobotInput ref = draco_test::standInput(*w);
+  pm::forwardKinematics(m, d0, ref.q, ref.v);
+  const Eigen::Isometry3d X0 = pm::framePlacement(m, d0, lf), X = pm::framePlacement(m, d, lf);
+  const Eigen::Vector3d e_pos = X0.translation() - X.translation();
+  const Eigen::AngleAxisd aa(Eigen::Quaterniond(X0.rotation() * X.rotation().transpose()));
+  EXPECT_GT(e_pos.norm(), 0.01);
+  EXPECT_LT((J.topRows<3>() * dq - e_pos).norm(), 1e-9);
+  EXPECT_LT((J.bottomRows<3>() * dq - aa.angle() * aa.axis()).norm(), 1e-9);
+  for (const char* f : {"rFootFront", "rFootBack"}) {
+    pm::frameJacobian(m, d, m.frameId(f), J);
+    EXPECT_LT((J.topRows<3>() * dq).norm(), 1e-9) << f;
+  }
+  for (const ContactOutput& c : w->last().contacts) EXPECT_EQ(c.frame[0], 'r');
+}

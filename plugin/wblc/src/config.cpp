@@ -109,15 +109,22 @@ struct Node {
 constexpr double kBig = 1e9;
 
 TaskConfig parseTask(const Node& t) {
-  t.allowKeys({"name", "type", "kp", "kd", "target"});
+  t.allowKeys({"name", "type", "frame", "kp", "kd", "target"});
   TaskConfig c;
   if (!t.has("name")) t.fail("missing 'name'");
   if (!t.has("type")) t.fail("missing 'type'");
   c.name = t.child("name").text();
-  const std::string type = t.child("type").oneOf({"com", "base_orientation", "joint_posture"});
+  const std::string type =
+      t.child("type").oneOf({"com", "base_orientation", "frame_position", "frame_orientation", "joint_posture"});
   if (type == "com") c.type = TaskType::CenterOfMass;
   if (type == "base_orientation") c.type = TaskType::BaseOrientation;
+  if (type == "frame_position") c.type = TaskType::FramePosition;
+  if (type == "frame_orientation") c.type = TaskType::FrameOrientation;
   if (type == "joint_posture") c.type = TaskType::JointPosture;
+  const bool framed = c.type == TaskType::FramePosition || c.type == TaskType::FrameOrientation;
+  if (framed && !t.has("frame")) t.fail("a " + type + " task needs a 'frame'");
+  if (!framed && t.has("frame")) t.child("frame").fail("only frame_position and frame_orientation tasks take a frame");
+  if (framed) c.frame = t.child("frame").text();
   if (c.type == TaskType::JointPosture) {
     if (t.has("kp")) c.posture_kp = t.child("kp").gains(0, kBig);
     if (t.has("kd")) c.posture_kd = t.child("kd").gains(0, kBig);
@@ -132,8 +139,13 @@ TaskConfig parseTask(const Node& t) {
   } else {
     if (t.has("kp")) c.kp = t.child("kp").vec3(0, kBig);
     if (t.has("kd")) c.kd = t.child("kd").vec3(0, kBig);
-    if (t.has("target")) {
-      if (c.type != TaskType::BaseOrientation) t.child("target").fail("the com task's target is set under reference.com");
+    if (t.has("target") && c.type == TaskType::FramePosition) {
+      const Node tg = t.child("target");
+      if (!tg.n.IsSequence() || tg.n.size() != 3) tg.fail("expected a position [x, y, z]");
+      for (int i = 0; i < 3; ++i) c.position_target[i] = tg.item(i).number(-1e3, 1e3);
+      c.position_from_reset = false;
+    } else if (t.has("target")) {
+      if (c.type == TaskType::CenterOfMass) t.child("target").fail("the com task's target is set under reference.com");
       const Node tg = t.child("target");
       if (!tg.n.IsSequence() || tg.n.size() != 4) tg.fail("expected a quaternion [w, x, y, z]");
       Eigen::Vector4d qv;

@@ -75,6 +75,13 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
       st.resize(3, nv_);
       const Eigen::Vector4d& o = tc.orientation_target;
       ts.orientation_target = Eigen::Quaterniond(o[0], o[1], o[2], o[3]);
+      ts.position_target = tc.position_target;
+      if (tc.type == TaskType::BaseOrientation) ts.frame_id = base_frame_;
+      if (tc.type == TaskType::FramePosition || tc.type == TaskType::FrameOrientation) {
+        ts.frame_id = model_.frameId(tc.frame);
+        if (ts.frame_id < 0)
+          throw ConfigError(src + ": tasks[" + std::to_string(k) + "].frame: '" + tc.frame + "' is not a frame of the model");
+      }
     }
     dims.push_back(st.dim);
     task_slots_.push_back(ts);
@@ -192,10 +199,13 @@ void Wblc::reset(const RobotInput& in) {
   pm::forwardKinematics(model_, data_, q_, v_);
   pm::centerOfMass(model_, data_);
   com_ref_.reset(data_.com);
-  const Eigen::Quaterniond base_q(data_.oMb[0].rotation());
   for (std::size_t k = 0; k < task_slots_.size(); ++k) {
     TaskSlot& ts = task_slots_[k];
-    if (ts.type == TaskType::BaseOrientation && cfg_.tasks[k].orientation_from_reset) ts.orientation_target = base_q;
+    if (ts.frame_id >= 0) {
+      const Eigen::Isometry3d X = pm::framePlacement(model_, data_, ts.frame_id);
+      if (cfg_.tasks[k].orientation_from_reset) ts.orientation_target = Eigen::Quaterniond(X.rotation());
+      if (cfg_.tasks[k].position_from_reset) ts.position_target = X.translation();
+    }
     if (ts.type == TaskType::JointPosture)
       for (int j = 0; j < nj_; ++j)
         if (!ts.posture_given[static_cast<std::size_t>(j)]) ts.posture_target[j] = q_[7 + j];
@@ -228,11 +238,23 @@ void Wblc::evaluateTasks(double t) {
         out_.vcom_des = xd;
         break;
       }
-      case TaskType::BaseOrientation: {
-        pm::frameJacobian(model_, data_, base_frame_, J6_);
+      case TaskType::FramePosition: {
+        pm::frameJacobian(model_, data_, ts.frame_id, J6_);
+        st.J = J6_.topRows(3);
+        st.Jdot_v = pm::frameJdotV(model_, data_, ts.frame_id).head<3>();
+        const Eigen::Vector3d e = ts.position_target - pm::framePlacement(model_, data_, ts.frame_id).translation();
+        const Eigen::Vector3d pd = st.J * v_;
+        st.error = e;
+        st.xd_ref.setZero();
+        st.xdd_cmd = ts.kp.cwiseProduct(e) - ts.kd.cwiseProduct(pd);
+        break;
+      }
+      case TaskType::BaseOrientation:
+      case TaskType::FrameOrientation: {
+        pm::frameJacobian(model_, data_, ts.frame_id, J6_);
         st.J = J6_.bottomRows(3);
-        st.Jdot_v = pm::frameJdotV(model_, data_, base_frame_).tail<3>();
-        const Eigen::Quaterniond q(data_.oMb[0].rotation());
+        st.Jdot_v = pm::frameJdotV(model_, data_, ts.frame_id).tail<3>();
+        const Eigen::Quaterniond q(pm::framePlacement(model_, data_, ts.frame_id).rotation());
         Eigen::Quaterniond qe = ts.orientation_target * q.conjugate();
         if (qe.w() < 0) qe.coeffs() *= -1.0;
         const Eigen::AngleAxisd aa(qe);

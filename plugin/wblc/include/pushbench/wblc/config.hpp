@@ -27,7 +27,10 @@ struct GainSpec {
   std::map<std::string, double> per_joint;  // joint name -> value
 };
 
-enum class TaskType { CenterOfMass, BaseOrientation, JointPosture };
+// com: CoM position (3); base_orientation: root-link orientation (3);
+// frame_position / frame_orientation: a model frame (e.g. a swing foot) (3 each);
+// joint_posture: all joints (nj).
+enum class TaskType { CenterOfMass, BaseOrientation, FramePosition, FrameOrientation, JointPosture };
 
 struct TaskConfig {
   std::string name;
@@ -39,7 +42,12 @@ struct TaskConfig {
   GainSpec posture_kp, posture_kd;
   // Posture target by joint name; joints not listed hold their value at reset().
   std::map<std::string, double> posture_target;
-  // Base orientation target (w, x, y, z); empty = the orientation at reset().
+  // frame_position / frame_orientation: the model frame.
+  std::string frame;
+  // frame_position target (world); unset = the frame position at reset().
+  bool position_from_reset = true;
+  Eigen::Vector3d position_target = Eigen::Vector3d::Zero();
+  // Orientation target (w, x, y, z) of the base / frame; unset = the orientation at reset().
   bool orientation_from_reset = true;
   Eigen::Vector4d orientation_target = Eigen::Vector4d(1, 0, 0, 0);
 };

@@ -154,6 +154,8 @@ class Wblc {
     Eigen::VectorXd posture_kp, posture_kd, posture_target;
     std::vector<int> posture_given;  // 1 if the config set the target for that joint
     Eigen::Quaterniond orientation_target;
+    Eigen::Vector3d position_target = Eigen::Vector3d::Zero();
+    int frame_id = -1;  // base_orientation: the root link's frame
   };
   std::vector<TaskSlot> task_slots_;
   std::vector<TaskState> tasks_;
