@@ -19,8 +19,10 @@ add_library(pbtest_not_a_plugin MODULE plugins/not_a_plugin.c)
 set_target_properties(pbtest_not_a_plugin PROPERTIES PREFIX "" SUFFIX ".so" LIBRARY_OUTPUT_DIRECTORY ${PB_TEST_PLUGIN_DIR})
 add_custom_target(pb_test_plugins DEPENDS ${_pb_test_plugin_targets} pbtest_not_a_plugin)
 
-add_executable(test_abi test_abi.cpp)
+add_executable(test_abi test_abi.cpp alloc_count.cpp)
 target_link_libraries(test_abi PRIVATE pb_host_core GTest::gtest_main)
+# Export the counting operator new so that dlopen()ed plugins bind to it.
+set_target_properties(test_abi PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(test_abi PRIVATE
   PB_TEST_PLUGIN_DIR="${PB_TEST_PLUGIN_DIR}"
   PB_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}")

@@ -2,6 +2,7 @@
 // through the C ABI alone (its torques checked against the PD law by hand).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include "pushbench/host/plugin.hpp"
+
+extern std::atomic<long> g_pb_test_allocations;  // alloc_count.cpp
 
 using pb::host::Controller;
 using pb::host::Plugin;
@@ -200,4 +203,41 @@ TEST(JointPd, ExportsOnlyTheEntrySymbol) {
   ASSERT_EQ(::pclose(f), 0) << "nm failed";
   ASSERT_EQ(symbols.size(), 1u) << symbols.size() << " exported symbols, first: " << symbols.at(0);
   EXPECT_EQ(symbols[0], "pushbench_controller_entry\n");
+}
+
+// The hot path does not allocate: 1000 steps (and telemetry reads) of joint_pd
+// make no operator new call, while create() visibly does (so the counter sees
+// the plugin's allocations at all).
+TEST(JointPd, StepDoesNotAllocate) {
+  auto p = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_pd.so");
+  FakeRobot r("kp: 10\nkd: 1\ntarget: {a: 0.5}\n");
+  {
+    // The plugin's own create(), called directly: no host allocation in between.
+    char err[256];
+    const long before_create = g_pb_test_allocations.load();
+    pb_controller* raw = p->api().create(&r.info, err, sizeof err);
+    ASSERT_NE(raw, nullptr);
+    EXPECT_GT(g_pb_test_allocations.load(), before_create);
+    p->api().destroy(raw);
+  }
+  Controller c(p, r.info);
+  double q[3] = {0.1, 0.2, 0.3}, qd[3] = {0, 0, 0}, tau[3] = {0, 0, 0};
+  pb_state s{};
+  s.struct_size = sizeof(s);
+  s.num_joints = 3;
+  s.base_orientation[0] = 1;
+  s.q = q;
+  s.qd = qd;
+  pb_command cmd{sizeof(cmd), 3, tau};
+  ASSERT_EQ(c.reset(s), PB_OK);
+  const long before = g_pb_test_allocations.load();
+  double sum = 0;
+  for (int k = 0; k < 1000; ++k) {
+    s.time = k * 1e-3;
+    q[0] = 0.1 + 1e-4 * k;
+    ASSERT_EQ(c.step(s, cmd), PB_OK);
+    sum += c.telemetryValues()[0];
+  }
+  EXPECT_EQ(g_pb_test_allocations.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(sum));
 }
