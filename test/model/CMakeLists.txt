@@ -9,7 +9,8 @@ target_link_libraries(test_model_urdf PRIVATE pb_model GTest::gtest_main)
 gtest_discover_tests(test_model_urdf)
 
 add_executable(test_model_noalloc test_model_noalloc.cpp)
-target_link_libraries(test_model_noalloc PRIVATE pb_model GTest::gtest_main)
+target_link_libraries(test_model_noalloc PRIVATE pb_test_alloc_counter pb_model GTest::gtest_main)
+set_target_properties(test_model_noalloc PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(test_model_noalloc PRIVATE PUSHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_model_noalloc)
 

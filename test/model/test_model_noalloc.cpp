@@ -1,73 +1,13 @@
-// No heap allocation in any algorithm after Data construction: a counting
-// global operator new, and counting malloc-family functions (Eigen allocates
-// its dynamic matrices with malloc, not operator new), wrap every allocation
-// of this test binary (glibc: the executable's definitions interpose).
+// No heap allocation in any algorithm after Data construction: every
+// malloc-family call of the process is counted (test/common/alloc_counter.hpp;
+// Eigen allocates with malloc, operator new goes through malloc too).
 #include "random_urdf.hpp"
 
+#include <alloc_counter.hpp>
 #include <gtest/gtest.h>
 #include <pushbench/model/model.hpp>
 
-#include <atomic>
-#include <cstdlib>
 #include <filesystem>
-#include <new>
-
-namespace {
-std::atomic<long> g_allocs{0};
-}
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-
-void* malloc(std::size_t n) {
-  ++g_allocs;
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t s) {
-  ++g_allocs;
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, std::size_t n) {
-  ++g_allocs;
-  return __libc_realloc(p, n);
-}
-void* aligned_alloc(std::size_t a, std::size_t n) {
-  ++g_allocs;
-  return __libc_memalign(a, n);
-}
-int posix_memalign(void** out, std::size_t a, std::size_t n) {
-  ++g_allocs;
-  *out = __libc_memalign(a, n);
-  return *out ? 0 : 12;  // ENOMEM
-}
-void free(void* p) { __libc_free(p); }
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t al) {
-  ++g_allocs;
-  const std::size_t a = static_cast<std::size_t>(al);
-  if (void* p = std::aligned_alloc(a, (n + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t al) { return operator new(n, al); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 using namespace pb::model;
 
@@ -78,7 +18,7 @@ static void checkNoAlloc(const Model& m) {
   Eigen::VectorXd q2 = q, dv(m.nv);
   Matrix6Xd J(6, m.nv);
   Matrix3Xd Jp(3, m.nv);
-  const long before = g_allocs.load();
+  pbtest::startCountingAllocations();
   for (int rep = 0; rep < 3; ++rep) {
     q[7 % m.nq] += 0.01;  // new state each time: no cached shortcut
     forwardKinematics(m, d, q, v);
@@ -104,7 +44,7 @@ static void checkNoAlloc(const Model& m) {
     integrateInPlace(m, q2, v, 1e-3);
     differenceInPlace(m, q, q2, dv);
   }
-  EXPECT_EQ(g_allocs.load() - before, 0);
+  EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
 }
 
 TEST(ModelNoAlloc, AlgorithmsDoNotAllocate) {
@@ -114,12 +54,12 @@ TEST(ModelNoAlloc, AlgorithmsDoNotAllocate) {
 }
 
 TEST(ModelNoAlloc, CounterSeesNewAndEigen) {
-  long before = g_allocs.load();
-  int* p = new int(3);
-  delete p;
-  EXPECT_GE(g_allocs.load() - before, 1);
-  before = g_allocs.load();
+  pbtest::startCountingAllocations();
+  void* raw = ::operator new(16);  // an explicit call: not elidable
+  ::operator delete(raw);
+  EXPECT_GE(pbtest::stopCountingAllocations(), 1u);
+  pbtest::startCountingAllocations();
   Eigen::VectorXd x = Eigen::VectorXd::Random(100);  // Eigen: malloc
-  EXPECT_GE(g_allocs.load() - before, 1);
+  EXPECT_GE(pbtest::stopCountingAllocations(), 1u);
   EXPECT_GT(x.size(), 0);
 }

@@ -16,7 +16,8 @@ gtest_discover_tests(test_wblc DISCOVERY_TIMEOUT 60)
 
 # Separate binary: it replaces the global operator new.
 add_executable(test_wblc_alloc test_wblc_alloc.cpp)
-target_link_libraries(test_wblc_alloc PRIVATE pb_wblc GTest::gtest_main)
+target_link_libraries(test_wblc_alloc PRIVATE pb_test_alloc_counter pb_wblc GTest::gtest_main)
+set_target_properties(test_wblc_alloc PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(test_wblc_alloc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_wblc_alloc DISCOVERY_TIMEOUT 60)
 

@@ -1,35 +1,10 @@
-// No heap allocation inside Wblc::step() after construction: a counting global
-// operator new in this test binary.
+// No heap allocation inside Wblc::step() after construction: every
+// malloc-family call of the process is counted (test/common/alloc_counter.hpp;
+// Eigen allocates with malloc, operator new goes through malloc too).
+#include <alloc_counter.hpp>
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "draco_fixture.hpp"
-
-namespace {
-std::atomic<long> g_allocs{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load()) g_allocs.fetch_add(1);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (g_counting.load()) g_allocs.fetch_add(1);
-  const std::size_t al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 
 TEST(WblcAlloc, StepDoesNotAllocate) {
   for (const char* solver : {"goldfarb_idnani"}) {  // (SLSQP is a reference backend, not for the loop)
@@ -40,15 +15,13 @@ TEST(WblcAlloc, StepDoesNotAllocate) {
     w->reset(in);
     Eigen::VectorXd tau(w->model().nj);
     w->step(in, tau.data());  // warm-up
-    g_allocs = 0;
-    g_counting = true;
+    pbtest::startCountingAllocations();
     for (int k = 0; k < 50; ++k) {
       in.time = 0.5 + 0.1 * k;  // ramp, move and hold phases
       in.v[8] = 0.01 * k;
       w->step(in, tau.data());
     }
-    g_counting = false;
-    EXPECT_EQ(g_allocs.load(), 0) << solver;
+    EXPECT_EQ(pbtest::stopCountingAllocations(), 0u) << solver;
     EXPECT_TRUE(tau.allFinite());
   }
 }
@@ -68,14 +41,12 @@ TEST(WblcAlloc, ValkyrieSurfaceContactsStepDoesNotAllocate) {
   w->reset(in);
   Eigen::VectorXd tau(m.nj);
   w->step(in, tau.data());
-  g_allocs = 0;
-  g_counting = true;
+  pbtest::startCountingAllocations();
   for (int k = 0; k < 30; ++k) {
     in.time = 0.1 * k;
     in.v[10] = 0.01 * k;
     w->step(in, tau.data());
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocs.load(), 0);
+  EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
   EXPECT_TRUE(tau.allFinite());
 }

@@ -1,32 +1,9 @@
-// The step path does not allocate: counts operator new and malloc (ODE allocates
-// with malloc) while a contact-rich world steps with torques, a harness and wrenches.
-#include <malloc.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// The step path does not allocate: every malloc-family call (ODE allocates with
+// malloc; operator new goes through malloc too) is counted while a contact-rich
+// world steps with torques, a harness and wrenches (test/common/alloc_counter.hpp).
+#include <alloc_counter.hpp>
 
 #include "world_test_util.hpp"
-
-extern "C" void* __libc_malloc(size_t);
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_news{0}, g_mallocs{0};
-}  // namespace
-
-void* operator new(size_t n) {
-  if (g_counting) ++g_news;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, size_t) noexcept { std::free(p); }
-
-extern "C" void* malloc(size_t n) {
-  if (g_counting) ++g_mallocs;
-  return __libc_malloc(n);
-}
 
 using namespace pbtest;
 
@@ -58,17 +35,14 @@ TEST(WorldNoAlloc, StepAndReadStateDoNotAllocate) {
     w.step();
     w.readState(s);
   }
-  g_news = 0;
-  g_mallocs = 0;
-  g_counting = true;
+  pbtest::startCountingAllocations();
   for (int i = 0; i < 300; ++i) {
     w.setJointTorques(tau);
     w.addExternalWrench(push);
     w.step();
     w.readState(s);
   }
-  g_counting = false;
+  const std::size_t allocations = pbtest::stopCountingAllocations();
   EXPECT_FALSE(w.linksTouchingGround().empty());  // contacts were exercised
-  EXPECT_EQ(g_news.load(), 0);
-  EXPECT_EQ(g_mallocs.load(), 0);
+  EXPECT_EQ(allocations, 0u);
 }

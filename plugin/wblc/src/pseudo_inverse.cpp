@@ -11,6 +11,12 @@ void PseudoInverse::resize(int rows, int cols) {
   gram_.resize(k, k);
   tmp_.resize(k, k);
   scaled_.resize(k, k);
+  tri_ = Eigen::Tridiagonalization<Eigen::MatrixXd>(k);
+  Q_.resize(k, k);
+  U_.resize(k, k);
+  diag_.resize(k);
+  subdiag_.resize(std::max(k - 1, 0));
+  work_.resize(k);
   eig_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(k);
 }
 
@@ -21,9 +27,15 @@ int PseudoInverse::compute(const Eigen::Ref<const Eigen::MatrixXd>& J, double th
     gram_.noalias() = J * J.transpose();
   else
     gram_.noalias() = J.transpose() * J;
-  eig_.compute(gram_, Eigen::ComputeEigenvectors);
+  // gram = Q T Q^T, T = U_T diag(lambda) U_T^T, so gram = (Q U_T) diag(lambda) (Q U_T)^T.
+  tri_.compute(gram_);
+  diag_ = tri_.diagonal();
+  subdiag_ = tri_.subDiagonal();
+  tri_.matrixQ().evalTo(Q_, work_);
+  eig_.computeFromTridiagonal(diag_, subdiag_, Eigen::ComputeEigenvectors);
+  U_.noalias() = Q_ * eig_.eigenvectors();
   const auto& lambda = eig_.eigenvalues();
-  const auto& U = eig_.eigenvectors();
+  const auto& U = U_;
   const double lam_min = threshold * threshold;
   int rank = 0;
   // scaled_ = U diag(1/lambda) (kept eigenpairs only); tmp_ = scaled_ U^T.

@@ -9,6 +9,13 @@
 // done on J^T J. The absolute threshold suits the O(1) Jacobians of a
 // metre-sized robot; eigenvalues are accurate to ~eps * ||J||^2, far below
 // threshold^2 = 1e-6.
+//
+// Eigen's SelfAdjointEigenSolver::compute() heap-allocates a workspace when it
+// forms the Householder reflectors of the tridiagonalisation, so the
+// decomposition is done in its steps here with preallocated storage:
+// Tridiagonalization (gram = Q T Q^T), Q formed with an explicit workspace,
+// the implicit-QR eigen-decomposition of T (computeFromTridiagonal), then
+// U = Q U_T.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,6 +35,9 @@ class PseudoInverse {
  private:
   int rows_ = 0, cols_ = 0;
   Eigen::MatrixXd gram_, tmp_, scaled_;
+  Eigen::Tridiagonalization<Eigen::MatrixXd> tri_;
+  Eigen::MatrixXd Q_, U_;                  // Householder Q of the tridiagonalisation; eigenvectors of gram_
+  Eigen::VectorXd diag_, subdiag_, work_;  // T's diagonals; workspace for forming Q
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
 };
 
