@@ -40,12 +40,12 @@ SplitConfig splitConfig(const std::string& text, const std::string& path) {
   const std::string source = path.empty() ? std::string("wblc_adaptive config") : path;
   YAML::Node root = loadYaml(text, source);
   SplitConfig out;
-  if (root["adaptation"]) {
-    out.adaptation = pa::parseConfig(root["adaptation"], source);
-    out.adaptation_source = source;
-  } else {
-    // A plain WBLC config (e.g. a scenario shared with wblc_fixed): take the
-    // robot's adaptation section from wblc_adaptive.yaml beside it, if any.
+  YAML::Node adaptation = root["adaptation"] ? YAML::Clone(root["adaptation"]) : YAML::Node();
+  out.adaptation_source = root["adaptation"] ? source : std::string("defaults");
+  if (!root["base"]) {
+    // A plain WBLC config (e.g. a scenario shared with wblc_fixed): the robot's
+    // adaptation section comes from wblc_adaptive.yaml beside it, if any, and
+    // `adaptation:` keys given here (scenario `controller:` or --set) override it.
     const auto slash = path.find_last_of('/');
     const std::string sibling = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) + "wblc_adaptive.yaml";
     std::ifstream in(sibling);
@@ -53,12 +53,13 @@ SplitConfig splitConfig(const std::string& text, const std::string& path) {
       std::stringstream ss;
       ss << in.rdbuf();
       const YAML::Node sib = loadYaml(ss.str(), sibling);
-      out.adaptation = pa::parseConfig(sib["adaptation"], sibling);
-      out.adaptation_source = sibling;
-    } else {
-      out.adaptation_source = "defaults";
+      if (sib["adaptation"]) {
+        adaptation = root["adaptation"] ? merge(sib["adaptation"], adaptation) : YAML::Clone(sib["adaptation"]);
+        out.adaptation_source = root["adaptation"] ? source + " (over " + sibling + ")" : sibling;
+      }
     }
   }
+  out.adaptation = pa::parseConfig(adaptation, out.adaptation_source);
   YAML::Node wblc(YAML::NodeType::Map);
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
