@@ -16,12 +16,14 @@ EXPERIMENTS = [  # (key, title, paper section)
     ("push_stand", "push while standing", "4.1.1"),
     ("push_swing", "push while swinging the CoM", "4.1.2"),
     ("impact", "impact while standing", "4.1.3"),
+    ("push_stand_draco_qp", "push while standing, Draco QP weights", "4.1.1"),
 ]
 CONFIGS = [("fixed", "wblc_fixed"), ("z_off", "wblc_adaptive, z terms off"), ("adaptive", "wblc_adaptive")]
 # Lee et al. 2021, Table 1 and Section 4.1 (see docs/paper-notes in the seed material).
 PAPER = {
     "push_stand": {"fixed": 13, "adaptive": 17, "iae": (1.389, 1.208)},
     "push_swing": {"fixed": 11, "adaptive": 16, "iae": (1.479, 1.153)},
+    "push_stand_draco_qp": {"fixed": 13, "adaptive": 17, "iae": (1.389, 1.208)},
     "impact": {"fixed": 1300, "adaptive": 1900, "iae": (0.954, 0.712), "settling": (9.61, 5.90)},
 }
 
@@ -128,7 +130,7 @@ def main():
 
     L.append("## The nominal experiments side by side (`pushbench compare`)\n")
     for exp, title, sec in EXPERIMENTS:
-        path = os.path.join(runs, f"compare-{exp}", "compare.csv")
+        path = os.path.join(runs, f"compare-{exp}", "compare.csv")  # (no compare for the extra weight set)
         if not os.path.exists(path):
             continue
         L.append(f"### {title} (paper {sec}, `scenarios/draco2_{exp}.yaml`)\n")
@@ -165,8 +167,10 @@ def main():
                 f"{r['amp']:.0f} N {r['outcome']}" + (f" at {num(r['end_time']):.2f} s" if r["outcome"] != "completed" else
                                                      f" (IAE {fmt(num(r['iae']))})") for r in rows))
     L.append("")
-    with open(os.path.join(os.path.dirname(out_md), "results_reading.md")) as f:
-        L.append(f.read())
+    reading = os.path.join(os.path.dirname(out_md), "results_reading.md")  # hand-written interpretation
+    if os.path.exists(reading):
+        with open(reading) as f:
+            L.append(f.read())
     with open(out_md, "w") as f:
         f.write("\n".join(L) + "\n")
 

@@ -417,6 +417,15 @@ int compareCommand(int argc, char** argv) {
         if (any && i == 0) ss.push_back({std::string("true ") + axis, *t, sum, true});
       }
     }
+    // While the harness holds the robot the estimate contains the harness force (it is an
+    // external force too): plot from half a second after the release.
+    const double t_from = sc.harness.enabled && std::isfinite(sc.harness.release_time) ? sc.harness.release_time + 0.5 : 0.0;
+    for (Series& s : ss) {
+      std::size_t k = 0;
+      while (k < s.x.size() && s.x[k] < t_from) ++k;
+      s.x.erase(s.x.begin(), s.x.begin() + k);
+      s.y.erase(s.y.begin(), s.y.begin() + k);
+    }
     writeText(out / "force_estimate.svg", svgPlot("external force: estimated vs true - " + sc.name, "time [s]", "force [N]", ss));
     md += "![force estimate](force_estimate.svg)\n";
   }
