@@ -217,3 +217,23 @@ TEST(Disturbance, ImpactIsAHalfSineWithImpulseTwoOverPi) {
   EXPECT_NEAR(impulse, 2.0 / M_PI * d.duration, 1e-7);
   EXPECT_NEAR(pb::host::disturbanceScale(d, 0.51), 1.0, 1e-12);
 }
+
+// Every scenario shipped in scenarios/ parses and validates, names an existing robot
+// and controller config, and has a window inside its duration.
+TEST(ShippedScenarios, AllParseAndReferExistingFiles) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(PUSHBENCH_SOURCE_DIR) / "scenarios";
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    Scenario s;
+    ASSERT_NO_THROW(s = pb::host::loadScenario(entry.path().string()));
+    EXPECT_TRUE(fs::exists(s.robot));
+    EXPECT_TRUE(s.controller_config_path.empty() || fs::exists(s.controller_config_path));
+    EXPECT_GT(s.duration, 0.0);
+    EXPECT_FALSE(s.contact_frames.empty());
+    ++count;
+  }
+  EXPECT_GE(count, 9);
+}
