@@ -6,6 +6,7 @@ endif()
 add_executable(bench_wblc bench_wblc.cpp)
 target_link_libraries(bench_wblc PRIVATE pb_wblc pb_host benchmark::benchmark)
 target_compile_definitions(bench_wblc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_wblc PRIVATE ${PROJECT_SOURCE_DIR}/test/common)  # header-only test helpers
 
 add_executable(wblc_record_qps record_qps.cpp)
 target_link_libraries(wblc_record_qps PRIVATE pb_wblc pb_host)

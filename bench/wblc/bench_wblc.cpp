@@ -1,6 +1,7 @@
 // bench_wblc: one full wblc_fixed tick on Draco2 (through the plugin glue, as the
 // host calls it), the QP solve alone, and the NLopt SLSQP backend on the same QPs.
 // States and QPs come from a closed-loop draco2_stand run (t in [10, 10.5) s, standing).
+#include <abi_create_info.hpp>
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -52,33 +53,17 @@ void tickThroughAbi(benchmark::State& st, const char* solver) {
   std::string cfg = r.config_text;
   const auto p = cfg.find("goldfarb_idnani");
   if (p != std::string::npos) cfg.replace(p, 15, solver);
-  std::vector<const char*> names;
-  for (const auto& n : r.joint_names) names.push_back(n.c_str());
-  pb_robot_description rd{};
-  rd.struct_size = sizeof rd;
-  rd.urdf_text = r.urdf_text.c_str();
-  rd.urdf_length = r.urdf_text.size();
-  rd.urdf_path = r.urdf_path.c_str();
-  rd.num_joints = static_cast<uint32_t>(names.size());
-  rd.joint_names = names.data();
-  rd.gravity[2] = -9.81;
-  pb_create_info ci{};
-  ci.struct_size = sizeof ci;
-  ci.robot = &rd;
-  ci.control_period = 1e-3;
-  ci.config_text = cfg.c_str();
-  ci.config_length = cfg.size();
-  ci.config_path = r.config_path.c_str();
+  const pbtest::AbiCreateInfo create_info(r.urdf_text, r.urdf_path, r.joint_names, {}, cfg, r.config_path);
   const pb_controller_api api = pb::wblc::PluginGlue<pb::wblc::WblcController>::table("wblc_fixed", "bench", "");
   char err[256];
-  pb_controller* c = api.create(&ci, err, sizeof err);
+  pb_controller* c = api.create(create_info.get(), err, sizeof err);
   if (!c) {
     st.SkipWithError(err);
     return;
   }
   api.reset(c, &r.states[0]);
-  std::vector<double> tau(names.size());
-  pb_command cmd{sizeof(pb_command), rd.num_joints, tau.data()};
+  std::vector<double> tau(r.joint_names.size());
+  pb_command cmd{sizeof(pb_command), static_cast<uint32_t>(tau.size()), tau.data()};
   std::size_t k = 0;
   for (auto _ : st) {
     api.step(c, &r.states[k], &cmd);

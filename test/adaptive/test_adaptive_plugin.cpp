@@ -4,6 +4,7 @@
 // in step. The scenario is a short Draco2 stand in the ODE world (pb_world_sim):
 // harness released at 0.3 s, a lateral push on the pelvis from 0.35 s.
 #include <dlfcn.h>
+#include <abi_create_info.hpp>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -54,9 +55,7 @@ struct WorldRun {
   std::unique_ptr<pb::world::World> world;
   pb_controller* ctrl = nullptr;
   std::vector<std::string> joint_names;
-  std::vector<const char*> joint_cstr, contact_cstr;
   std::vector<std::string> contacts = {"lFootFront", "lFootBack", "rFootFront", "rFootBack"};
-  std::string urdf_text, config_text, config_path;
   std::vector<double> q, qd, tau;
   pb::world::RobotState st;
   std::vector<double> record;    // tau and telemetry of every tick
@@ -71,8 +70,6 @@ struct WorldRun {
     hs.release_time = 0.3;
     world = std::make_unique<pb::world::World>(kUrdf, ph, hs);
     joint_names = world->jointNames();
-    for (auto& n : joint_names) joint_cstr.push_back(n.c_str());
-    for (auto& n : contacts) contact_cstr.push_back(n.c_str());
     // Stand pose (robot-facts A6) with the contact points on the ground.
     const pb::model::Model m = pb::model::buildModelFromUrdfFile(kUrdf);
     Eigen::VectorXd qm = m.neutral();
@@ -88,28 +85,11 @@ struct WorldRun {
     for (std::size_t i = 0; i < joint_names.size(); ++i) qj[i] = qm[7 + m.jointId(joint_names[i])];
     world->setInitialState(Eigen::Vector3d(0, 0, -zmin), Eigen::Quaterniond::Identity(), qj);
 
-    urdf_text = readFile(kUrdf);
-    config_path = kSrc + "/robots/draco2/" + config + ".yaml";
-    config_text = readFile(config_path);
-    pb_robot_description rd{};
-    rd.struct_size = sizeof rd;
-    rd.urdf_text = urdf_text.c_str();
-    rd.urdf_length = urdf_text.size();
-    rd.urdf_path = kUrdf.c_str();
-    rd.num_joints = static_cast<uint32_t>(joint_cstr.size());
-    rd.joint_names = joint_cstr.data();
-    rd.num_contacts = static_cast<uint32_t>(contact_cstr.size());
-    rd.contact_frames = contact_cstr.data();
-    rd.gravity[2] = -9.81;
-    pb_create_info ci{};
-    ci.struct_size = sizeof ci;
-    ci.robot = &rd;
-    ci.control_period = 1e-3;
-    ci.config_text = config_text.c_str();
-    ci.config_length = config_text.size();
-    ci.config_path = config_path.c_str();
+    const std::string config_path = kSrc + "/robots/draco2/" + config + ".yaml";
+    const pbtest::AbiCreateInfo create_info(readFile(kUrdf), kUrdf, joint_names, contacts, readFile(config_path),
+                                            config_path);
     char err[512] = "";
-    ctrl = api->create(&ci, err, sizeof err);
+    ctrl = api->create(create_info.get(), err, sizeof err);
     if (!ctrl) throw std::runtime_error(std::string("create: ") + err);
     pb_telemetry tel{};
     api->telemetry(ctrl, &tel);
@@ -318,29 +298,13 @@ TEST(AdaptivePlugin, ZTermsOffRetunesOnly) {
   ASSERT_NE(at, std::string::npos);
   cfg.replace(at, 11, "z_terms: off");
   const std::string path = kSrc + "/robots/draco2/wblc_adaptive.yaml";  // for resolving `base:`
-  pb_robot_description rd{};
-  const std::string urdf = readFile(kUrdf);
   pb::world::PhysicsSettings ph;
   pb::world::World w(kUrdf, ph, pb::world::HarnessSettings{});
   std::vector<std::string> jn = w.jointNames();
-  std::vector<const char*> jc;
-  for (auto& n : jn) jc.push_back(n.c_str());
-  rd.struct_size = sizeof rd;
-  rd.urdf_text = urdf.c_str();
-  rd.urdf_length = urdf.size();
-  rd.urdf_path = kUrdf.c_str();
-  rd.num_joints = static_cast<uint32_t>(jc.size());
-  rd.joint_names = jc.data();
-  rd.gravity[2] = -9.81;
-  pb_create_info ci{};
-  ci.struct_size = sizeof ci;
-  ci.robot = &rd;
-  ci.control_period = 1e-3;
-  ci.config_text = cfg.c_str();
-  ci.config_length = cfg.size();
-  ci.config_path = path.c_str();
+  const pbtest::AbiCreateInfo create_info(readFile(kUrdf), kUrdf, jn, {}, cfg, path);
+  const pb_robot_description& rd = create_info.robot();
   char err[512] = "";
-  pb_controller* c = pa.api->create(&ci, err, sizeof err);
+  pb_controller* c = pa.api->create(create_info.get(), err, sizeof err);
   ASSERT_NE(c, nullptr) << err;
   pb::world::RobotState st = w.state();
   std::vector<double> q(jn.size(), 0.0), qd(jn.size(), 0.0), tau(jn.size());
@@ -374,9 +338,8 @@ TEST(AdaptivePlugin, ZTermsOffRetunesOnly) {
   // A bad adaptation key is a create() error with a one-line message.
   std::string bad = cfg;
   bad.replace(bad.find("xi: 100"), 7, "xi: -3");
-  ci.config_text = bad.c_str();
-  ci.config_length = bad.size();
-  EXPECT_EQ(pa.api->create(&ci, err, sizeof err), nullptr);
+  const pbtest::AbiCreateInfo bad_info(readFile(kUrdf), kUrdf, jn, {}, bad, path);
+  EXPECT_EQ(pa.api->create(bad_info.get(), err, sizeof err), nullptr);
   EXPECT_STREQ(err, (path + ": adaptation.xi: must be >= 0").c_str());
 }
 

@@ -12,6 +12,7 @@ add_executable(test_wblc
   test_wblc_draco.cpp)
 target_link_libraries(test_wblc PRIVATE pb_wblc GTest::gtest_main)
 target_compile_definitions(test_wblc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_wblc PRIVATE ${PROJECT_SOURCE_DIR}/test/common)
 gtest_discover_tests(test_wblc DISCOVERY_TIMEOUT 60)
 
 # Separate binary: it replaces the global operator new.

@@ -1,5 +1,6 @@
 // The WBLC tick on the Draco2 model, checked against physical identities
 // computed independently (RNEA, Newton's law on the CoM) and the ABI glue.
+#include <abi_create_info.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -177,26 +178,10 @@ TEST(WblcGlue, AbiTableRunsWblcFixed) {
   pm::Model m = pm::buildModelFromUrdfFile(up);
   // Host order: reversed model order, to exercise the name mapping.
   std::vector<std::string> host_names(m.joint_names.rbegin(), m.joint_names.rend());
-  std::vector<const char*> cn;
-  for (const auto& n : host_names) cn.push_back(n.c_str());
-  pb_robot_description rd{};
-  rd.struct_size = sizeof rd;
-  rd.urdf_text = urdf.c_str();
-  rd.urdf_length = urdf.size();
-  rd.urdf_path = up.c_str();
-  rd.num_joints = static_cast<uint32_t>(cn.size());
-  rd.joint_names = cn.data();
-  rd.gravity[2] = -9.81;
-  pb_create_info ci{};
-  ci.struct_size = sizeof ci;
-  ci.robot = &rd;
-  ci.control_period = 1e-3;
-  ci.config_text = cfg.c_str();
-  ci.config_length = cfg.size();
-  ci.config_path = cp.c_str();
+  const pbtest::AbiCreateInfo create_info(urdf, up, host_names, {}, cfg, cp);
   const pb_controller_api api = PluginGlue<WblcController>::table("wblc_fixed", "1", "test");
   char err[256] = "";
-  pb_controller* c = api.create(&ci, err, sizeof err);
+  pb_controller* c = api.create(create_info.get(), err, sizeof err);
   ASSERT_NE(c, nullptr) << err;
 
   // State: the stand pose, rotated 90 deg about z, moving with a world twist.
@@ -208,7 +193,7 @@ TEST(WblcGlue, AbiTableRunsWblcFixed) {
   for (std::size_t i = 0; i < host_names.size(); ++i) q[i] = in.q[7 + m.jointId(host_names[i])];
   pb_state s{};
   s.struct_size = sizeof s;
-  s.num_joints = rd.num_joints;
+  s.num_joints = static_cast<uint32_t>(host_names.size());
   s.time = 0.0;
   for (int k = 0; k < 3; ++k) s.base_position[k] = in.q[k];
   s.base_orientation[0] = qb.w();
@@ -222,7 +207,7 @@ TEST(WblcGlue, AbiTableRunsWblcFixed) {
   ASSERT_EQ(api.reset(c, &s), PB_OK) << api.last_error(c);
   pb_command cmd{};
   cmd.struct_size = sizeof cmd;
-  cmd.num_joints = rd.num_joints;
+  cmd.num_joints = static_cast<uint32_t>(host_names.size());
   cmd.tau = tau.data();
   s.time = 3.0;
   ASSERT_EQ(api.step(c, &s, &cmd), PB_OK) << api.last_error(c);
@@ -253,9 +238,8 @@ TEST(WblcGlue, AbiTableRunsWblcFixed) {
 
   std::string bad = cfg;
   bad.replace(bad.find("kp_h: 150"), 9, "kp_h: nope");
-  ci.config_text = bad.c_str();
-  ci.config_length = bad.size();
-  EXPECT_EQ(api.create(&ci, err, sizeof err), nullptr);
+  const pbtest::AbiCreateInfo bad_info(urdf, up, host_names, {}, bad, cp);
+  EXPECT_EQ(api.create(bad_info.get(), err, sizeof err), nullptr);
   EXPECT_NE(std::string(err).find("qp.kp_h: expected a number, got 'nope'"), std::string::npos) << err;
 }
 
