@@ -1,0 +1,17 @@
+# pb_locomotion: the walking reference generator of the paper's Section 4.3
+# (footstep plan, DCM planner of eqs. 37-38, swing feet, contact transitions of
+# eq. 39 and their state machine). Pure maths on Eigen; the WBLC tasks consume
+# its per-tick output (docs/locomotion.md).
+add_library(pb_locomotion STATIC
+  src/config.cpp
+  src/orientation.cpp
+  src/footstep_plan.cpp
+  src/dcm_planner.cpp
+  src/com_from_dcm.cpp
+  src/swing_trajectory.cpp
+  src/contact_transition.cpp
+  src/walking_generator.cpp)
+target_include_directories(pb_locomotion PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pb_locomotion PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

@@ -1,0 +1,80 @@
+// The `walking:` section of a controller configuration (docs/locomotion.md,
+// "Configuration", lists every key with its unit and range).
+//
+// Parsing is strict: an unknown key, a wrong type or an out-of-range value
+// throws WalkingConfigError whose what() is one line "FILE: walking.KEY: PROBLEM".
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace YAML {
+class Node;
+}
+
+namespace pb::locomotion {
+
+class WalkingConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Index of a foot in every per-foot array of this library.
+enum Side : int { kLeft = 0, kRight = 1 };
+inline Side otherSide(Side s) { return s == kLeft ? kRight : kLeft; }
+
+// Where a replanned DCM trajectory starts (docs/locomotion.md, "Replanning").
+enum class ReplanFrom {
+  kMeasured,   // measured DCM and filtered DCM velocity (the authors' Valkyrie code)
+  kReference,  // the running plan's DCM and DCM velocity (fully continuous reference)
+};
+// Where the CoM reference restarts at a replan (docs/locomotion.md, "CoM continuity").
+enum class ComRestart {
+  kReference,    // the running CoM reference: continuous position (default)
+  kMeasuredCom,  // the measured CoM
+  kMeasuredDcm,  // the DCM the new plan starts from (the authors' code; steps by b*xdot)
+};
+
+// Defaults: the paper's Section 4.3.2 (com_height, t_ss, t_ds, a 0.2 m stride)
+// and, where it is silent, the authors' public Valkyrie parameters
+// (docs/locomotion.md, "Defaults and their sources").
+struct WalkingConfig {
+  // Footstep plan (built in the mid-feet yaw frame at the start of the walk).
+  int steps = 5;               // forward steps, square-up excluded
+  double stride = 0.2;         // [m] displacement of a foot in a full step; first and square-up steps are half
+  double width = 0.27;         // [m] lateral distance between the feet's contact frames
+  Side first_side = kLeft;     // foot of the first swing
+  double yaw = 0.0;            // [rad] walking heading relative to the mid-feet frame
+  bool square_up = true;       // a last half step that brings the feet side by side
+  double swing_height = 0.05;  // [m] apex of the swing foot above the mid-point of lift-off and target
+  // Timing.
+  double t_ss = 0.75;             // [s] single support (swing)
+  double t_ds = 0.45;             // [s] double support between steps
+  double alpha = 0.5;             // fraction of the double support before the step boundary
+  double initial_transfer = 0.0;  // [s] extra transfer before the first double support
+  double settle = 0.9;            // fraction of the final DCM convergence waited for after the plan
+  double start_time = 2.0;        // [s] controller time at which the walk starts
+  double stand_time = 1.0;        // [s] initial stand: CoM moves to mid-feet + com_height (<= start_time)
+  // Dynamics.
+  double com_height = 1.015;   // [m] nominal CoM height above the contact frames (b = sqrt(com_height / g))
+  // Touchdown without force sensing.
+  double touchdown_tolerance = 0.002;  // [m] swing-foot height above its target that counts as landed
+  double touchdown_after = 0.5;        // fraction of t_ss before which a touchdown is not accepted
+  // Contact transitions.
+  double nominal_cap = 1500.0;        // [N] normal-force cap of a loaded foot
+  double w_contact_stance = 100.0;    // contact-acceleration weight W_xc, loaded foot (eq. 39)
+  double w_contact_swing = 1e-3;      // contact-acceleration weight W_xc, swing foot (eq. 39)
+  double w_foot_stance = 40.0;        // foot task weight, loaded foot
+  double w_foot_swing = 20.0;         // foot task weight, swing foot
+  // Replanning.
+  double dcm_velocity_filter = 0.1;   // first-order filter weight per tick of the DCM-velocity estimate
+  ReplanFrom replan_from = ReplanFrom::kMeasured;
+  ComRestart com_restart = ComRestart::kReference;
+};
+
+// Parses the `walking:` map (node may be null: defaults). source names the file in errors.
+WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source);
+// Parses the `walking:` key of a YAML document (absent: defaults).
+WalkingConfig parseWalkingConfigText(const std::string& yaml_text, const std::string& source);
+
+}  // namespace pb::locomotion

@@ -1,0 +1,295 @@
+// The contact state machine and the per-tick walking reference.
+#include <pushbench/locomotion/walking_generator.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pb::locomotion {
+
+const char* phaseName(Phase p) {
+  switch (p) {
+    case Phase::kInitialStand: return "initial_stand";
+    case Phase::kTransfer: return "transfer";
+    case Phase::kLiftOff: return "lift_off";
+    case Phase::kSwing: return "swing";
+    case Phase::kFinalStand: return "final_stand";
+  }
+  return "?";
+}
+
+namespace {
+WalkingConfig checked(const WalkingConfig& c, double gravity) {
+  auto bad = [](const std::string& what) { throw WalkingConfigError("walking: " + what); };
+  if (!(gravity > 0.0)) bad("gravity must be > 0");
+  if (c.steps < 1) bad("steps must be >= 1");
+  if (!(c.t_ss > 0.0) || !(c.t_ds > 0.0)) bad("t_ss and t_ds must be > 0");
+  if (!(c.alpha > 0.0 && c.alpha < 1.0)) bad("alpha must lie in (0, 1)");
+  if (!(c.settle >= 0.0 && c.settle < 1.0)) bad("settle must lie in [0, 1)");
+  if (!(c.com_height > 0.0)) bad("com_height must be > 0");
+  if (!(c.nominal_cap > 0.0)) bad("nominal_cap must be > 0");
+  if (c.stand_time > c.start_time) bad("stand_time must not exceed start_time");
+  if (!(c.dcm_velocity_filter > 0.0 && c.dcm_velocity_filter <= 1.0)) bad("dcm_velocity_filter must lie in (0, 1]");
+  return c;
+}
+}  // namespace
+
+WalkingGenerator::WalkingGenerator(const WalkingConfig& cfg, double gravity)
+    : cfg_(checked(cfg, gravity)),
+      b_(std::sqrt(cfg.com_height / gravity)),
+      planner_(footstepCount(cfg) + 2) {
+  timing_.b = b_;
+  timing_.t_ss = cfg_.t_ss;
+  timing_.t_ds = cfg_.t_ds;
+  timing_.alpha = cfg_.alpha;
+  // Time for the DCM-driven CoM to cover the fraction `settle` of its last move: e^{-T/b} = 1 - settle.
+  timing_.settle = -b_ * std::log(1.0 - cfg_.settle);
+  const auto m = static_cast<std::size_t>(footstepCount(cfg_));
+  steps_.reserve(m);
+  vrps_.resize(m + 2);
+  liftoff_t_.resize(m);
+  touchdown_t_.resize(m);
+  reset();
+}
+
+void WalkingGenerator::reset() {
+  started_ = walking_ = false;
+  phase_ = Phase::kInitialStand;
+  next_ = 0;
+  early_ = 0;
+  steps_.clear();
+  std::fill(liftoff_t_.begin(), liftoff_t_.end(), std::numeric_limits<double>::quiet_NaN());
+  std::fill(touchdown_t_.begin(), touchdown_t_.end(), std::numeric_limits<double>::quiet_NaN());
+  xi_dot_filt_.setZero();
+  ref_ = WalkingReference();
+}
+
+FootPose WalkingGenerator::measuredFoot(const WalkingInput& in, Side s) const {
+  return FootPose{in.foot_pos[s], fromWxyz(in.foot_quat[s])};
+}
+
+void WalkingGenerator::firstTick(const WalkingInput& in) {
+  for (Side s : {kLeft, kRight}) {
+    hold_[s] = measuredFoot(in, s);
+    cap_[s].hold(cfg_.nominal_cap);
+    w_contact_[s].hold(cfg_.w_contact_stance);
+    w_task_[s].hold(cfg_.w_foot_stance);
+  }
+  stand_t0_ = in.time;
+  stand_from_ = in.com_pos;
+  stand_to_ = 0.5 * (hold_[kLeft].position + hold_[kRight].position) + Eigen::Vector3d(0, 0, cfg_.com_height);
+  const Eigen::Quaterniond qp = fromWxyz(in.pelvis_quat);
+  pelvis_.set(in.time, 0.0, qp, qp);
+  xi_meas_ = in.com_pos + b_ * in.com_vel;
+  xi_dot_filt_.setZero();
+  last_t_ = in.time;
+  phase_t0_ = in.time;
+  started_ = true;
+}
+
+void WalkingGenerator::estimateDcm(const WalkingInput& in) {
+  const Eigen::Vector3d xi = in.com_pos + b_ * in.com_vel;
+  const double dt = in.time - last_t_;
+  if (dt > 0.0) {
+    const double beta = cfg_.dcm_velocity_filter;
+    xi_dot_filt_ = (1.0 - beta) * xi_dot_filt_ + beta * (xi - xi_meas_) / dt;
+  }
+  xi_meas_ = xi;
+}
+
+void WalkingGenerator::comReferenceAt(double t, ComState& com, DcmState& dcm) const {
+  if (walking_) {
+    planner_.com(t - plan_t0_, com);
+    planner_.dcm(t - plan_t0_, dcm);
+    return;
+  }
+  // Initial stand: quintic min-jerk from the first measured CoM to mid-feet + Dz.
+  const Eigen::Vector3d d = stand_to_ - stand_from_;
+  const double T = cfg_.stand_time;
+  const double u = T > 0.0 ? std::clamp((t - stand_t0_) / T, 0.0, 1.0) : 1.0;
+  const bool moving = T > 0.0 && u > 0.0 && u < 1.0;
+  const double s = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+  const double sd = moving ? 30.0 * u * u * (1.0 - u) * (1.0 - u) / T : 0.0;
+  const double sdd = moving ? 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T) : 0.0;
+  com.pos = stand_from_ + s * d;
+  com.vel = sd * d;
+  com.acc = sdd * d;
+  dcm.pos = com.pos + b_ * com.vel;
+  dcm.vel = com.vel + b_ * com.acc;
+}
+
+void WalkingGenerator::enterTransfer(const WalkingInput& in, double t, double first_transfer) {
+  ComState com_old;
+  DcmState dcm_old;
+  comReferenceAt(t, com_old, dcm_old);
+
+  const Eigen::Vector3d up(0, 0, cfg_.com_height);
+  const int total = static_cast<int>(steps_.size());
+  const int m = total - next_;  // swings left
+  int n = 0;
+  if (m == 0) {
+    vrps_[n++] = 0.5 * (hold_[kLeft].position + hold_[kRight].position) + up;
+  } else {
+    const Side stance = otherSide(steps_[static_cast<std::size_t>(next_)].side);
+    vrps_[n++] = hold_[stance].position + up;
+    for (int j = next_; j <= total - 2; ++j) vrps_[n++] = steps_[static_cast<std::size_t>(j)].pose.position + up;
+    const Eigen::Vector3d& before_last =
+        m >= 2 ? steps_[static_cast<std::size_t>(total - 2)].pose.position : hold_[stance].position;
+    vrps_[n++] = 0.5 * (steps_[static_cast<std::size_t>(total - 1)].pose.position + before_last) + up;
+  }
+
+  const bool measured = cfg_.replan_from == ReplanFrom::kMeasured;
+  const Eigen::Vector3d xi0 = measured ? xi_meas_ : dcm_old.pos;
+  const Eigen::Vector3d xid0 = measured ? xi_dot_filt_ : dcm_old.vel;
+  Eigen::Vector3d com0 = com_old.pos;
+  if (cfg_.com_restart == ComRestart::kMeasuredCom) com0 = in.com_pos;
+  if (cfg_.com_restart == ComRestart::kMeasuredDcm) com0 = xi0;
+  planner_.plan(timing_, xi0, xid0, com0, first_transfer, vrps_.data(), n);
+  plan_t0_ = t;
+  walking_ = true;
+
+  phase_ = Phase::kTransfer;
+  phase_t0_ = t;
+  phase_t1_ = m >= 1 ? t + first_transfer + cfg_.t_ds : t + planner_.duration();
+  const double ramp = cfg_.alpha * cfg_.t_ds;
+  for (Side s : {kLeft, kRight}) {
+    cap_[s].start(t, cap_[s].value(t), cfg_.nominal_cap, cfg_.nominal_cap / ramp);
+    w_contact_[s].start(t, w_contact_[s].value(t), cfg_.w_contact_stance, ramp);
+    w_task_[s].start(t, w_task_[s].value(t), cfg_.w_foot_stance, ramp);
+  }
+}
+
+void WalkingGenerator::enterLiftOff(double t) {
+  const Side s = steps_[static_cast<std::size_t>(next_)].side;
+  const double ramp = (1.0 - cfg_.alpha) * cfg_.t_ds;
+  phase_ = Phase::kLiftOff;
+  phase_t0_ = t;
+  phase_t1_ = t + ramp;
+  cap_[s].start(t, cap_[s].value(t), 0.0, cfg_.nominal_cap / ramp);
+  w_contact_[s].start(t, w_contact_[s].value(t), cfg_.w_contact_swing, ramp);
+  w_task_[s].start(t, w_task_[s].value(t), cfg_.w_foot_swing, ramp);
+}
+
+void WalkingGenerator::enterSwing(const WalkingInput& in, double t) {
+  const Footstep& f = steps_[static_cast<std::size_t>(next_)];
+  const Side s = f.side;
+  phase_ = Phase::kSwing;
+  phase_t0_ = t;
+  phase_t1_ = t + cfg_.t_ss;
+  cap_[s].hold(0.0);
+  w_contact_[s].hold(cfg_.w_contact_swing);
+  w_task_[s].hold(cfg_.w_foot_swing);
+  // From the measured lift-off pose, so the swing reference starts where the foot is.
+  swing_.set(t, cfg_.t_ss, measuredFoot(in, s), f.pose, cfg_.swing_height);
+  // Pelvis: upright, turning to the mean heading of the stance foot and the target.
+  Eigen::Quaterniond q;
+  Eigen::Vector3d w, wd;
+  pelvis_.evaluate(t, q, w, wd);
+  const double y1 = yawOf(hold_[otherSide(s)].orientation), y2 = yawOf(f.pose.orientation);
+  const double yaw = std::atan2(std::sin(y1) + std::sin(y2), std::cos(y1) + std::cos(y2));
+  pelvis_.set(t, cfg_.t_ss, q, yawRotation(yaw));
+  liftoff_t_[static_cast<std::size_t>(next_)] = t;
+}
+
+bool WalkingGenerator::advance(const WalkingInput& in) {
+  const double t = in.time;
+  switch (phase_) {
+    case Phase::kInitialStand:
+      if (t < cfg_.start_time) return false;
+      {
+        const double t0 = std::max(cfg_.start_time, stand_t0_);
+        for (Side s : {kLeft, kRight}) hold_[s] = measuredFoot(in, s);
+        frame_ = buildFootstepPlan(cfg_, hold_[kLeft], hold_[kRight], steps_);
+        next_ = 0;
+        enterTransfer(in, t0, cfg_.initial_transfer);
+      }
+      return true;
+    case Phase::kTransfer:
+      if (t < phase_t1_) return false;
+      if (next_ < static_cast<int>(steps_.size())) {
+        enterLiftOff(phase_t1_);
+      } else {
+        phase_ = Phase::kFinalStand;
+        phase_t0_ = phase_t1_;
+        phase_t1_ = std::numeric_limits<double>::infinity();
+      }
+      return true;
+    case Phase::kLiftOff:
+      if (t < phase_t1_) return false;
+      enterSwing(in, phase_t1_);
+      return true;
+    case Phase::kSwing: {
+      const Footstep& f = steps_[static_cast<std::size_t>(next_)];
+      const bool on_time = t >= phase_t1_;
+      const bool early = !on_time && t - phase_t0_ >= cfg_.touchdown_after * cfg_.t_ss &&
+                         in.foot_pos[f.side].z() - f.pose.position.z() <= cfg_.touchdown_tolerance;
+      if (!on_time && !early) return false;
+      const double td = on_time ? phase_t1_ : t;
+      if (early) ++early_;
+      hold_[f.side] = measuredFoot(in, f.side);
+      touchdown_t_[static_cast<std::size_t>(next_)] = td;
+      ++next_;
+      enterTransfer(in, td, (cfg_.alpha - 1.0) * cfg_.t_ds);
+      return true;
+    }
+    case Phase::kFinalStand:
+      return false;
+  }
+  return false;
+}
+
+void WalkingGenerator::fill(const WalkingInput& in) {
+  const double t = in.time;
+  WalkingReference& r = ref_;
+  r.time = t;
+  r.phase = phase_;
+  r.step = walking_ ? next_ : -1;
+  r.phase_time = t - phase_t0_;
+  const bool moving = phase_ == Phase::kLiftOff || phase_ == Phase::kSwing;
+  const Side swing_side = moving ? steps_[static_cast<std::size_t>(next_)].side : kLeft;
+  r.swing_side = moving ? static_cast<int>(swing_side) : -1;
+  comReferenceAt(t, r.com, r.dcm);
+  r.dcm_measured = xi_meas_;
+  for (Side s : {kLeft, kRight}) {
+    FootReference& f = r.foot[s];
+    if (phase_ == Phase::kSwing && s == swing_side) {
+      FootMotion m;
+      swing_.evaluate(t, m);
+      f.pos = m.pos;
+      f.quat = toWxyz(m.quat);
+      f.lin_vel = m.lin_vel;
+      f.ang_vel = m.ang_vel;
+      f.lin_acc = m.lin_acc;
+      f.ang_acc = m.ang_acc;
+      f.in_contact = 0;
+    } else {
+      f.pos = hold_[s].position;
+      f.quat = toWxyz(hold_[s].orientation);
+      f.lin_vel.setZero();
+      f.ang_vel.setZero();
+      f.lin_acc.setZero();
+      f.ang_acc.setZero();
+      f.in_contact = 1;
+    }
+    f.normal_force_cap = cap_[s].value(t);
+    f.contact_weight = w_contact_[s].value(t);
+    f.task_weight = w_task_[s].value(t);
+  }
+  Eigen::Quaterniond q;
+  pelvis_.evaluate(t, q, r.pelvis_ang_vel, r.pelvis_ang_acc);
+  r.pelvis_quat = toWxyz(q);
+  r.touchdowns_early = early_;
+}
+
+const WalkingReference& WalkingGenerator::update(const WalkingInput& in) {
+  if (!started_) firstTick(in);
+  estimateDcm(in);
+  // Several transitions can fall in one tick only with phases shorter than a tick.
+  for (int k = 0; k < 8 && advance(in); ++k) {
+  }
+  fill(in);
+  last_t_ = in.time;
+  return ref_;
+}
+
+}  // namespace pb::locomotion

@@ -1,0 +1,16 @@
+# test_locomotion: pb_locomotion (footsteps, DCM plan, CoM reference, swing
+# feet, contact transitions, the walking state machine and its allocation-free tick).
+if(NOT TARGET pb_locomotion)
+  return()
+endif()
+add_executable(test_locomotion
+  test_config.cpp
+  test_footsteps.cpp
+  test_dcm.cpp
+  test_swing.cpp
+  test_transitions.cpp
+  test_generator.cpp)
+target_link_libraries(test_locomotion PRIVATE pb_test_alloc_counter pb_locomotion yaml-cpp GTest::gtest_main)
+# malloc and friends are interposed by test/common/alloc_counter.cpp: export them.
+set_target_properties(test_locomotion PROPERTIES ENABLE_EXPORTS ON)
+gtest_discover_tests(test_locomotion DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,99 @@
+// The `walking:` section: values read, defaults kept, every bad input named.
+#include <gtest/gtest.h>
+
+#include <pushbench/locomotion/config.hpp>
+#include <string>
+
+namespace loco = pb::locomotion;
+
+namespace {
+std::string errorOf(const std::string& yaml) {
+  try {
+    loco::parseWalkingConfigText(yaml, "walk.yaml");
+  } catch (const loco::WalkingConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(LocomotionConfig, ReadsEveryKey) {
+  const auto c = loco::parseWalkingConfigText(R"(
+walking:
+  steps: 3
+  stride: 0.3
+  width: 0.25
+  first_side: right
+  yaw: 0.1
+  square_up: false
+  swing_height: 0.07
+  t_ss: 0.8
+  t_ds: 0.4
+  alpha: 0.4
+  initial_transfer: 0.2
+  settle: 0.95
+  start_time: 1.5
+  stand_time: 0.5
+  com_height: 1.0
+  touchdown_tolerance: 0.003
+  touchdown_after: 0.6
+  nominal_cap: 1200
+  weights: {contact_stance: 50, contact_swing: 0.01, foot_stance: 30, foot_swing: 10}
+  dcm_velocity_filter: 0.2
+  replan_from: reference
+  com_restart: measured_dcm
+)",
+                                                "walk.yaml");
+  EXPECT_EQ(c.steps, 3);
+  EXPECT_DOUBLE_EQ(c.stride, 0.3);
+  EXPECT_DOUBLE_EQ(c.width, 0.25);
+  EXPECT_EQ(c.first_side, loco::kRight);
+  EXPECT_DOUBLE_EQ(c.yaw, 0.1);
+  EXPECT_FALSE(c.square_up);
+  EXPECT_DOUBLE_EQ(c.swing_height, 0.07);
+  EXPECT_DOUBLE_EQ(c.t_ss, 0.8);
+  EXPECT_DOUBLE_EQ(c.t_ds, 0.4);
+  EXPECT_DOUBLE_EQ(c.alpha, 0.4);
+  EXPECT_DOUBLE_EQ(c.initial_transfer, 0.2);
+  EXPECT_DOUBLE_EQ(c.settle, 0.95);
+  EXPECT_DOUBLE_EQ(c.start_time, 1.5);
+  EXPECT_DOUBLE_EQ(c.stand_time, 0.5);
+  EXPECT_DOUBLE_EQ(c.com_height, 1.0);
+  EXPECT_DOUBLE_EQ(c.touchdown_tolerance, 0.003);
+  EXPECT_DOUBLE_EQ(c.touchdown_after, 0.6);
+  EXPECT_DOUBLE_EQ(c.nominal_cap, 1200);
+  EXPECT_DOUBLE_EQ(c.w_contact_stance, 50);
+  EXPECT_DOUBLE_EQ(c.w_contact_swing, 0.01);
+  EXPECT_DOUBLE_EQ(c.w_foot_stance, 30);
+  EXPECT_DOUBLE_EQ(c.w_foot_swing, 10);
+  EXPECT_DOUBLE_EQ(c.dcm_velocity_filter, 0.2);
+  EXPECT_EQ(c.replan_from, loco::ReplanFrom::kReference);
+  EXPECT_EQ(c.com_restart, loco::ComRestart::kMeasuredDcm);
+}
+
+TEST(LocomotionConfig, AbsentSectionGivesDefaults) {
+  const auto c = loco::parseWalkingConfigText("other: 1\n", "walk.yaml");
+  const loco::WalkingConfig d;
+  EXPECT_EQ(c.steps, d.steps);
+  EXPECT_DOUBLE_EQ(c.com_height, 1.015);
+  EXPECT_DOUBLE_EQ(c.t_ss, 0.75);
+  EXPECT_DOUBLE_EQ(c.t_ds, 0.45);
+  EXPECT_DOUBLE_EQ(c.stride, 0.2);
+}
+
+TEST(LocomotionConfig, BadInputIsOneLineNamingFileLineAndKey) {
+  EXPECT_EQ(errorOf("walking:\n  stepz: 3\n"), "walk.yaml: line 2: walking.stepz: unknown key");
+  EXPECT_EQ(errorOf("walking:\n  alpha: 1.5\n"), "walk.yaml: line 2: walking.alpha: value 1.5 outside [0.05, 0.95]");
+  EXPECT_EQ(errorOf("walking:\n  steps: 2.5\n"), "walk.yaml: line 2: walking.steps: expected an integer");
+  EXPECT_EQ(errorOf("walking:\n  t_ss: fast\n"), "walk.yaml: line 2: walking.t_ss: expected a number, got 'fast'");
+  EXPECT_EQ(errorOf("walking:\n  first_side: up\n"),
+            "walk.yaml: line 2: walking.first_side: 'up' is not one of left | right");
+  EXPECT_EQ(errorOf("walking:\n  weights: {foot: 3}\n"), "walk.yaml: line 2: walking.weights.foot: unknown key");
+  EXPECT_EQ(errorOf("walking:\n  t_ds: .nan\n"), "walk.yaml: line 2: walking.t_ds: not a finite number");
+  EXPECT_EQ(errorOf("walking:\n  start_time: 0.5\n  stand_time: 1.0\n"),
+            "walk.yaml: line 3: walking.stand_time: must not exceed start_time");
+  EXPECT_EQ(errorOf("walking: 3\n"), "walk.yaml: line 1: walking: expected a map");
+  const std::string syntax = errorOf("walking: [\n");
+  EXPECT_EQ(syntax.rfind("walk.yaml: line ", 0), 0u) << syntax;
+  EXPECT_EQ(syntax.find('\n'), std::string::npos);
+}

@@ -1,0 +1,241 @@
+// The walking state machine: phase sequence and timing of 5 steps + square-up,
+// kinematic touchdown, replanning continuity, per-foot outputs, no allocation.
+#include <gtest/gtest.h>
+
+#include <alloc_counter.hpp>
+#include <cmath>
+#include <pushbench/locomotion/walking_generator.hpp>
+#include <string>
+#include <vector>
+
+#include "walk_driver.hpp"
+
+namespace loco = pb::locomotion;
+using loco::Phase;
+
+namespace {
+struct Change {
+  double t;
+  Phase phase;
+  int step, side;
+};
+std::vector<Change> phaseChanges(loco::WalkingGenerator& gen, const loco::WalkingInput& first, double dt, double t_end) {
+  std::vector<Change> out;
+  pbtest::walk(gen, first, dt, t_end, [&](const loco::WalkingReference& r) {
+    if (out.empty() || out.back().phase != r.phase) out.push_back({r.time, r.phase, r.step, r.swing_side});
+  });
+  return out;
+}
+loco::WalkingConfig exactTiming() {
+  loco::WalkingConfig c;
+  c.touchdown_tolerance = 0.0;  // a perfectly tracked swing reaches the ground only at its end
+  return c;
+}
+}  // namespace
+
+TEST(LocomotionGenerator, FiveStepsAndSquareUpPhaseSequenceAndTiming) {
+  loco::WalkingGenerator gen(exactTiming());
+  const double dt = 1e-3, tw = 2.0;
+  const auto ch = phaseChanges(gen, pbtest::standingInput(0.27, M_PI / 6), dt, 12.0);
+  std::vector<Phase> expect{Phase::kInitialStand};
+  for (int k = 0; k < 6; ++k)
+    for (Phase p : {Phase::kTransfer, Phase::kLiftOff, Phase::kSwing}) expect.push_back(p);
+  expect.push_back(Phase::kTransfer);
+  expect.push_back(Phase::kFinalStand);
+  ASSERT_EQ(ch.size(), expect.size());
+  for (std::size_t i = 0; i < ch.size(); ++i) EXPECT_EQ(ch[i].phase, expect[i]) << i;
+  // Swings L R L R L R in the windows t_w + [0.675 + 1.2 k, 1.425 + 1.2 k].
+  for (int k = 0; k < 6; ++k) {
+    const Change& lift = ch[static_cast<std::size_t>(2 + 3 * k)];
+    const Change& swing = ch[static_cast<std::size_t>(3 + 3 * k)];
+    const Change& land = ch[static_cast<std::size_t>(4 + 3 * k)];
+    EXPECT_EQ(swing.side, k % 2 == 0 ? loco::kLeft : loco::kRight) << k;
+    EXPECT_EQ(lift.side, swing.side);
+    EXPECT_EQ(swing.step, k);
+    // Observed at the first tick at or after the event.
+    EXPECT_NEAR(lift.t, tw + 0.45 + 1.2 * k, 1.001e-3) << k;
+    EXPECT_NEAR(swing.t, tw + 0.675 + 1.2 * k, 1.001e-3) << k;
+    EXPECT_NEAR(land.t, tw + 1.425 + 1.2 * k, 1.001e-3) << k;
+    EXPECT_NEAR(gen.liftoffTime(k), tw + 0.675 + 1.2 * k, 1e-12);
+    EXPECT_NEAR(gen.touchdownTime(k), tw + 1.425 + 1.2 * k, 1e-12);
+  }
+  EXPECT_EQ(ch.front().step, -1);
+  EXPECT_NEAR(ch.back().t, tw + 8.616, 1.5e-3);  // the walk ends when the plan has settled
+  EXPECT_EQ(ch.back().step, 6);
+  EXPECT_EQ(gen.reference().touchdowns_early, 0);
+  // The feet end where planned (held where measured, one tick before the swing's end);
+  // the pelvis kept the walking heading.
+  const auto& r = gen.reference();
+  for (int s = 0; s < 2; ++s) {
+    const auto& f = gen.footsteps()[s == loco::kLeft ? 4 : 5];
+    EXPECT_LT((r.foot[s].pos - f.pose.position).norm(), 1e-5);
+  }
+  EXPECT_NEAR(loco::yawOf(loco::fromWxyz(r.pelvis_quat)), M_PI / 6, 1e-9);
+  const Eigen::Vector3d goal = 0.5 * (r.foot[0].pos + r.foot[1].pos) + Eigen::Vector3d(0, 0, 1.015);
+  EXPECT_LT((r.com.pos - goal).norm(), 0.02);
+  EXPECT_LT((r.dcm.pos - goal).norm(), 1e-9);
+}
+
+TEST(LocomotionGenerator, PerFootOutputsFollowTheContactSchedule) {
+  loco::WalkingGenerator gen(exactTiming());
+  const auto& c = gen.config();
+  const double ramp_up = c.alpha * c.t_ds, ramp_down = (1 - c.alpha) * c.t_ds;
+  int checked = 0;
+  pbtest::walk(gen, pbtest::standingInput(), 1e-3, 5.0, [&](const loco::WalkingReference& r) {
+    const double tau = r.phase_time;
+    for (int s = 0; s < 2; ++s) {
+      const auto& f = r.foot[s];
+      const bool swing_foot = r.swing_side == s;
+      if (r.phase == Phase::kSwing && swing_foot) {
+        EXPECT_EQ(f.in_contact, 0);
+        EXPECT_EQ(f.normal_force_cap, 0.0);
+        EXPECT_DOUBLE_EQ(f.contact_weight, c.w_contact_swing);
+        EXPECT_DOUBLE_EQ(f.task_weight, c.w_foot_swing);
+      } else {
+        EXPECT_EQ(f.in_contact, 1);
+        EXPECT_LT(f.lin_vel.norm() + f.ang_vel.norm() + f.lin_acc.norm(), 1e-15);
+      }
+      if (r.phase == Phase::kLiftOff && swing_foot) {
+        const double s_lin = std::min(1.0, tau / ramp_down);
+        EXPECT_NEAR(f.normal_force_cap, c.nominal_cap * (1 - s_lin), 1e-6);
+        EXPECT_NEAR(f.contact_weight, (1 - s_lin) * c.w_contact_stance + s_lin * c.w_contact_swing, 1e-9);
+        ++checked;
+      }
+      if (r.phase == Phase::kTransfer && r.step > 0 && s == gen.footsteps()[r.step - 1].side) {
+        // The foot that just landed ramps from 0 to nominal in alpha t_ds.
+        const double s_lin = std::min(1.0, tau / ramp_up);
+        EXPECT_NEAR(f.normal_force_cap, c.nominal_cap * s_lin, 1e-6);
+        EXPECT_NEAR(f.task_weight, (1 - s_lin) * c.w_foot_swing + s_lin * c.w_foot_stance, 1e-9);
+        ++checked;
+      }
+      if (r.phase == Phase::kInitialStand || (r.phase == Phase::kSwing && !swing_foot)) {
+        EXPECT_EQ(f.normal_force_cap, c.nominal_cap);
+      }
+    }
+  });
+  EXPECT_GT(checked, 500);
+}
+
+// A foot that meets the ground early (at 60 % of its swing, 5 mm above the
+// target) ends the swing there; one that is low before 50 % does not.
+TEST(LocomotionGenerator, KinematicTouchdownEndsTheSwingEarly) {
+  loco::WalkingConfig c;
+  c.touchdown_tolerance = 0.005;
+  loco::WalkingGenerator gen(c);
+  const double swing0 = 2.675, t_ss = c.t_ss;
+  double landed = -1;
+  pbtest::walk(
+      gen, pbtest::standingInput(), 1e-3, 3.6,
+      [&](const loco::WalkingReference& r) {
+        if (landed < 0 && r.phase == Phase::kTransfer && r.step == 1) landed = r.time;
+      },
+      [&](loco::WalkingInput& in) {
+        const double tau = in.time - swing0;
+        if (tau > 0.2 * t_ss && tau < 0.45 * t_ss) in.foot_pos[loco::kLeft].z() = 0.0;  // too soon: ignored
+        if (tau >= 0.6 * t_ss && tau < t_ss) in.foot_pos[loco::kLeft].z() = 0.004;
+      });
+  EXPECT_NEAR(landed, swing0 + 0.6 * t_ss, 1.5e-3);
+  EXPECT_EQ(gen.reference().touchdowns_early, 1);
+  EXPECT_NEAR(gen.touchdownTime(0), landed, 1e-12);
+  // The rest of the walk shifts with it: the next lift-off is alpha t_ds + (1-alpha) t_ds later.
+  EXPECT_NEAR(gen.liftoffTime(1), landed + c.t_ds, 1.5e-3);
+  // The landed foot is held where it was measured.
+  EXPECT_NEAR(gen.reference().foot[loco::kLeft].pos.z(), 0.004, 1e-12);
+}
+
+// At every touchdown the DCM is replanned. From the running reference the DCM
+// is continuous in position and velocity; from a perturbed measurement the CoM
+// reference stays continuous (com_restart: reference) while restarting it at
+// the measured DCM jumps by about b xdot (the pitfall the default avoids).
+TEST(LocomotionGenerator, ReplanningContinuity) {
+  const double dt = 1e-3;
+  auto maxJumps = [&](loco::WalkingConfig c, bool perturb, double& dcm_pos, double& dcm_vel, double& com_pos,
+                      double& com_vel) {
+    c.touchdown_tolerance = 0.0;
+    loco::WalkingGenerator gen(c);
+    loco::WalkingReference prev;
+    bool have = false;
+    dcm_pos = dcm_vel = com_pos = com_vel = 0;
+    pbtest::walk(
+        gen, pbtest::standingInput(), dt, 11.0,
+        [&](const loco::WalkingReference& r) {
+          if (have && r.step != prev.step) {  // a touchdown or the walk start happened in this tick
+            dcm_pos = std::max(dcm_pos, (r.dcm.pos - prev.dcm.pos).norm());
+            dcm_vel = std::max(dcm_vel, (r.dcm.vel - prev.dcm.vel).norm());
+            com_pos = std::max(com_pos, (r.com.pos - prev.com.pos).norm());
+            com_vel = std::max(com_vel, (r.com.vel - prev.com.vel).norm());
+          }
+          prev = r;
+          have = true;
+        },
+        [&](loco::WalkingInput& in) {
+          if (perturb) in.com_pos.y() += 0.01;  // a 1 cm lateral tracking error
+        });
+  };
+  double dp, dv, cp, cv;
+  loco::WalkingConfig ref;
+  ref.replan_from = loco::ReplanFrom::kReference;
+  maxJumps(ref, true, dp, dv, cp, cv);
+  // One tick of motion: |xi_dot| < 1 m/s, |xi_ddot| < 10 m/s^2.
+  EXPECT_LT(dp, 1e-3);
+  EXPECT_LT(dv, 1e-2);
+  EXPECT_LT(cp, 1e-3);
+  EXPECT_LT(cv, 1e-2);
+
+  loco::WalkingConfig meas;  // replan from the measured DCM, CoM restarts at its reference
+  maxJumps(meas, true, dp, dv, cp, cv);
+  EXPECT_GT(dp, 5e-3) << "the DCM reference restarts at the measurement";
+  EXPECT_LT(cp, 1e-3) << "but the CoM reference stays continuous";
+
+  loco::WalkingConfig pitfall;
+  pitfall.com_restart = loco::ComRestart::kMeasuredDcm;
+  maxJumps(pitfall, false, dp, dv, cp, cv);
+  EXPECT_GT(cp, 5e-3) << "restarting the CoM at the DCM steps it by b xdot";
+}
+
+TEST(LocomotionGenerator, QueryDoesNotAllocate) {
+  loco::WalkingConfig c;
+  c.touchdown_tolerance = 0.003;  // exercise the kinematic touchdown as well
+  loco::WalkingGenerator gen(c);
+  loco::WalkingInput in = pbtest::standingInput(0.27, 0.4);
+  gen.update(in);  // any first-tick work outside the count is allowed, yet none is expected
+  double sink = 0;
+  pbtest::startCountingAllocations();
+  for (long k = 1; k <= 12000; ++k) {
+    in = pbtest::trackedInput(static_cast<double>(k) * 1e-3, gen.reference());
+    const auto& r = gen.update(in);
+    sink += r.com.acc.x() + r.foot[0].normal_force_cap;
+  }
+  const std::size_t n = pbtest::stopCountingAllocations();
+  EXPECT_EQ(n, 0u);
+  EXPECT_EQ(gen.reference().phase, Phase::kFinalStand);
+  EXPECT_TRUE(std::isfinite(sink));
+  // reset() and a second walk reuse the storage.
+  gen.reset();
+  pbtest::startCountingAllocations();
+  in = pbtest::standingInput();
+  gen.update(in);
+  for (long k = 1; k <= 12000; ++k) gen.update(pbtest::trackedInput(static_cast<double>(k) * 1e-3, gen.reference()));
+  EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
+  EXPECT_EQ(gen.reference().phase, Phase::kFinalStand);
+}
+
+TEST(LocomotionGenerator, InitialStandMovesTheComToMidFeetAndIsContinuousIntoTheWalk) {
+  loco::WalkingGenerator gen{loco::WalkingConfig()};
+  loco::WalkingInput first = pbtest::standingInput();
+  first.com_pos += Eigen::Vector3d(0.03, -0.02, -0.04);
+  loco::WalkingReference prev;
+  double worst = 0;
+  bool have = false;
+  pbtest::walk(gen, first, 1e-3, 3.0, [&](const loco::WalkingReference& r) {
+    if (have) worst = std::max(worst, (r.com.pos - prev.com.pos).norm());
+    if (std::abs(r.time - 1.5) < 1e-9) {
+      EXPECT_LT((r.com.pos - Eigen::Vector3d(0, 0, 1.015)).norm(), 1e-12);
+      EXPECT_LT(r.com.vel.norm(), 1e-12);
+    }
+    prev = r;
+    have = true;
+  });
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_THROW(loco::WalkingGenerator(loco::WalkingConfig(), 0.0), loco::WalkingConfigError);
+}

@@ -1,0 +1,56 @@
+// Drives a WalkingGenerator with a robot that tracks its reference perfectly:
+// the measured CoM, feet and pelvis of tick k are the references of tick k-1.
+#pragma once
+
+#include <pushbench/locomotion/walking_generator.hpp>
+#include <functional>
+#include <vector>
+
+namespace pbtest {
+
+namespace loco = pb::locomotion;
+
+// Both contact frames at z = 0, `width` apart, heading `yaw` about the world z
+// axis, centred on `centre`; the CoM Dz above the centre, at rest.
+inline loco::WalkingInput standingInput(double width = 0.27, double yaw = 0.0,
+                                        const Eigen::Vector3d& centre = Eigen::Vector3d::Zero(),
+                                        double com_height = 1.015) {
+  loco::WalkingInput in;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d lat = q * Eigen::Vector3d(0, 0.5 * width, 0);
+  in.foot_pos[loco::kLeft] = centre + lat;
+  in.foot_pos[loco::kRight] = centre - lat;
+  in.foot_quat[loco::kLeft] = in.foot_quat[loco::kRight] = in.pelvis_quat = loco::toWxyz(q);
+  in.com_pos = centre + Eigen::Vector3d(0, 0, com_height);
+  return in;
+}
+
+inline loco::WalkingInput trackedInput(double t, const loco::WalkingReference& r) {
+  loco::WalkingInput in;
+  in.time = t;
+  in.com_pos = r.com.pos;
+  in.com_vel = r.com.vel;
+  for (int s = 0; s < 2; ++s) {
+    in.foot_pos[s] = r.foot[s].pos;
+    in.foot_quat[s] = r.foot[s].quat;
+  }
+  in.pelvis_quat = r.pelvis_quat;
+  return in;
+}
+
+// Runs from t = 0 to t_end at period dt; `perturb` may edit each input before
+// the generator sees it; `each` sees every reference.
+inline void walk(loco::WalkingGenerator& gen, const loco::WalkingInput& first, double dt, double t_end,
+                 const std::function<void(const loco::WalkingReference&)>& each,
+                 const std::function<void(loco::WalkingInput&)>& perturb = nullptr) {
+  loco::WalkingInput in = first;
+  in.time = 0.0;
+  const long n = static_cast<long>(t_end / dt + 0.5);
+  for (long k = 0; k <= n; ++k) {
+    if (k > 0) in = trackedInput(static_cast<double>(k) * dt, gen.reference());
+    if (perturb) perturb(in);
+    each(gen.update(in));
+  }
+}
+
+}  // namespace pbtest
