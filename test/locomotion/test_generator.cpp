@@ -26,15 +26,10 @@ std::vector<Change> phaseChanges(loco::WalkingGenerator& gen, const loco::Walkin
   });
   return out;
 }
-loco::WalkingConfig exactTiming() {
-  loco::WalkingConfig c;
-  c.touchdown_tolerance = 0.0;  // a perfectly tracked swing reaches the ground only at its end
-  return c;
-}
 }  // namespace
 
 TEST(LocomotionGenerator, FiveStepsAndSquareUpPhaseSequenceAndTiming) {
-  loco::WalkingGenerator gen(exactTiming());
+  loco::WalkingGenerator gen{loco::WalkingConfig()};
   const double dt = 1e-3, tw = 2.0;
   const auto ch = phaseChanges(gen, pbtest::standingInput(0.27, M_PI / 6), dt, 12.0);
   std::vector<Phase> expect{Phase::kInitialStand};
@@ -62,7 +57,7 @@ TEST(LocomotionGenerator, FiveStepsAndSquareUpPhaseSequenceAndTiming) {
   EXPECT_EQ(ch.front().step, -1);
   EXPECT_NEAR(ch.back().t, tw + 8.616, 1.5e-3);  // the walk ends when the plan has settled
   EXPECT_EQ(ch.back().step, 6);
-  EXPECT_EQ(gen.reference().touchdowns_early, 0);
+  EXPECT_EQ(gen.reference().touchdowns_early, 0) << "a tracked swing lands on time";
   // The feet end where planned (held where measured, one tick before the swing's end);
   // the pelvis kept the walking heading.
   const auto& r = gen.reference();
@@ -77,7 +72,7 @@ TEST(LocomotionGenerator, FiveStepsAndSquareUpPhaseSequenceAndTiming) {
 }
 
 TEST(LocomotionGenerator, PerFootOutputsFollowTheContactSchedule) {
-  loco::WalkingGenerator gen(exactTiming());
+  loco::WalkingGenerator gen{loco::WalkingConfig()};
   const auto& c = gen.config();
   const double ramp_up = c.alpha * c.t_ds, ramp_down = (1 - c.alpha) * c.t_ds;
   int checked = 0;
@@ -107,6 +102,10 @@ TEST(LocomotionGenerator, PerFootOutputsFollowTheContactSchedule) {
         EXPECT_NEAR(f.normal_force_cap, c.nominal_cap * s_lin, 1e-6);
         EXPECT_NEAR(f.task_weight, (1 - s_lin) * c.w_foot_swing + s_lin * c.w_foot_stance, 1e-9);
         ++checked;
+      } else if (r.phase == Phase::kTransfer) {
+        // The other foot's ramp restarts from its current (nominal) cap: it stays loaded.
+        EXPECT_DOUBLE_EQ(f.normal_force_cap, c.nominal_cap);
+        EXPECT_DOUBLE_EQ(f.contact_weight, c.w_contact_stance);
       }
       if (r.phase == Phase::kInitialStand || (r.phase == Phase::kSwing && !swing_foot)) {
         EXPECT_EQ(f.normal_force_cap, c.nominal_cap);
@@ -151,7 +150,6 @@ TEST(LocomotionGenerator, ReplanningContinuity) {
   const double dt = 1e-3;
   auto maxJumps = [&](loco::WalkingConfig c, bool perturb, double& dcm_pos, double& dcm_vel, double& com_pos,
                       double& com_vel) {
-    c.touchdown_tolerance = 0.0;
     loco::WalkingGenerator gen(c);
     loco::WalkingReference prev;
     bool have = false;
@@ -195,7 +193,7 @@ TEST(LocomotionGenerator, ReplanningContinuity) {
 
 TEST(LocomotionGenerator, QueryDoesNotAllocate) {
   loco::WalkingConfig c;
-  c.touchdown_tolerance = 0.003;  // exercise the kinematic touchdown as well
+  c.touchdown_tolerance = 0.003;  // the kinematic touchdown test runs every swing tick
   loco::WalkingGenerator gen(c);
   loco::WalkingInput in = pbtest::standingInput(0.27, 0.4);
   gen.update(in);  // any first-tick work outside the count is allowed, yet none is expected

@@ -221,8 +221,16 @@ bool WalkingGenerator::advance(const WalkingInput& in) {
     case Phase::kSwing: {
       const Footstep& f = steps_[static_cast<std::size_t>(next_)];
       const bool on_time = t >= phase_t1_;
-      const bool early = !on_time && t - phase_t0_ >= cfg_.touchdown_after * cfg_.t_ss &&
-                         in.foot_pos[f.side].z() - f.pose.position.z() <= cfg_.touchdown_tolerance;
+      bool early = false;
+      if (!on_time && t - phase_t0_ >= cfg_.touchdown_after * cfg_.t_ss) {
+        // Landed early: the foot is within the tolerance of its target height while its
+        // reference is still above that band. A foot that tracks its reference enters the
+        // band with it and lands on time, so tracking alone never shortens a step.
+        FootMotion planned;
+        swing_.evaluate(t, planned);
+        const double ground = f.pose.position.z(), tol = cfg_.touchdown_tolerance;
+        early = in.foot_pos[f.side].z() - ground <= tol && planned.pos.z() - ground > tol;
+      }
       if (!on_time && !early) return false;
       const double td = on_time ? phase_t1_ : t;
       if (early) ++early_;

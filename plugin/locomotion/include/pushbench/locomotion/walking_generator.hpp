@@ -14,7 +14,9 @@
 //   LiftOff       end of double support: the next swing foot's cap ramps to 0 and its
 //                 weights to their swing values.
 //   Swing         single support: the swing foot follows its trajectory with cap 0.
-//                 Ends at the planned time or earlier at a kinematic touchdown.
+//                 Ends at the planned time, or earlier (after touchdown_after t_ss)
+//                 when the measured foot is within touchdown_tolerance of its target
+//                 height while its reference is still above that band.
 //   FinalStand    the plan has settled: both feet loaded, everything held.
 #pragma once
 
