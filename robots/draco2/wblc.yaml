@@ -21,7 +21,10 @@ qp:
   w_contact_acc: 1000  # W_xc
   torque_limits: true  # |tau| <= URDF effort limit inside the QP
 ik:
-  pinv_threshold: 1.0e-3   # singular values <= this are zeroed (paper-notes 1)
+  pinv_threshold: 1.0e-3   # singular values <= this are zeroed (the authors' reference WBC)
+  # Task-space PD (tasks[].kp/kd) added to eq. (4)'s reference acceleration: a
+  # departure from the paper that stiffens the stand ~10x (docs/wblc.md).
+  task_feedback: true
 tasks:                 # hierarchy, highest priority first (after the contact null space)
   - {name: com, type: com, kp: 100, kd: 20}                  # critically damped, w_n = 10 rad/s
   - {name: torso, type: base_orientation, kp: 100, kd: 20}   # target: orientation at reset

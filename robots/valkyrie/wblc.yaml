@@ -16,6 +16,7 @@ qp:
   torque_limits: true
 ik:
   pinv_threshold: 1.0e-3
+  task_feedback: true      # task-space PD on eq. (4), a departure (docs/wblc.md)
 tasks:
   - {name: com, type: com, kp: 100, kd: 20}
   - {name: pelvis, type: base_orientation, kp: 100, kd: 20}

@@ -13,6 +13,7 @@ using namespace pb::wblc;
 
 namespace {
 const char* kMinimal = R"(
+ik: {task_feedback: true}
 tasks:
   - {name: com, type: com, kp: 10, kd: [1, 2, 3]}
 contacts:
@@ -61,6 +62,16 @@ TEST(WblcConfig, MinimalAndGains) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "x.yaml: qp.kp_h.zz: not a joint of the model");
   }
+}
+
+TEST(WblcConfig, Eq4HasNoTaskFeedbackByDefault) {
+  const WblcConfig c = parseConfig("tasks: [{name: c, type: com}]\ncontacts: {list: [{frame: a}]}\n", "x.yaml");
+  EXPECT_FALSE(c.task_feedback);
+  EXPECT_EQ(c.tasks[0].kp, Eigen::Vector3d::Zero());
+  // Gains without the switch would do nothing: refused, not ignored.
+  EXPECT_EQ(errorOf("tasks: [{name: c, type: com, kp: 10}]\ncontacts: {list: [{frame: a}]}\n"),
+            "x.yaml: tasks[0].kp: task gains act only with ik.task_feedback: true (eq. 4 has no task feedback)");
+  EXPECT_TRUE(parseConfig(kMinimal, "x.yaml").task_feedback);
 }
 
 TEST(WblcConfig, ErrorsNameFileKeyAndProblem) {

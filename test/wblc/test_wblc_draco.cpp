@@ -91,6 +91,36 @@ TEST(WblcDraco, QuasiStaticStandCarriesTheWeight) {
   EXPECT_LT((fl + fr).head<2>().norm(), 0.02 * mg);
 }
 
+TEST(WblcDraco, KinematicLevelIsEq4WithoutTaskFeedback) {
+  // At rest, CoM reference held (move far ahead), CoM displaced 2 cm in y from it.
+  // Eq. (4): the task acceleration is the reference's (0), so J_com qdd^d = 0 while
+  // dq still carries the position error; with task feedback J_com qdd^d = kp e.
+  std::string text = draco_test::readFile(draco_test::configPath());
+  text.replace(text.find("start: 0.0, duration: 3.0"), 25, "start: 100.0, duration: 3.0");
+  const pm::Model m = pm::buildModelFromUrdfFile(draco_test::urdfPath());
+  WblcConfig with = parseConfig(text, "wblc.yaml");
+  ASSERT_TRUE(with.task_feedback);
+  WblcConfig without = with;
+  without.task_feedback = false;
+  for (const WblcConfig* c : {&without, &with}) {
+    Wblc w(*c, m, 1e-3);
+    RobotInput in = draco_test::standInput(w);
+    w.reset(in);
+    in.q[1] -= 0.02;
+    in.time = 3.0;
+    Eigen::VectorXd tau(m.nj);
+    ASSERT_TRUE(w.step(in, tau.data()));
+    pm::Data d(m);
+    pm::forwardKinematics(m, d, in.q, in.v);
+    pm::centerOfMass(m, d);
+    const Eigen::Vector3d acc = d.J_com * w.last().qdd_des;
+    const Eigen::Vector3d dx = d.J_com * w.kinematicWbc().dq;
+    EXPECT_NEAR(dx.y(), 0.02, 1e-3);  // the position level sees the error either way
+    const double expected = c->task_feedback ? c->tasks[0].kp.y() * 0.02 : 0.0;
+    EXPECT_NEAR(acc.y(), expected, 0.05 * c->tasks[0].kp.y() * 0.02) << "task_feedback " << c->task_feedback;
+  }
+}
+
 TEST(WblcDraco, BackendsAgree) {
   auto a = makeDraco();
   auto b = makeDraco("", "solver: goldfarb_idnani", "solver: nlopt_slsqp");
@@ -364,10 +394,10 @@ TEST(WblcDraco, SwingFootTasksAreMetByTheIk) {
   // eq. (3) meets each task exactly at first order and the stance foot stays still.
   const std::string cfg = R"(
 tasks:
-  - {name: com, type: com, kp: 100, kd: 20}
-  - {name: lfoot_pos, type: frame_position, frame: lFootCenter, kp: 100, kd: 20}
-  - {name: lfoot_ori, type: frame_orientation, frame: lFootCenter, kp: 100, kd: 20}
-  - {name: torso, type: base_orientation, kp: 100, kd: 20}
+  - {name: com, type: com}
+  - {name: lfoot_pos, type: frame_position, frame: lFootCenter}
+  - {name: lfoot_ori, type: frame_orientation, frame: lFootCenter}
+  - {name: torso, type: base_orientation}
 contacts:
   list: [{frame: rFootFront}, {frame: rFootBack}]
 reference:

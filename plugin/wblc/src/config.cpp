@@ -302,8 +302,9 @@ WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) 
   }
   if (r.has("ik")) {
     const Node k = r.child("ik");
-    k.allowKeys({"pinv_threshold"});
+    k.allowKeys({"pinv_threshold", "task_feedback"});
     if (k.has("pinv_threshold")) cfg.pinv_threshold = k.child("pinv_threshold").number(0, 1);
+    if (k.has("task_feedback")) cfg.task_feedback = k.child("task_feedback").boolean();
   }
   if (!r.has("tasks")) r.fail("missing 'tasks'");
   {
@@ -313,6 +314,10 @@ WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) 
     for (std::size_t i = 0; i < t.n.size(); ++i) {
       cfg.tasks.push_back(parseTask(t.item(i)));
       if (!names.insert(cfg.tasks.back().name).second) t.item(i).child("name").fail("duplicate task name");
+      // Gains that would silently do nothing are refused.
+      for (const char* g : {"kp", "kd"})
+        if (!cfg.task_feedback && t.item(i).has(g))
+          t.item(i).child(g).fail("task gains act only with ik.task_feedback: true (eq. 4 has no task feedback)");
     }
   }
   if (!r.has("contacts")) r.fail("missing 'contacts'");

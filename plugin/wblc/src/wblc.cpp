@@ -54,13 +54,16 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
     const TaskConfig& tc = cfg_.tasks[k];
     TaskSlot ts;
     ts.type = tc.type;
-    ts.kp = tc.kp;
-    ts.kd = tc.kd;
+    // Eq. (4) (task_feedback off): the reference acceleration alone, whatever gains a
+    // hand-built config carries.
+    const double fb = cfg_.task_feedback ? 1.0 : 0.0;
+    ts.kp = fb * tc.kp;
+    ts.kd = fb * tc.kd;
     TaskState st;
     if (tc.type == TaskType::JointPosture) {
       const std::string key = "tasks[" + std::to_string(k) + "]";
-      ts.posture_kp = resolveGains(tc.posture_kp, jn, src, key + ".kp");
-      ts.posture_kd = resolveGains(tc.posture_kd, jn, src, key + ".kd");
+      ts.posture_kp = fb * resolveGains(tc.posture_kp, jn, src, key + ".kp");
+      ts.posture_kd = fb * resolveGains(tc.posture_kd, jn, src, key + ".kd");
       ts.posture_target.setZero(nj_);
       ts.posture_given.assign(static_cast<std::size_t>(nj_), 0);
       for (const auto& [name, value] : tc.posture_target) {

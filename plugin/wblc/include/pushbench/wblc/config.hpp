@@ -35,9 +35,10 @@ enum class TaskType { CenterOfMass, BaseOrientation, FramePosition, FrameOrienta
 struct TaskConfig {
   std::string name;
   TaskType type = TaskType::CenterOfMass;
-  // Task-space feedback on top of the reference acceleration (eq. 4's x_ddot^d):
+  // Task-space feedback on top of the reference acceleration, used only when
+  // WblcConfig::task_feedback is on (a departure from eq. 4, docs/wblc.md):
   // xdd_cmd = xdd_ref + kp (x_ref - x) + kd (xd_ref - xd). 3 axes for CoM and
-  // orientation; one per joint for the posture task (GainSpec then).
+  // orientation; one per joint for the posture task (GainSpec then). Zero otherwise.
   Eigen::Vector3d kp = Eigen::Vector3d::Zero(), kd = Eigen::Vector3d::Zero();
   GainSpec posture_kp, posture_kd;
   // Posture target by joint name; joints not listed hold their value at reset().
@@ -106,6 +107,9 @@ struct WblcConfig {
   bool torque_limits = true;
 
   double pinv_threshold = 1e-3;      // singular values below are treated as zero
+  // false (default): eq. (4) as printed, the kinematic level uses the reference task
+  // acceleration only; true: TaskConfig::kp/kd add task-space PD to it.
+  bool task_feedback = false;
 
   std::vector<TaskConfig> tasks;     // hierarchy order, highest priority first
   std::vector<ContactConfig> contacts;
