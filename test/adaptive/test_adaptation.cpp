@@ -466,6 +466,90 @@ TEST(GainUpdate, Condition3ClampsAndMasks) {
   EXPECT_DOUBLE_EQ(ad.kd_h[4], 10.0 - 10.0);
 }
 
+// The two published clamp sets on the same z: k^_p = 250, k^_d = 30, zeta^d = 1.5,
+// (W_n^d)^2 = k^_p, so eps_p = z_p and eps_d = 3 sqrt(250) + z_d - 30 = 17.434 + z_d.
+TEST(GainUpdate, PaperAndReferenceClampSets) {
+  GainFixture f;
+  struct Set {
+    double p_lo, p_hi, d_lo, d_hi;
+    double eps_p0, eps_d1, eps_d2;  // hand-computed
+  };
+  // z_p[0] = 450; z_d[1] = -40 (raw -22.566); z_d[2] = 50 (raw 67.434).
+  const Set sets[] = {{-100, 350, -10, 60, 350, -10, 60},   // the paper's Draco bounds (Section 4.1)
+                      {-100, 500, -5, 60, 450, -5, 60}};    // the reference implementation's
+  for (const Set& s : sets) {
+    Config cfg = torsoConfig();
+    cfg.eps_p_min = s.p_lo;
+    cfg.eps_p_max = s.p_hi;
+    cfg.eps_d_min = s.d_lo;
+    cfg.eps_d_max = s.d_hi;
+    AdaptationModel am(f.m, cfg, 1e-3);
+    AdaptationData ad(am);
+    ad.z_p_used.setZero();
+    ad.z_d_used.setZero();
+    ad.z_p_used[0] = 450.0;
+    ad.z_d_used[1] = -40.0;
+    ad.z_d_used[2] = 50.0;
+    adaptation::updateGains(am, ad, f.kp, f.kd, f.kph, f.kdh);
+    EXPECT_DOUBLE_EQ(ad.eps_p[0], s.eps_p0);
+    EXPECT_NEAR(ad.eps_d_raw[1], 3.0 * std::sqrt(250.0) - 70.0, 1e-12);
+    EXPECT_DOUBLE_EQ(ad.eps_d[1], s.eps_d1);
+    EXPECT_DOUBLE_EQ(ad.eps_d[2], s.eps_d2);
+    EXPECT_DOUBLE_EQ(ad.kp_h[0], 150.0 + s.eps_p0);
+    EXPECT_DOUBLE_EQ(ad.kd_h[1], 10.0 + s.eps_d1);
+  }
+}
+
+// Where eps_p is clamped, (35)'s damping line sees the raw or the clamped eps_p.
+// z_p = 500: eps_p raw 500 -> 350. Raw: 3 sqrt(250 + 500 - 500) - 30 = 17.434.
+// Clamped: 3 sqrt(250 + 350 - 500) - 30 = 3 * 10 - 30 = 0. z_p = 700: clamped
+// stiffness 250 + 350 - 700 < 0 asks for no damping: eps_d = 0 - 30 -> clamp -10.
+TEST(GainUpdate, ClampInsideTheSquareRoot) {
+  GainFixture f;
+  for (bool inside : {false, true}) {
+    Config cfg = torsoConfig();
+    cfg.clamp_inside_sqrt = inside;
+    AdaptationModel am(f.m, cfg, 1e-3);
+    AdaptationData ad(am);
+    ad.z_p_used.setZero();
+    ad.z_d_used.setZero();
+    ad.z_p_used[0] = 500.0;
+    ad.z_p_used[1] = 700.0;
+    ad.z_p_used[2] = 100.0;  // unclamped: both placements agree
+    adaptation::updateGains(am, ad, f.kp, f.kd, f.kph, f.kdh);
+    EXPECT_DOUBLE_EQ(ad.eps_p[0], 350.0);
+    EXPECT_NEAR(ad.eps_d_raw[0], inside ? 0.0 : 3.0 * std::sqrt(250.0) - 30.0, 1e-12);
+    EXPECT_NEAR(ad.eps_d_raw[1], inside ? -30.0 : 3.0 * std::sqrt(250.0) - 30.0, 1e-12);
+    EXPECT_DOUBLE_EQ(ad.eps_d[1], inside ? -10.0 : 3.0 * std::sqrt(250.0) - 30.0);
+    EXPECT_NEAR(ad.eps_d_raw[2], 3.0 * std::sqrt(250.0) - 30.0, 1e-12);
+    EXPECT_TRUE(ad.eps_d.allFinite());
+  }
+}
+
+// (20): k^f_d = xi dt k^f_p with k^f_p = eta (q^d - q^P). eta = 2 / dt = 2000,
+// q^d - q^P = 0.01 at one joint: k^f_p = 20, k^f_d = 2.0 (xi 100) or 4.0 (xi 200).
+TEST(LinearisationGains, XiScalesTheDampingCoefficient) {
+  const model::Model m = tinyModel();
+  for (double xi : {100.0, 200.0}) {
+    Config cfg = torsoConfig();
+    cfg.xi_f = xi;
+    AdaptationModel am(m, cfg, 1e-3);
+    AdaptationData ad(am);
+    Snapshot prev(m, am);
+    VectorXd q, v;
+    genericState(m, q, v, 3);
+    adaptation::evaluateSnapshot(m, am, prev, q, v);
+    VectorXd e = VectorXd::Zero(m.nv);
+    e[7] = 0.01;
+    adaptation::linearisationGains(m, am, ad, prev, model::integrate(m, q, e, 1.0));
+    EXPECT_NEAR(ad.kp_f[7], 20.0, 1e-9);
+    EXPECT_NEAR(ad.kd_f[7], xi == 100.0 ? 2.0 : 4.0, 1e-9);
+    EXPECT_NEAR(ad.kd_tau[7], xi == 100.0 ? 2.0 : 4.0, 1e-9);  // torque side follows by default
+    adaptation::closedLoopTerms(am, ad, prev);
+    EXPECT_NEAR((ad.z_d - xi * 1e-3 * ad.z_p).norm(), 0.0, 1e-9 * (1.0 + ad.z_p.norm()));
+  }
+}
+
 TEST(GainUpdate, Condition1GatesTheUpdate) {
   GainFixture f;
   for (bool gate : {true, false}) {
@@ -541,6 +625,7 @@ gate_condition1: false
 gate_condition2: true
 estimate_filter_window: 0.01
 z_filter_window: 0.005
+clamp_inside_sqrt: true
 )");
   const Config c = adaptation::parseConfig(n, "x.yaml");
   EXPECT_EQ(c.disturbance_frame, "torso");
@@ -554,6 +639,7 @@ z_filter_window: 0.005
   EXPECT_TRUE(c.sigma_a);
   EXPECT_FALSE(c.z_terms);
   EXPECT_FALSE(c.gate_condition1);
+  EXPECT_TRUE(c.clamp_inside_sqrt);
   const AdaptationModel am(tinyModel(), c, 1e-3);
   EXPECT_EQ(am.estimate_filter_length, 10);
   EXPECT_EQ(am.z_filter_length, 5);
@@ -565,7 +651,7 @@ z_filter_window: 0.005
   EXPECT_DOUBLE_EQ(d.eps_d_min, -10);
   EXPECT_DOUBLE_EQ(d.eps_d_max, 60);
   EXPECT_DOUBLE_EQ(d.damping_ratio, 1.5);
-  EXPECT_TRUE(!d.sigma_a && d.z_terms);
+  EXPECT_TRUE(!d.sigma_a && d.z_terms && !d.clamp_inside_sqrt);
   const AdaptationModel ad(tinyModel(), d, 1e-3);
   EXPECT_DOUBLE_EQ(ad.eta_f, 2000.0);
   EXPECT_DOUBLE_EQ(ad.xi_f, 100.0);

@@ -54,7 +54,7 @@ Config parseConfig(const YAML::Node& node, const std::string& source) {
       "disturbance_frame", "disturbance_offset", "eta",      "xi",        "eta_tau",
       "xi_tau",            "wn_squared",         "damping_ratio", "eps_p_bounds", "eps_d_bounds",
       "zero_eps_d_joints", "sigma_a",            "z_terms",  "gate_condition1", "gate_condition2",
-      "estimate_filter_window", "z_filter_window"};
+      "estimate_filter_window", "z_filter_window", "clamp_inside_sqrt"};
   for (const auto& kv : node) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
     if (!known.count(key)) fail(source, key, "unknown key");
@@ -96,6 +96,8 @@ Config parseConfig(const YAML::Node& node, const std::string& source) {
     } else if (key == "zero_eps_d_joints") {
       if (!v.IsSequence()) fail(source, key, "expected a list of joint names");
       for (const auto& j : v) c.zero_eps_d_joints.push_back(readString(j, source, key));
+    } else if (key == "clamp_inside_sqrt") {
+      c.clamp_inside_sqrt = readBool(v, source, key);
     } else if (key == "sigma_a") {
       c.sigma_a = readBool(v, source, key);
     } else if (key == "z_terms") {

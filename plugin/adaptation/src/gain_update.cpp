@@ -24,9 +24,14 @@ void updateGains(const AdaptationModel& am, AdaptationData& ad, const Eigen::Ref
     // (35): k^_p + eps_p - z_p = (W_n^d)^2, k^_d + eps_d - z_d = 2 zeta^d W_n^d.
     const double wn2 = c.wn_squared > 0.0 ? c.wn_squared : std::max(ad.kp_hat[j], 0.0);
     ad.eps_p_raw[j] = wn2 + zp[j] - ad.kp_hat[j];
-    ad.eps_d_raw[j] = 2.0 * c.damping_ratio * std::sqrt(ad.kp_hat[j] + ad.eps_p_raw[j] - zp[j]) + zd[j] - ad.kd_hat[j];
     // Condition 3: bounded adaptation.
     ad.eps_p[j] = std::clamp(ad.eps_p_raw[j], c.eps_p_min, c.eps_p_max);
+    // The damping target follows the stiffness (35) asks for (= (W_n^d)^2), or, with
+    // clamp_inside_sqrt, the one the clamped eps_p delivers; that one can be negative
+    // when z_p exceeds k^_p + eps_p_max, and then asks for no damping, not a NaN.
+    const double eps_p_in = c.clamp_inside_sqrt ? ad.eps_p[j] : ad.eps_p_raw[j];
+    const double stiffness = std::max(ad.kp_hat[j] + eps_p_in - zp[j], 0.0);
+    ad.eps_d_raw[j] = 2.0 * c.damping_ratio * std::sqrt(stiffness) + zd[j] - ad.kd_hat[j];
     if (am.eps_d_mask[j] == 0.0) {
       ad.eps_d[j] = 0.0;
     } else {

@@ -58,9 +58,14 @@ struct Config {
   // the reference rule (W_n^d)^2 = k^_p per joint (so eps_p = z_p).
   double wn_squared = 0.0;
   double damping_ratio = 1.5;
-  // Condition 3 bounds (paper's Draco values).
+  // Condition 3 bounds (paper's Draco values, Section 4.1; the reference
+  // implementation used [-100, 500] and [-5, 60]).
   double eps_p_min = -100.0, eps_p_max = 350.0;
   double eps_d_min = -10.0, eps_d_max = 60.0;
+  // false: the damping line of (35) uses the unclamped eps_p (so its square root
+  // is sqrt((W_n^d)^2)); true: the clamped eps_p, as the reference implementation
+  // does, so a clamped stiffness gets the damping ratio zeta^d of what it delivers.
+  bool clamp_inside_sqrt = false;
   std::vector<std::string> zero_eps_d_joints;  // eps_d forced to 0 there (e.g. ankles)
   // Sigma_a = S^T S in (28): keep only the actuated rows of J_t^T (as the
   // paper prints it). Default false = the reference implementation's
