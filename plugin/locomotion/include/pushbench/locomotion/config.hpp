@@ -62,7 +62,7 @@ struct WalkingConfig {
   double touchdown_after = 0.5;        // fraction of t_ss before which a touchdown is not accepted
   // Contact transitions.
   double nominal_cap = 1500.0;        // [N] normal-force cap of a loaded foot
-  double w_contact_stance = 100.0;    // contact-acceleration weight W_xc, loaded foot (eq. 39)
+  double w_contact_stance = 1000.0;   // contact-acceleration weight W_xc, loaded foot (eq. 39)
   double w_contact_swing = 1e-3;      // contact-acceleration weight W_xc, swing foot (eq. 39)
   double w_foot_stance = 40.0;        // foot task weight, loaded foot
   double w_foot_swing = 20.0;         // foot task weight, swing foot
