@@ -237,3 +237,65 @@ TEST(LocomotionGenerator, InitialStandMovesTheComToMidFeetAndIsContinuousIntoThe
   EXPECT_LT(worst, 1e-3);
   EXPECT_THROW(loco::WalkingGenerator(loco::WalkingConfig(), 0.0), loco::WalkingConfigError);
 }
+
+// Other plan shapes through the whole state machine: one step with and without
+// square-up, a right-first heading-turned walk, a different alpha with an extra
+// initial transfer. Each reaches its final stand on time, with every swing
+// landed on its footstep, the references continuous from tick to tick, and the
+// CoM over the final feet centre.
+TEST(LocomotionGenerator, OtherPlanShapesWalkThrough) {
+  struct Case {
+    int steps;
+    bool square_up;
+    loco::Side first;
+    double yaw, alpha, initial_transfer;
+  };
+  const Case cases[] = {{1, false, loco::kLeft, 0.0, 0.5, 0.0},
+                        {1, true, loco::kRight, 0.0, 0.5, 0.0},
+                        {3, true, loco::kRight, 0.3, 0.5, 0.0},
+                        {2, false, loco::kLeft, -0.2, 0.3, 0.5}};
+  for (const Case& k : cases) {
+    loco::WalkingConfig c;
+    c.steps = k.steps;
+    c.square_up = k.square_up;
+    c.first_side = k.first;
+    c.yaw = k.yaw;
+    c.alpha = k.alpha;
+    c.initial_transfer = k.initial_transfer;
+    c.replan_from = loco::ReplanFrom::kReference;
+    loco::WalkingGenerator gen(c);
+    const int swings = loco::footstepCount(c);
+    const double settle = -gen.timeConstant() * std::log(1 - c.settle);
+    const double t_final =
+        c.start_time + c.initial_transfer + c.t_ds + swings * (c.t_ss + c.t_ds) + (1 - c.alpha) * c.t_ds + settle;
+    double t_final_seen = -1, worst_com = 0, worst_dcm = 0;
+    int swings_seen = 0;
+    loco::WalkingReference prev;
+    bool have = false;
+    pbtest::walk(gen, pbtest::standingInput(0.27, 0.7), 1e-3, t_final + 2.0, [&](const loco::WalkingReference& r) {
+      if (have) {
+        worst_com = std::max(worst_com, (r.com.pos - prev.com.pos).norm());
+        worst_dcm = std::max(worst_dcm, (r.dcm.pos - prev.dcm.pos).norm());
+        if (r.phase == Phase::kSwing && prev.phase != Phase::kSwing) ++swings_seen;
+        if (r.phase == Phase::kFinalStand && prev.phase != Phase::kFinalStand) t_final_seen = r.time;
+      }
+      prev = r;
+      have = true;
+    });
+    const std::string label = "steps " + std::to_string(k.steps) + (k.square_up ? " +square-up" : "");
+    EXPECT_EQ(swings_seen, swings) << label;
+    EXPECT_NEAR(t_final_seen, t_final, 1.5e-3) << label;
+    EXPECT_LT(worst_com, 1e-3) << label;  // < 1 m/s for one tick
+    EXPECT_LT(worst_dcm, 1e-3) << label;
+    for (int i = 0; i < swings; ++i) {
+      const auto& f = gen.footsteps()[static_cast<std::size_t>(i)];
+      if (i >= swings - 2) {  // the last foot of each side is still where it landed
+        EXPECT_LT((gen.reference().foot[f.side].pos - f.pose.position).norm(), 1e-4) << label << " swing " << i;
+      }
+    }
+    const auto& r = gen.reference();
+    const Eigen::Vector3d centre = 0.5 * (r.foot[0].pos + r.foot[1].pos);
+    EXPECT_LT((r.com.pos.head<2>() - centre.head<2>()).norm(), 2e-3) << label;
+    EXPECT_NEAR(loco::yawOf(loco::fromWxyz(r.pelvis_quat)), 0.7 + k.yaw, 1e-6) << label;
+  }
+}
