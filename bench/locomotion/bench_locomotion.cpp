@@ -11,13 +11,7 @@ namespace loco = pb::locomotion;
 
 namespace {
 
-loco::WalkingInput standing() {
-  loco::WalkingInput in;
-  in.foot_pos[loco::kLeft] = Eigen::Vector3d(0, 0.135, 0);
-  in.foot_pos[loco::kRight] = Eigen::Vector3d(0, -0.135, 0);
-  in.com_pos = Eigen::Vector3d(0, 0, 1.015);
-  return in;
-}
+loco::WalkingInput standing() { return loco::standingInput(Eigen::Vector3d::Zero(), 0.0, 0.27, 1.015); }
 
 void BM_WalkingTick(benchmark::State& state) {
   loco::WalkingConfig cfg;
@@ -34,14 +28,7 @@ void BM_WalkingTick(benchmark::State& state) {
       gen.reset();
       in = standing();
     } else {
-      const auto& r = gen.reference();
-      in.time = 1e-3 * static_cast<double>(k);
-      in.com_pos = r.com.pos;
-      in.com_vel = r.com.vel;
-      for (int s = 0; s < 2; ++s) {
-        in.foot_pos[s] = r.foot[s].pos;
-        in.foot_quat[s] = r.foot[s].quat;
-      }
+      in = loco::trackedInput(1e-3 * static_cast<double>(k), gen.reference());
     }
     benchmark::DoNotOptimize(gen.update(in));
   }

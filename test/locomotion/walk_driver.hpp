@@ -10,33 +10,13 @@ namespace pbtest {
 
 namespace loco = pb::locomotion;
 
-// Both contact frames at z = 0, `width` apart, heading `yaw` about the world z
-// axis, centred on `centre`; the CoM Dz above the centre, at rest.
+// Both contact frames at z = 0, `width` apart, heading `yaw`, centred on `centre`; the CoM at rest above.
 inline loco::WalkingInput standingInput(double width = 0.27, double yaw = 0.0,
                                         const Eigen::Vector3d& centre = Eigen::Vector3d::Zero(),
                                         double com_height = 1.015) {
-  loco::WalkingInput in;
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  const Eigen::Vector3d lat = q * Eigen::Vector3d(0, 0.5 * width, 0);
-  in.foot_pos[loco::kLeft] = centre + lat;
-  in.foot_pos[loco::kRight] = centre - lat;
-  in.foot_quat[loco::kLeft] = in.foot_quat[loco::kRight] = in.pelvis_quat = loco::toWxyz(q);
-  in.com_pos = centre + Eigen::Vector3d(0, 0, com_height);
-  return in;
+  return loco::standingInput(centre, yaw, width, com_height);
 }
-
-inline loco::WalkingInput trackedInput(double t, const loco::WalkingReference& r) {
-  loco::WalkingInput in;
-  in.time = t;
-  in.com_pos = r.com.pos;
-  in.com_vel = r.com.vel;
-  for (int s = 0; s < 2; ++s) {
-    in.foot_pos[s] = r.foot[s].pos;
-    in.foot_quat[s] = r.foot[s].quat;
-  }
-  in.pelvis_quat = r.pelvis_quat;
-  return in;
-}
+using loco::trackedInput;
 
 // Runs from t = 0 to t_end at period dt; `perturb` may edit each input before
 // the generator sees it; `each` sees every reference.

@@ -18,6 +18,30 @@ const char* phaseName(Phase p) {
   return "?";
 }
 
+WalkingInput standingInput(const Eigen::Vector3d& feet_centre, double yaw, double width, double com_height) {
+  WalkingInput in;
+  const Eigen::Quaterniond q = yawRotation(yaw);
+  const Eigen::Vector3d lat = q * Eigen::Vector3d(0, 0.5 * width, 0);
+  in.foot_pos[kLeft] = feet_centre + lat;
+  in.foot_pos[kRight] = feet_centre - lat;
+  in.foot_quat[kLeft] = in.foot_quat[kRight] = in.pelvis_quat = toWxyz(q);
+  in.com_pos = feet_centre + Eigen::Vector3d(0, 0, com_height);
+  return in;
+}
+
+WalkingInput trackedInput(double t, const WalkingReference& r) {
+  WalkingInput in;
+  in.time = t;
+  in.com_pos = r.com.pos;
+  in.com_vel = r.com.vel;
+  for (Side s : {kLeft, kRight}) {
+    in.foot_pos[s] = r.foot[s].pos;
+    in.foot_quat[s] = r.foot[s].quat;
+  }
+  in.pelvis_quat = r.pelvis_quat;
+  return in;
+}
+
 namespace {
 WalkingConfig checked(const WalkingConfig& c, double gravity) {
   auto bad = [](const std::string& what) { throw WalkingConfigError("walking: " + what); };

@@ -31,19 +31,6 @@ double number(const char* s, const char* what) {
   return v;
 }
 
-loco::WalkingInput tracked(double t, const loco::WalkingReference& r) {
-  loco::WalkingInput in;
-  in.time = t;
-  in.com_pos = r.com.pos;
-  in.com_vel = r.com.vel;
-  for (int s = 0; s < 2; ++s) {
-    in.foot_pos[s] = r.foot[s].pos;
-    in.foot_quat[s] = r.foot[s].quat;
-  }
-  in.pelvis_quat = r.pelvis_quat;
-  return in;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,13 +68,7 @@ int main(int argc, char** argv) {
   loco::WalkingGenerator gen(cfg);
 
   // Standing start: contact frames at z = 0, the CoM com_height above their centre.
-  loco::WalkingInput in;
-  const Eigen::Quaterniond q = loco::yawRotation(yaw);
-  const Eigen::Vector3d c(cx, cy, 0.0), lat = q * Eigen::Vector3d(0, 0.5 * cfg.width, 0);
-  in.foot_pos[loco::kLeft] = c + lat;
-  in.foot_pos[loco::kRight] = c - lat;
-  in.foot_quat[0] = in.foot_quat[1] = in.pelvis_quat = loco::toWxyz(q);
-  in.com_pos = c + Eigen::Vector3d(0, 0, cfg.com_height);
+  loco::WalkingInput in = loco::standingInput(Eigen::Vector3d(cx, cy, 0.0), yaw, cfg.width, cfg.com_height);
 
   const double dt = 1e-3;
   const double t_end = cfg.start_time + 30.0 * (cfg.t_ss + cfg.t_ds) * (cfg.steps + 2) + 30.0;
@@ -97,7 +78,7 @@ int main(int argc, char** argv) {
   loco::Phase last = loco::Phase::kInitialStand;
   bool printed_plan = false;
   for (long k = 0; dt * static_cast<double>(k) < t_end; ++k) {
-    if (k > 0) in = tracked(dt * static_cast<double>(k), gen.reference());
+    if (k > 0) in = loco::trackedInput(dt * static_cast<double>(k), gen.reference());
     const loco::WalkingReference& r = gen.update(in);
     if (csv_dt > 0.0) {
       if (k % every == 0)

@@ -76,6 +76,13 @@ struct WalkingReference {
   int touchdowns_early = 0;  // swings that ended on the kinematic touchdown test so far
 };
 
+// Inputs of a robot that is not a robot, for plan previews and tests:
+// standing still with both contact frames at feet_centre +- width/2 across the
+// heading yaw, the CoM com_height above the centre (time 0) ...
+WalkingInput standingInput(const Eigen::Vector3d& feet_centre, double yaw, double width, double com_height);
+// ... or, at time t, exactly where the reference r of the previous tick put it.
+WalkingInput trackedInput(double t, const WalkingReference& r);
+
 class WalkingGenerator {
  public:
   // gravity [m/s^2] > 0 sets b = sqrt(com_height / gravity). Throws
