@@ -3,7 +3,7 @@
 # The summary must say "fell", when, and why.
 description: Draco2, zero torque, harness released at 1 s - must fall
 robot: ../robots/draco2/draco2.urdf
-controller_config: ../robots/draco2/joint_pd.yaml
+controller_configs: {joint_pd: ../robots/draco2/joint_pd.yaml}   # other controllers get only `controller:`
 controller:
   kp: 0
   kd: 0

@@ -3,7 +3,7 @@
 # weight, so its vertical force settles at m g.
 description: Draco2 held by the harness, joint_pd holding the hang pose
 robot: ../robots/draco2/draco2.urdf
-controller_config: ../robots/draco2/joint_pd.yaml
+controller_configs: {joint_pd: ../robots/draco2/joint_pd.yaml}   # other controllers get only `controller:`
 duration: 5.0
 initial:
   base_position: [0, 0, 1.1]      # feet ~0.2 m above the ground in this pose

@@ -1,5 +1,5 @@
 # Draco2 standing under wblc_fixed is pushed laterally: -5 N along world y on the
-# Torso origin during [10, 15] s (paper 4.1.1 uses -12 N; this is issue 4's milder
+# Torso origin during [10, 15] s (paper 4.1.1 uses -12 N; this is a milder
 # check). Pass: no fall. IAE over the push window as in paper eq. (36).
 description: Draco2 wblc_fixed - stand, -5 N lateral push on the Torso in [10, 15] s
 robot: ../robots/draco2/draco2.urdf

@@ -1,4 +1,4 @@
-# Draco2 stands up under wblc_fixed (issue 4, paper Section 4 set-up).
+# Draco2 stands up under wblc_fixed (paper Section 4 set-up).
 # Hanging start: the hang pose with the base at 0.8402 m, the height at which the
 # front contact points (the bottoms of the r = 0.01 foot spheres) just touch the
 # ground (docs/robots.md: front points 0.8402 m below the Torso in this pose, heels

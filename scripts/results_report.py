@@ -19,7 +19,7 @@ EXPERIMENTS = [  # (key, title, paper section)
     ("push_stand_draco_qp", "push while standing, Draco QP weights", "4.1.1"),
 ]
 CONFIGS = [("fixed", "wblc_fixed"), ("z_off", "wblc_adaptive, z terms off"), ("adaptive", "wblc_adaptive")]
-# Lee et al. 2021, Table 1 and Section 4.1 (see docs/paper-notes in the seed material).
+# Lee et al. 2021, Table 1 and Section 4.1.
 PAPER = {
     "push_stand": {"fixed": 13, "adaptive": 17, "iae": (1.389, 1.208)},
     "push_swing": {"fixed": 11, "adaptive": 16, "iae": (1.479, 1.153)},
@@ -27,6 +27,18 @@ PAPER = {
     "impact": {"fixed": 1300, "adaptive": 1900, "iae": (0.954, 0.712), "settling": (9.61, 5.90)},
 }
 
+
+
+# summary.json is defined once, by RunResult's to_json (world/host/src/run_record.cpp, docs/cli.md);
+# this is the schema_version whose keys this script reads.
+SUMMARY_SCHEMA_VERSION = 1
+
+
+def load_summary(path):
+    s = json.load(open(path))
+    if s.get("schema_version") != SUMMARY_SCHEMA_VERSION:
+        sys.exit(f"{path}: schema_version {s.get('schema_version')}, this script reads {SUMMARY_SCHEMA_VERSION}")
+    return s
 
 def num(x):
     try:
@@ -142,7 +154,7 @@ def main():
                 est = "-"
                 summ = os.path.join(runs, f"compare-{exp}", r["controller"], "summary.json")
                 if os.path.exists(summ):
-                    fe = json.load(open(summ)).get("metrics", {}).get("force_estimate", {})
+                    fe = load_summary(summ)["metrics"]["force_estimate"]
                     if fe.get("available"):
                         est = f"{fmt(num(fe['est_mean'][1]))} ({fmt(num(fe['true_mean'][1]))})"
                 L.append(f"| {r['controller']} | {r['outcome']} | {fmt(num(r['iae']))} | {fmt(num(r['d_max_com']))} | "

@@ -1,6 +1,4 @@
 # Host side: the ODE world, scenarios, plugin loading, logging and the CLI.
 foreach(sub sim host cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
+  add_subdirectory(${sub})
 endforeach()

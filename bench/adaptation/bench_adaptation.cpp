@@ -1,4 +1,4 @@
-// The adaptive tick on Draco2 (target: <= 100 us median, issue 5):
+// The adaptive tick on Draco2 (target: <= 100 us median):
 //   BM_Adaptation     pb_adaptation alone: snapshot (FK, CRBA, CoM, A_G, H_G, J_t) + Algorithm 1
 //   BM_TickFixed      the wblc_fixed controller's step (pb_wblc)
 //   BM_TickAdaptive   the wblc_adaptive controller's step (pb_wblc + Algorithm 1)

@@ -1,8 +1,5 @@
 # bench_wblc (Google Benchmark) and the wblc_record_qps tool; both drive the
 # Draco2 stand-up closed loop directly (pb_host scenario + pb_world_sim + pb_wblc).
-if(NOT TARGET pb_wblc OR NOT TARGET pb_host)
-  return()
-endif()
 add_executable(bench_wblc bench_wblc.cpp)
 target_link_libraries(bench_wblc PRIVATE pb_wblc pb_host benchmark::benchmark)
 target_compile_definitions(bench_wblc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

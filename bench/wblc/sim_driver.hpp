@@ -38,7 +38,7 @@ struct SimDriver {
     c.urdf_path = w.urdfPath();
     c.joint_names = w.jointNames();
     c.contact_frames = s.contact_frames;
-    c.gravity = s.physics.gravity;
+    for (int i = 0; i < 3; ++i) c.gravity[i] = s.physics.gravity[i];
     c.control_period = s.physics.control_period;
     c.config_text = s.controller_config_text;
     c.config_path = s.controller_config_path;

@@ -1,9 +1,5 @@
 # pb_adaptation: the paper's disturbance estimate and online gain adaptation
 # (Section 3, Algorithm 1), a pure library on top of pb_model.
-if(NOT TARGET pb_model)
-  message(STATUS "pb_adaptation: pb_model not available yet, skipped")
-  return()
-endif()
 add_library(pb_adaptation STATIC
   src/config.cpp
   src/adaptation_model.cpp

@@ -1,8 +1,4 @@
 # pb_wblc: the WBLC core (config, tasks, kinematic + dynamic WBC, plugin glue).
-if(NOT TARGET pb_model OR NOT TARGET pb_qp)
-  message(STATUS "pb_wblc: skipped until pb_model and pb_qp exist")
-  return()
-endif()
 
 add_library(pb_wblc STATIC
   src/config.cpp

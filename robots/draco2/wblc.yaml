@@ -1,5 +1,5 @@
 # WBLC (fixed gains) for Draco2. Every key is documented in docs/wblc.md.
-# Reference figures: paper-notes section 1 (the authors' Draco configuration).
+# Reference figures: the authors' Draco configuration (docs/wblc.md).
 joint_pd:
   # eq. (2) form: plain = tau_ff + Kp e + Kd edot (what the reference simulator ran);
   # mass_weighted = tau_ff + S M (Kp e + Kd edot) (the paper's printed form).

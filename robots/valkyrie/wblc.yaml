@@ -1,5 +1,5 @@
 # WBLC (fixed gains) for Valkyrie: surface contacts with the full contact wrench
-# cone (Caron et al. 2015). Keys: docs/wblc.md. Figures: paper-notes section 1
+# cone (Caron et al. 2015). Keys and figures: docs/wblc.md
 # (rectangle 0.27 x 0.16 m centred on the COP frames, friction 0.636, cap 1500 N).
 joint_pd:
   form: plain

@@ -7,7 +7,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --component sdk 
 if(rc)
   message(FATAL_ERROR "sdk install failed (${rc})")
 endif()
-foreach(f include/pushbench/controller_abi.h)
+foreach(f include/pushbench/controller_abi.h include/pushbench/telemetry_names.h include/pushbench/sdk/plugin_glue.hpp)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "sdk install lacks ${f}")
   endif()

@@ -53,6 +53,8 @@ struct FakeRobot {
     info.config_text = config.c_str();
     info.config_length = config.size();
     info.config_path = "cfg.yaml";
+    info.host_abi_major = PB_ABI_MAJOR;
+    info.host_abi_minor = PB_ABI_MINOR;
   }
 };
 
@@ -120,6 +122,37 @@ TEST(Abi, CreateFailureCarriesThePluginMessage) {
   } catch (const PluginError& e) {
     EXPECT_EQ(std::string(e.what()), testPlugin("create_fails") + ": create failed: test_plugin: refusing to start on purpose");
   }
+}
+
+// Minor 1 appended fields (pb_create_info.host_abi_*, pb_telemetry.struct_size):
+// a plugin built against minor 0 knows none of them and must still run.
+TEST(Abi, Minor0PluginIsStillAccepted) {
+  auto p = Plugin::load(testPlugin("minor0"));
+  EXPECT_EQ(p->api().abi_minor, 0u);
+  FakeRobot r;
+  pb::host::Controller c(p, r.info);
+  ASSERT_EQ(c.telemetryNames(), std::vector<std::string>{"tick"});
+  ASSERT_NE(c.telemetryValues(), nullptr);
+  EXPECT_EQ(*c.telemetryValues(), 0.0);
+}
+
+// The host fills what minor 1 appended; a plugin relying on it fails when it is missing.
+TEST(Abi, Minor1FieldsAreFilledByTheHost) {
+  auto p = Plugin::load(testPlugin("minor1"));
+  FakeRobot r;
+  pb::host::Controller c(p, r.info);
+  EXPECT_NE(c.telemetryValues(), nullptr);  // telemetry() saw struct_size
+  FakeRobot old;
+  old.info.struct_size = offsetof(pb_create_info, host_abi_major);  // a minor-0 host's create info
+  try {
+    pb::host::Controller refused(p, old.info);
+    FAIL() << "create should have failed";
+  } catch (const PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find("the host does not announce ABI"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(pb_abi_compatible(PB_ABI_MAJOR, 0));
+  EXPECT_TRUE(pb_abi_compatible(PB_ABI_MAJOR, PB_ABI_MINOR + 1));
+  EXPECT_FALSE(pb_abi_compatible(PB_ABI_MAJOR + 1, 0));
 }
 
 TEST(Abi, ResolveByNameAndSearchPath) {

@@ -1,7 +1,4 @@
 # test_adaptive: pb_adaptation maths (and, once built, the wblc_adaptive plugin).
-if(NOT TARGET pb_adaptation)
-  return()
-endif()
 add_executable(test_adaptive test_adaptation.cpp)
 target_link_libraries(test_adaptive PRIVATE pb_test_alloc_counter pb_adaptation pb_model yaml-cpp GTest::gtest_main)
 target_compile_definitions(test_adaptive PRIVATE PUSHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

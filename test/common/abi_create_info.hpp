@@ -38,6 +38,8 @@ class AbiCreateInfo {
     info_.config_text = config_text_.c_str();
     info_.config_length = config_text_.size();
     info_.config_path = config_path_.c_str();
+    info_.host_abi_major = PB_ABI_MAJOR;
+    info_.host_abi_minor = PB_ABI_MINOR;
   }
   AbiCreateInfo(const AbiCreateInfo&) = delete;
   AbiCreateInfo& operator=(const AbiCreateInfo&) = delete;

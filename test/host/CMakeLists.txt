@@ -1,8 +1,5 @@
 # Runs of the Draco2 scenarios through the whole host: hang/fall outcomes,
 # determinism, fall detection reasons, controller failures and crashes.
-if(NOT TARGET pb_host OR NOT TARGET pushbench)
-  return()
-endif()
 add_executable(test_host test_host.cpp)
 target_link_libraries(test_host PRIVATE pb_host GTest::gtest_main)
 target_compile_definitions(test_host PRIVATE
@@ -14,3 +11,10 @@ if(TARGET pb_test_plugins)
   add_dependencies(test_host pb_test_plugins)
 endif()
 gtest_discover_tests(test_host DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# The examples shown by `--help` and docs/cli.md, run (short) through the executable.
+add_executable(test_cli_examples test_cli_examples.cpp)
+target_link_libraries(test_cli_examples PRIVATE GTest::gtest_main)
+target_compile_definitions(test_cli_examples PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_cli_examples pushbench)
+gtest_discover_tests(test_cli_examples DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)

@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "pushbench/host/compare.hpp"
+#include "pushbench/host/format.hpp"
+#include "pushbench/host/plugin.hpp"
 #include "pushbench/host/runner.hpp"
 #include "pushbench/world/world.hpp"
 
@@ -366,4 +368,57 @@ TEST(Host, PushOnAFreeRobotChangesMomentumByTheImpulse) {
                                                                             << " expected " << v_expected.transpose();
     }
   }
+}
+
+// A key that came from --set is named as such in the controller's create error, not as a key of the file.
+TEST(Host, SetKeysAreNamedAsTheSourceOfAControllerError) {
+  const RunResult r = run(kHang, "joint_pd", "set_source", {"controller.kd.lFoo=1", "duration=0.01"});
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_EQ(r.reason, pb::host::resolveController("joint_pd") + ": create failed: " + kHang +
+                          ": --set controller.kd.lFoo: no joint 'lFoo' in the robot");
+  // A key of the file keeps naming the file.
+  const Scenario sc = pb::host::loadScenario(kHang);
+  const pb::host::ControllerConfig& cfg = sc.configFor("joint_pd");
+  EXPECT_EQ(sc.attributeConfigError(cfg, cfg.path + ": kd.lFoo: bad"), cfg.path + ": kd.lFoo: bad");
+}
+
+// The hang scenario configures joint_pd by name: another controller does not receive its gains.
+TEST(Host, PerControllerConfigurations) {
+  const Scenario sc = pb::host::loadScenario(kHang);
+  EXPECT_EQ(sc.configFor("joint_pd").path, kSrc + "/robots/draco2/joint_pd.yaml");
+  EXPECT_NE(sc.configFor("joint_pd").text.find("kp"), std::string::npos);
+  EXPECT_EQ(sc.configFor("wblc_fixed").path, "");
+  EXPECT_EQ(sc.configFor("wblc_fixed").text, "{}\n");
+  const RunResult r = run(kHang, testPlugin("good"), "other_controller", {"duration=0.01"});
+  EXPECT_EQ(slurp(fs::path(r.out_dir) / "controller.yaml"), "{}\n");
+}
+
+// summary.json is written and read by one definition: a record survives the round trip.
+TEST(Host, RunRecordRoundTrip) {
+  const RunResult r = run(kFall, "joint_pd", "record", {"duration=1.2", "harness.release_time=1.0"});
+  const std::string file = (fs::path(r.out_dir) / "summary.json").string();
+  const RunResult back = pb::host::readRunRecord(file);
+  EXPECT_EQ(pb::host::summaryJson(back), slurp(file));
+  EXPECT_EQ(back.outcome, r.outcome);
+  EXPECT_EQ(back.ticks, r.ticks);
+  EXPECT_EQ(back.clamps, r.clamps);
+  EXPECT_EQ(back.joint_names, r.joint_names);
+  EXPECT_EQ(back.metrics.d_max, r.metrics.d_max);
+  std::string text = slurp(file);
+  text.replace(text.find("\"schema_version\": 1"), 19, "\"schema_version\": 0");
+  std::ofstream(file) << text;
+  try {
+    pb::host::readRunRecord(file);
+    FAIL() << "an old schema_version must be refused";
+  } catch (const pb::host::HostError& e) {
+    EXPECT_EQ(std::string(e.what()), file + ": schema_version: 0, this pushbench reads 1");
+  }
+}
+
+// A fall reason never prints two equal numbers as "a < b".
+TEST(Host, FallReasonNumbersReadDifferently) {
+  EXPECT_EQ(pb::host::formatDistinct(0.4996, 0.5), (std::pair<std::string, std::string>{"0.4996", "0.5000"}));
+  EXPECT_EQ(pb::host::formatDistinct(0.498, 0.5), (std::pair<std::string, std::string>{"0.498", "0.500"}));
+  const auto tiny = pb::host::formatDistinct(0.5 - 1e-12, 0.5);
+  EXPECT_NE(tiny.first, tiny.second);
 }

@@ -1,8 +1,5 @@
 # test_locomotion: pb_locomotion (footsteps, DCM plan, CoM reference, swing
 # feet, contact transitions, the walking state machine and its allocation-free tick).
-if(NOT TARGET pb_locomotion)
-  return()
-endif()
 add_executable(test_locomotion
   test_config.cpp
   test_footsteps.cpp

@@ -263,7 +263,7 @@ TEST(ModelIdentities, CentroidalDerivativesMatchFiniteDifferences) {
         Hfd.col(k) = (hG(dp, integrate(m, q, ek, e)) - hG(dm, integrate(m, q, ek, -e))) / (2 * e);
       }
       EXPECT_LT(relErr(d.H_G, Hfd), 1e-7) << c.name;
-      // H_G is not Adot_G: H_G v differs from Adot_G v in general (paper-notes sec. 3).
+      // H_G is not Adot_G: H_G v differs from Adot_G v in general (docs/model.md, "H_G, analytic").
     }
   }
 }

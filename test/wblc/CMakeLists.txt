@@ -1,8 +1,5 @@
 # WBLC core tests (unit, Draco2 tick identities, no-allocation) and the
 # closed-loop scenario tests through the real host.
-if(NOT TARGET pb_wblc)
-  return()
-endif()
 
 add_executable(test_wblc
   test_contact_wrench_cone.cpp

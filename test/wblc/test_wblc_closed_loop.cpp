@@ -1,4 +1,4 @@
-// Issue 4 "done when": the three Draco2 scenarios through the real host
+// The three fixed-gain Draco2 scenarios (stand, swing, push5_stand) through the real host
 // (`pushbench run`, ODE world, wblc_fixed.so), judged on its summary.json.
 #include <gtest/gtest.h>
 

@@ -19,20 +19,6 @@ namespace {
 
 using pb::model::ModelError;
 
-const char* kHelp =
-    "usage: pushbench model inspect URDF [--q v1,v2,...] [--v v1,v2,...] [--json]\n"
-    "\n"
-    "Prints the controller model built from URDF: DoF, joint order, total mass and CoM.\n"
-    "  --q     configuration, nq comma-separated values: base position (3), base\n"
-    "          quaternion (w, x, y, z), joints in the printed order (default: neutral)\n"
-    "  --v     velocity, nv values: base linear and angular velocity in the BASE\n"
-    "          frame, then joint velocities (default: zero)\n"
-    "  --json  print the model quantities at (q, v) as one JSON object: joint_names,\n"
-    "          q, v, nq, nv, nj, mass, com, vcom, M, b, g, J_com, dJcom_v, A_G, h_G,\n"
-    "          dAG_v, H_G, frames (name, body, position, quaternion w x y z, J, JdotV)\n"
-    "  --help  this text\n"
-    "Exit status: 0 ok, 2 bad input (one-line message on stderr).\n";
-
 Eigen::VectorXd parseList(const std::string& opt, const std::string& text, int expected) {
   std::vector<double> vals;
   const char* s = text.c_str();
@@ -83,30 +69,10 @@ std::string mat(const Eigen::MatrixBase<Derived>& m) {
   return out + "]";
 }
 
-int run(int argc, char** argv) {
-  std::string urdf, q_text, v_text;
-  bool json = false, have_q = false, have_v = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      return 0;
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--q" || a == "--v") {
-      if (i + 1 >= argc) throw ModelError("model inspect: " + a + ": missing value");
-      (a == "--q" ? q_text : v_text) = argv[++i];
-      (a == "--q" ? have_q : have_v) = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw ModelError("model inspect: arguments: unknown option '" + a + "' (see --help)");
-    } else if (urdf.empty()) {
-      urdf = a;
-    } else {
-      throw ModelError("model inspect: arguments: more than one URDF given ('" + a + "')");
-    }
-  }
-  if (urdf.empty()) throw ModelError("model inspect: arguments: no URDF given (see --help)");
-
+int run(const ModelInspectArgs& a) {
+  const std::string& urdf = a.urdf;
+  const bool json = a.json, have_q = !a.q.empty(), have_v = !a.v.empty();
+  const std::string &q_text = a.q, &v_text = a.v;
   const pb::model::Model m = pb::model::buildModelFromUrdfFile(urdf);
   const Eigen::VectorXd q = have_q ? parseList("--q", q_text, m.nq) : m.neutral();
   const Eigen::VectorXd v = have_v ? parseList("--v", v_text, m.nv) : Eigen::VectorXd::Zero(m.nv);
@@ -158,9 +124,28 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int runModelInspect(int argc, char** argv) {
+void addModelInspectOptions(CLI::App& cmd, ModelInspectArgs& args) {
+  cmd.description(
+      "print the controller model built from URDF: DoF, joint order, total mass and CoM (docs/model.md)");
+  cmd.add_option("URDF", args.urdf, "robot description")->required();
+  cmd.add_option("--q", args.q,
+                 "configuration, nq comma-separated values: base position (3), base quaternion (w, x, y, z), joints in "
+                 "the printed order (default: neutral)")
+      ->type_name("v1,v2,...");
+  cmd.add_option("--v", args.v,
+                 "velocity, nv values: base linear and angular velocity in the BASE frame, then joint velocities "
+                 "(default: zero)")
+      ->type_name("v1,v2,...");
+  cmd.add_flag("--json", args.json,
+               "print the model quantities at (q, v) as one JSON object: joint_names, q, v, nq, nv, nj, mass, com, "
+               "vcom, M, b, g, J_com, dJcom_v, A_G, h_G, dAG_v, H_G, frames (name, body, position, quaternion w x y z, "
+               "J, JdotV)");
+  cmd.footer("examples:\n  pushbench model inspect robots/draco2/draco2.urdf\n\nexit codes: 0 ok, 2 bad input");
+}
+
+int modelInspect(const ModelInspectArgs& args) {
   try {
-    return run(argc, argv);
+    return run(args);
   } catch (const std::exception& e) {
     std::string msg = e.what();
     for (char& c : msg)
@@ -168,6 +153,23 @@ int runModelInspect(int argc, char** argv) {
     std::cerr << "pushbench model inspect: " << msg << "\n";
     return 2;
   }
+}
+
+int runModelInspect(int argc, char** argv) {
+  CLI::App app("", "pushbench model inspect");
+  app.get_formatter()->label("Usage", "usage");
+  ModelInspectArgs args;
+  addModelInspectOptions(app, args);
+  try {
+    app.parse(argc, argv);  // argv[0] ("inspect") is the program name
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "pushbench model inspect: arguments: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  return modelInspect(args);
 }
 
 }  // namespace pb::cli

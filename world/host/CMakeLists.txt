@@ -1,25 +1,30 @@
 # pb_host: scenario parsing, plugin loading with the ABI checks, the run loop,
 # logs and metrics, compare/sweep. pb_host_core is everything that does not
 # need the ODE world (the ABI and scenario tests link only that).
+find_package(nlohmann_json 3 REQUIRED)
 add_library(pb_host_core STATIC
   src/plugin.cpp
   src/scenario.cpp
   src/metrics.cpp
-  src/json.cpp
+  src/format.cpp
   src/csv_log.cpp
+  src/run_log.cpp
+  src/run_record.cpp
+  src/log_table.cpp
   src/svg_plot.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)
   ${PROJECT_SOURCE_DIR}/world/sim/include)
-target_link_libraries(pb_host_core PUBLIC pushbench_abi Eigen3::Eigen yaml-cpp ${CMAKE_DL_LIBS})
+target_link_libraries(pb_host_core PUBLIC pushbench_abi Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(pb_host_core PRIVATE
   PUSHBENCH_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}"
   PUSHBENCH_INSTALL_PLUGIN_DIR="${PUSHBENCH_INSTALL_PLUGIN_DIR}")
 
-if(TARGET pb_world_sim)
-  add_library(pb_host STATIC
-    src/runner.cpp
-    src/compare.cpp)
-  target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)
-endif()
+add_library(pb_host STATIC
+  src/runner.cpp
+  src/termination.cpp
+  src/job_pool.cpp
+  src/compare.cpp
+  src/reports.cpp)
+target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)

@@ -6,45 +6,35 @@
 // a hanging robot in its pose, and with kp = kd = 0 a "zero torque" controller.
 //
 // How to write a plugin (docs/abi.md has the full contract):
-//   1. include only <pushbench/controller_abi.h> from pushbench;
-//   2. define your controller object (anything: it is opaque to the host);
-//   3. implement create/reset/step/destroy/last_error/telemetry with C linkage
-//      semantics: no exception may leave them (catch everything in create);
-//   4. fill one static `pb_controller_api` table and return it from the one
-//      exported symbol, pushbench_controller_entry();
-//   5. build it with pushbench_add_controller(NAME sources...) from the SDK
+//   1. include <pushbench/sdk/plugin_glue.hpp> from the SDK (it brings the C ABI,
+//      <pushbench/controller_abi.h>; a plugin may also implement that table by hand);
+//   2. write a class with a constructor from pb::sdk::CreateContext (read the
+//      configuration there, allocate everything), reset(), step() and the
+//      telemetry accessors the glue header lists;
+//   3. one PB_DEFINE_PLUGIN(Class, "name", "version", "description") line
+//      defines the exported symbol; the glue catches every exception and
+//      checks the state and command sizes;
+//   4. build it with pushbench_add_controller(NAME sources...) from the SDK
 //      (find_package(pushbench)), which sets hidden visibility and names the
 //      file NAME.so.
 // Rules this file follows, and so should yours:
-//   - allocate in create() only; step() touches preallocated buffers;
-//   - never keep a pointer into pb_state / pb_command after the call returns;
-//   - map the host's joint order (robot->joint_names) onto yours by name;
-//   - report errors as one line "FILE: PLACE: PROBLEM" (config path first).
-#include <pushbench/controller_abi.h>
+//   - allocate in the constructor only; step() touches preallocated buffers;
+//   - keep nothing of the create info or the state past the call (copy);
+//   - map the host's joint order (joint_names) onto yours by name;
+//   - reject configuration keys you do not know, and report errors as one line
+//     "FILE: PLACE: PROBLEM" (config path first).
+#include <pushbench/sdk/plugin_glue.hpp>
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <exception>
-#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace {
-
-// The controller object: everything step() needs, sized in create().
-struct JointPd {
-  std::vector<double> kp, kd, target;  // [num_joints], host joint order
-  // Telemetry: names are fixed after create(); values are rewritten by step().
-  std::vector<std::string> channel_storage;
-  std::vector<const char*> channel_names;
-  std::vector<double> channel_values;  // pd.err.<joint> = q_target - q
-  char error[256] = "";                // last_error() text; a fixed buffer, so step() can set it
-};
 
 // Configuration errors carry the config file and the key, like the host's.
 [[noreturn]] void fail(const std::string& file, const std::string& place, const std::string& problem) {
@@ -86,19 +76,14 @@ std::vector<double> perJoint(const YAML::Node& n, const std::string& key, const 
   return out;
 }
 
-pb_controller* create(const pb_create_info* info, char* error, uint32_t error_capacity) {
-  // Nothing may throw across the ABI: catch everything and report it as text.
-  try {
-    if (info == nullptr || info->robot == nullptr) throw std::runtime_error("joint_pd: create: no robot description");
-    const pb_robot_description& robot = *info->robot;
-    std::vector<std::string> joints;
-    for (uint32_t i = 0; i < robot.num_joints; ++i) joints.emplace_back(robot.joint_names[i]);
-    const std::string file = info->config_path ? info->config_path : "";
-    const std::string text = info->config_text ? std::string(info->config_text, info->config_length) : "";
-
+// The controller object: everything step() needs, sized in the constructor.
+class JointPd {
+ public:
+  explicit JointPd(const pb::sdk::CreateContext& ctx) {
+    const std::string& file = ctx.config_path;
     YAML::Node config(YAML::NodeType::Map);
     try {
-      if (!text.empty()) config = YAML::Load(text);
+      if (!ctx.config_text.empty()) config = YAML::Load(ctx.config_text);
     } catch (const YAML::Exception& e) {
       fail(file, "line " + std::to_string(e.mark.line + 1), "invalid YAML: " + e.msg);
     }
@@ -109,83 +94,35 @@ pb_controller* create(const pb_create_info* info, char* error, uint32_t error_ca
     for (const auto& kv : config)
       if (!known.count(kv.first.as<std::string>()))
         fail(file, kv.first.as<std::string>(), "unknown key (allowed: kd, kp, target)");
+    kp_ = perJoint(config["kp"], "kp", ctx.joint_names, 0.0, true, file);
+    kd_ = perJoint(config["kd"], "kd", ctx.joint_names, 0.0, true, file);
+    target_ = perJoint(config["target"], "target", ctx.joint_names, 0.0, false, file);
+    // Telemetry channels, one per joint: pd.err.<joint> = q_target - q.
+    for (const auto& j : ctx.joint_names) channel_names_.push_back("pd.err." + j);
+    channel_values_.assign(ctx.joint_names.size(), 0.0);
+  }
 
-    auto* c = new JointPd();
-    try {
-      c->kp = perJoint(config["kp"], "kp", joints, 0.0, true, file);
-      c->kd = perJoint(config["kd"], "kd", joints, 0.0, true, file);
-      c->target = perJoint(config["target"], "target", joints, 0.0, false, file);
-    } catch (...) {
-      delete c;
-      throw;
+  void reset(const pb_state&) {}
+
+  // The hot path: no allocation, only preallocated buffers.
+  void step(const pb_state& state, double* tau) {
+    for (std::size_t i = 0; i < kp_.size(); ++i) {
+      const double err = target_[i] - state.q[i];
+      tau[i] = kp_[i] * err - kd_[i] * state.qd[i];
+      channel_values_[i] = err;
     }
-    // Telemetry channels, one per joint. The name strings live in
-    // channel_storage; channel_names points into it (never reallocated again).
-    for (const auto& j : joints) c->channel_storage.push_back("pd.err." + j);
-    for (const auto& s : c->channel_storage) c->channel_names.push_back(s.c_str());
-    c->channel_values.assign(joints.size(), 0.0);
-    return reinterpret_cast<pb_controller*>(c);
-  } catch (const std::exception& e) {
-    if (error && error_capacity > 0) std::snprintf(error, error_capacity, "%s", e.what());
-  } catch (...) {
-    if (error && error_capacity > 0) std::snprintf(error, error_capacity, "joint_pd: create: unknown error");
   }
-  return nullptr;
-}
 
-JointPd* self(pb_controller* c) { return reinterpret_cast<JointPd*>(c); }
-const JointPd* self(const pb_controller* c) { return reinterpret_cast<const JointPd*>(c); }
+  const std::vector<std::string>& telemetryNames() const { return channel_names_; }
+  const double* telemetryValues() const { return channel_values_.data(); }
 
-int32_t reset(pb_controller* controller, const pb_state* state) {
-  JointPd* c = self(controller);
-  if (state->num_joints != c->kp.size()) {
-    std::snprintf(c->error, sizeof c->error, "joint_pd: reset: state has %u joints, expected %zu",
-                  static_cast<unsigned>(state->num_joints), c->kp.size());
-    return PB_ERROR;
-  }
-  c->error[0] = '\0';
-  return PB_OK;
-}
-
-// The hot path: no allocation, no exceptions, only preallocated buffers.
-int32_t step(pb_controller* controller, const pb_state* state, pb_command* command) {
-  JointPd* c = self(controller);
-  const uint32_t n = static_cast<uint32_t>(c->kp.size());
-  if (state->num_joints != n || command->num_joints != n) {
-    std::snprintf(c->error, sizeof c->error, "joint_pd: step: joint count changed");
-    return PB_ERROR;
-  }
-  for (uint32_t i = 0; i < n; ++i) {
-    const double err = c->target[i] - state->q[i];
-    command->tau[i] = c->kp[i] * err - c->kd[i] * state->qd[i];
-    c->channel_values[i] = err;
-  }
-  return PB_OK;
-}
-
-void destroy(pb_controller* controller) { delete self(controller); }  // NULL is fine for delete
-
-const char* lastError(const pb_controller* controller) { return controller ? self(controller)->error : ""; }
-
-int32_t telemetry(const pb_controller* controller, pb_telemetry* out) {
-  const JointPd* c = self(controller);
-  out->count = static_cast<uint32_t>(c->channel_names.size());
-  out->names = c->channel_names.data();
-  out->values = c->channel_values.data();
-  return PB_OK;
-}
-
-// The table: filled at compile time, lives for the whole process.
-const pb_controller_api kApi = {
-    sizeof(pb_controller_api),                            // struct_size
-    PB_ABI_MAJOR,                                         // abi_major
-    PB_ABI_MINOR,                                         // abi_minor
-    "joint_pd",                                           // name
-    "1.0.0",                                              // version
-    "joint-space PD to a configured posture (reference plugin)",  // description
-    create, reset, step, destroy, lastError, telemetry};
+ private:
+  std::vector<double> kp_, kd_, target_;  // [num_joints], host joint order
+  std::vector<std::string> channel_names_;
+  std::vector<double> channel_values_;
+};
 
 }  // namespace
 
 // The one exported symbol (PB_EXPORT = default visibility; everything else is hidden).
-extern "C" PB_EXPORT const pb_controller_api* pushbench_controller_entry(void) { return &kApi; }
+PB_DEFINE_PLUGIN(JointPd, "joint_pd", "1.0.0", "joint-space PD to a configured posture (reference plugin)")

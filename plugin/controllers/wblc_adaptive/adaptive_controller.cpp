@@ -1,6 +1,7 @@
 // The adaptive WBLC tick: pb_wblc's step, then Algorithm 1 (pb_adaptation).
 #include "adaptive_controller.hpp"
 
+#include <pushbench/telemetry_names.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -91,7 +92,7 @@ SplitConfig splitConfig(const std::string& text, const std::string& path) {
 
 AdaptiveController::AdaptiveController(const pb::wblc::CreateContext& ctx) {
   const SplitConfig sc = splitConfig(ctx.config_text, ctx.config_path);
-  wblc_ = pb::wblc::makeWblc(sc.wblc_text, ctx.config_path, ctx.urdf_text, ctx.urdf_path, ctx.gravity,
+  wblc_ = pb::wblc::makeWblc(sc.wblc_text, ctx.config_path, ctx.urdf_text, ctx.urdf_path, pb::wblc::gravityOf(ctx),
                              ctx.control_period);
   const pb::model::Model& m = wblc_->model();
   am_ = std::make_unique<pa::AdaptationModel>(m, sc.adaptation, ctx.control_period, sc.wblc_source);
@@ -104,8 +105,8 @@ AdaptiveController::AdaptiveController(const pb::wblc::CreateContext& ctx) {
 
   // Channels (docs/adaptation.md). Ids are consecutive per group.
   pb::wblc::Telemetry& tel = wblc_->telemetry();
-  t_force_ = tel.add("est.force.x");
-  for (const char* n : {"est.force.y", "est.force.z", "est.torque.x", "est.torque.y", "est.torque.z"}) tel.add(n);
+  t_force_ = tel.add(PB_TM_EST_FORCE_X);  // reserved names: compared with the applied push by the host
+  for (const char* n : {PB_TM_EST_FORCE_Y, PB_TM_EST_FORCE_Z, "est.torque.x", "est.torque.y", "est.torque.z"}) tel.add(n);
   t_filt_ = tel.add("est.filt.force.x");
   for (const char* n : {"est.filt.force.y", "est.filt.force.z", "est.filt.torque.x", "est.filt.torque.y",
                         "est.filt.torque.z"})

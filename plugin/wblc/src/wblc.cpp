@@ -1,6 +1,8 @@
 // The fixed-gain WBLC tick (Section 2.1, eqs. 1-6).
 #include "pushbench/wblc/wblc.hpp"
 
+#include <pushbench/telemetry_names.h>
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -154,9 +156,9 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
   t_com_ = tel_.add("com.x");
   tel_.add("com.y");
   tel_.add("com.z");
-  t_com_des_ = tel_.add("com.des.x");
-  tel_.add("com.des.y");
-  tel_.add("com.des.z");
+  t_com_des_ = tel_.add(PB_TM_COM_DES_X);  // reserved names: the host's IAE reference
+  tel_.add(PB_TM_COM_DES_Y);
+  tel_.add(PB_TM_COM_DES_Z);
   t_fc_ = static_cast<int>(tel_.names().size());
   for (const ContactConfig& c : cfg_.contacts) {
     for (const char* a : {"x", "y", "z"}) tel_.add("fc." + c.frame + "." + a);

@@ -10,6 +10,11 @@
  *   PB_TEST_NAN           step writes NaN on joint 1 from t >= 0.01 s
  *   PB_TEST_STEP_ERROR    step returns PB_ERROR from t >= 0.01 s
  *   PB_TEST_SEGFAULT      step dereferences NULL from t >= 0.02 s
+ *   PB_TEST_MINOR0        declares abi_minor 0 and touches no field minor 1 appended
+ *                         (what a plugin built against the minor-0 header does)
+ *   PB_TEST_MINOR1        create fails unless pb_create_info says the host speaks
+ *                         this ABI (host_abi_major/minor, checked with PB_HAS_FIELD);
+ *                         telemetry fails unless the host set pb_telemetry.struct_size
  * Written in C99 on purpose: the ABI header must serve C plugins too. */
 #include <pushbench/controller_abi.h>
 
@@ -31,7 +36,15 @@ PB_TEST_FN pb_controller* create(const pb_create_info* info, char* error, uint32
   snprintf(error, cap, "test_plugin: refusing to start on purpose");
   return NULL;
 #else
-  pb_controller* c = (pb_controller*)calloc(1, sizeof(pb_controller));
+  pb_controller* c;
+#ifdef PB_TEST_MINOR1
+  if (!PB_HAS_FIELD(info, pb_create_info, host_abi_minor) ||
+      !pb_abi_compatible(info->host_abi_major, info->host_abi_minor) || info->host_abi_minor < 1) {
+    snprintf(error, cap, "test_plugin: the host does not announce ABI %d.%d", PB_ABI_MAJOR, PB_ABI_MINOR);
+    return NULL;
+  }
+#endif
+  c = (pb_controller*)calloc(1, sizeof(pb_controller));
   (void)error;
   (void)cap;
   c->num_joints = info->robot->num_joints;
@@ -79,6 +92,9 @@ PB_TEST_FN const char* last_error(const pb_controller* c) {
 static const char* const kNames[] = {"tick"};
 
 PB_TEST_FN int32_t telemetry(const pb_controller* c, pb_telemetry* out) {
+#ifdef PB_TEST_MINOR1
+  if (out->struct_size != sizeof(pb_telemetry)) return PB_ERROR;
+#endif
   out->count = 1;
   out->names = kNames;
   out->values = &c->tick;
@@ -96,7 +112,11 @@ static const pb_controller_api kApi __attribute__((unused)) = {
 #else
     PB_ABI_MAJOR,
 #endif
+#ifdef PB_TEST_MINOR0
+    0,
+#else
     PB_ABI_MINOR,
+#endif
 #ifdef PB_TEST_EMPTY_NAME
     "",
 #else

@@ -59,7 +59,7 @@ std::shared_ptr<Plugin> Plugin::load(const std::string& path) {
   if (api->struct_size < kVersionEnd)
     throw PluginError(path + ": table size " + std::to_string(api->struct_size) + " < " +
                       std::to_string(kMinor0TableSize));
-  if (api->abi_major != PB_ABI_MAJOR)
+  if (!pb_abi_compatible(api->abi_major, api->abi_minor))
     throw PluginError(path + ": ABI major " + std::to_string(api->abi_major) + ", host speaks " +
                       std::to_string(PB_ABI_MAJOR));
   if (api->struct_size < kMinor0TableSize)
@@ -144,6 +144,7 @@ Controller::Controller(std::shared_ptr<Plugin> plugin, const pb_create_info& inf
     throw PluginError(plugin_->path() + ": create failed: " + msg);
   }
   pb_telemetry t{};
+  t.struct_size = sizeof(t);
   if (plugin_->api().telemetry(handle_, &t) != PB_OK) {
     plugin_->api().destroy(handle_);
     throw PluginError(plugin_->path() + ": telemetry() failed");
@@ -173,6 +174,7 @@ std::string Controller::lastError() const {
 
 const double* Controller::telemetryValues() const {
   pb_telemetry t{};
+  t.struct_size = sizeof(t);
   if (plugin_->api().telemetry(handle_, &t) != PB_OK || t.count != telemetry_names_.size()) return nullptr;
   return t.values;
 }

@@ -3,6 +3,8 @@
 // the file (or "--set" when it came from an override) and the dotted key.
 #include "pushbench/host/scenario.hpp"
 
+#include "pushbench/host/format.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -19,12 +21,7 @@ namespace {
 
 const double kInf = std::numeric_limits<double>::infinity();
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return formatNumber(v); }
 
 // Knows the file and which paths --set replaced, and builds messages.
 class Ctx {
@@ -290,86 +287,62 @@ std::string resolve(const std::string& base_dir, const std::string& p) {
   return (ec ? path : abs).lexically_normal().string();
 }
 
-}  // namespace
-
-double disturbanceScale(const Disturbance& d, double t) {
-  // A tolerance far below one tick keeps k * period from missing a window edge by rounding.
-  constexpr double eps = 1e-9;
-  const double s = t - d.start;
-  if (s < -eps || s >= d.duration - eps) return 0.0;
-  switch (d.shape) {
-    case DisturbanceShape::Constant: return 1.0;
-    case DisturbanceShape::Ramp: {
-      // Trapezoid: linear rise over `ramp`, hold, linear fall over `ramp`.
-      if (d.ramp <= 0) return 1.0;
-      const double up = std::clamp(s / d.ramp, 0.0, 1.0);
-      const double down = std::clamp((d.duration - s) / d.ramp, 0.0, 1.0);
-      return std::min(up, down);
-    }
-    case DisturbanceShape::Impact:
-      // Half-sine pulse of peak 1: impulse = (2/pi) * peak * duration.
-      return std::sin(M_PI * std::clamp(s / d.duration, 0.0, 1.0));
+// One function per top-level section (docs/scenarios.md), in the order they are read.
+// One controller configuration: the file at `file_node` (path `place`), with
+// the scenario's `controller:` map deep-merged over it.
+ControllerConfig composeConfig(const Ctx& c, const YAML::Node& root, const YAML::Node& file_node, const std::string& place,
+                               const std::string& base_dir) {
+  ControllerConfig out;
+  YAML::Node config(YAML::NodeType::Map);
+  if (!file_node.IsScalar() || file_node.Scalar().empty()) c.fail(file_node, place, "must be a file path, got " + typeName(file_node));
+  out.path = resolve(base_dir, file_node.Scalar());
+  std::ifstream in(out.path);
+  if (!in) c.fail(file_node, place, "cannot read '" + out.path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    config = YAML::Load(ss.str());
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(out.path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
   }
-  return 0.0;
+  if (config.IsNull()) config = YAML::Node(YAML::NodeType::Map);
+  if (const YAML::Node over = root["controller"]; over.IsDefined() && over.IsMap()) config = merge(config, over);
+  YAML::Emitter e;
+  e << config;
+  out.text = std::string(e.c_str()) + "\n";
+  return out;
 }
 
-long Scenario::ticks() const { return std::lround(duration / physics.control_period); }
-
-Scenario parseScenario(const std::string& text_in, const std::string& file, const std::string& base_dir,
-                       const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text_in);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  std::set<std::string> overridden;
+// `controller_config` (every controller) and `controller_configs` (per
+// controller name, `default` for the others), then `controller:` over each.
+void parseControllerConfig(const Ctx& c, const YAML::Node& root, Scenario& s, const std::string& base_dir) {
+  if (const YAML::Node over = root["controller"]; over.IsDefined() && !over.IsMap() && !over.IsNull())
+    c.fail(over, "controller", "must be a map, got " + typeName(over));
+  ControllerConfig fallback;  // no file: the `controller:` map alone
   {
-    Ctx pre(file, {});
-    if (!root.IsMap()) pre.failFile("the scenario must be a YAML map");
-    for (const auto& spec : overrides) overridden.insert(applyOverride(pre, root, spec));
-  }
-  const Ctx c(file, overridden);
-  Scenario s;
-  s.file = file;
-  s.name = fs::path(file).stem().string();
-
-  checkKeys(c, root, "",
-            {"description", "robot", "controller_config", "controller", "duration", "initial", "harness", "physics",
-             "contacts", "disturbances", "termination", "metrics"});
-  s.description = text(c, root, "description", "", "");
-  s.robot = resolve(base_dir, text(c, root, "robot", "", "", true));
-  s.duration = number(c, root, "duration", "", 5.0, 0.0, 1e6, true);
-
-  // Controller configuration: file, then the scenario's `controller:` map deep-merged over it.
-  YAML::Node config(YAML::NodeType::Map);
-  const std::string config_file = text(c, root, "controller_config", "", "");
-  if (!config_file.empty()) {
-    s.controller_config_path = resolve(base_dir, config_file);
-    std::ifstream in(s.controller_config_path);
-    if (!in) c.fail(root["controller_config"], "controller_config", "cannot read '" + s.controller_config_path + "'");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    try {
-      config = YAML::Load(ss.str());
-    } catch (const YAML::Exception& e) {
-      throw ScenarioError(s.controller_config_path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-    }
-    if (config.IsNull()) config = YAML::Node(YAML::NodeType::Map);
-  }
-  if (root["controller"].IsDefined()) {
-    const YAML::Node over = root["controller"];
-    if (!over.IsMap() && !over.IsNull()) c.fail(over, "controller", "must be a map, got " + typeName(over));
-    if (over.IsMap()) config = merge(config, over);
-  }
-  {
+    YAML::Node config(YAML::NodeType::Map);
+    if (const YAML::Node over = root["controller"]; over.IsDefined() && over.IsMap()) config = merge(config, over);
     YAML::Emitter e;
     e << config;
-    s.controller_config_text = std::string(e.c_str()) + "\n";
+    fallback.text = std::string(e.c_str()) + "\n";
   }
+  if (const YAML::Node f = root["controller_config"]; f.IsDefined()) s.controller_configs["default"] = composeConfig(c, root, f, "controller_config", base_dir);
+  if (const YAML::Node m = root["controller_configs"]; m.IsDefined()) {
+    if (!m.IsMap() || m.size() == 0) c.fail(m, "controller_configs", "must be a map controller name: file, got " + typeName(m));
+    for (const auto& kv : m) {
+      const std::string name = kv.first.Scalar();
+      if (name == "default" && s.controller_configs.count("default"))
+        c.fail(kv.first, "controller_configs.default", "given twice (controller_config is the default)");
+      s.controller_configs[name] = composeConfig(c, root, kv.second, "controller_configs." + name, base_dir);
+    }
+  }
+  // A controller with no entry and no default gets no file: only the `controller:` map.
+  if (!s.controller_configs.count("default")) s.controller_configs["default"] = fallback;
+  s.controller_config_path = s.controller_configs.at("default").path;
+  s.controller_config_text = s.controller_configs.at("default").text;
+}
 
-  // Physics first: the control period bounds other values.
+void parsePhysics(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node ph = root["physics"]; ph.IsDefined()) {
     const std::string p = "physics";
     checkKeys(c, ph, p,
@@ -414,9 +387,9 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
       }
     }
   }
-  if (s.duration < s.physics.control_period)
-    c.fail(root["duration"], "duration", "must be >= physics.control_period (" + fmt(s.physics.control_period) + "), got " + fmt(s.duration));
+}
 
+void parseInitial(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node in = root["initial"]; in.IsDefined()) {
     checkKeys(c, in, "initial", {"base_position", "base_orientation", "q"});
     s.base_position = vec3(c, in, "base_position", "initial", s.base_position);
@@ -431,6 +404,9 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
     }
   }
 
+}
+
+void parseHarness(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node h = root["harness"]; h.IsDefined()) {
     const std::string p = "harness";
     checkKeys(c, h, p, {"enabled", "release_time", "stiffness", "damping", "angular_stiffness", "angular_damping"});
@@ -443,12 +419,18 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
     H.angular_damping = number(c, h, "angular_damping", p, H.angular_damping, 0.0);
   }
 
+}
+
+void parseContacts(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node ct = root["contacts"]; ct.IsDefined()) {
     checkKeys(c, ct, "contacts", {"frames", "allowed_ground_links"});
     s.contact_frames = names(c, ct, "frames", "contacts");
     s.allowed_ground_links = names(c, ct, "allowed_ground_links", "contacts");
   }
 
+}
+
+void parseDisturbances(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node ds = root["disturbances"]; ds.IsDefined()) {
     if (!ds.IsSequence() && !ds.IsNull()) c.fail(ds, "disturbances", "must be a list, got " + typeName(ds));
     for (std::size_t i = 0; ds.IsSequence() && i < ds.size(); ++i) {
@@ -473,6 +455,9 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
     }
   }
 
+}
+
+void parseTermination(const Ctx& c, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node t = root["termination"]; t.IsDefined()) {
     const std::string p = "termination";
     checkKeys(c, t, p, {"min_base_height", "non_foot_contact", "must_stay_in_contact", "end_on_fall"});
@@ -496,6 +481,9 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
     }
   }
 
+}
+
+void parseMetrics(const Ctx& c, const YAML::Node& root, Scenario& s) {
   s.metrics.t1 = s.duration;
   if (const YAML::Node m = root["metrics"]; m.IsDefined()) {
     checkKeys(c, m, "metrics", {"window", "settling_band", "rms_window"});
@@ -510,6 +498,96 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
   // ".inf" as a window end means "until the end of the run".
   if (std::isinf(s.metrics.t1)) s.metrics.t1 = s.duration;
   if (std::isinf(s.metrics.rms_t1)) s.metrics.rms_t1 = s.duration;
+
+}
+
+}  // namespace
+
+double disturbanceScale(const Disturbance& d, double t) {
+  // A tolerance far below one tick keeps k * period from missing a window edge by rounding.
+  constexpr double eps = 1e-9;
+  const double s = t - d.start;
+  if (s < -eps || s >= d.duration - eps) return 0.0;
+  switch (d.shape) {
+    case DisturbanceShape::Constant: return 1.0;
+    case DisturbanceShape::Ramp: {
+      // Trapezoid: linear rise over `ramp`, hold, linear fall over `ramp`.
+      if (d.ramp <= 0) return 1.0;
+      const double up = std::clamp(s / d.ramp, 0.0, 1.0);
+      const double down = std::clamp((d.duration - s) / d.ramp, 0.0, 1.0);
+      return std::min(up, down);
+    }
+    case DisturbanceShape::Impact:
+      // Half-sine pulse of peak 1: impulse = (2/pi) * peak * duration.
+      return std::sin(M_PI * std::clamp(s / d.duration, 0.0, 1.0));
+  }
+  return 0.0;
+}
+
+long Scenario::ticks() const { return std::lround(duration / physics.control_period); }
+
+const ControllerConfig& Scenario::configFor(const std::string& controller_name) const {
+  auto it = controller_configs.find(controller_name);
+  return it != controller_configs.end() ? it->second : controller_configs.at("default");
+}
+
+std::string Scenario::attributeConfigError(const ControllerConfig& config, const std::string& message) const {
+  const std::string prefix = config.path + ": ";
+  const std::size_t at = config.path.empty() ? std::string::npos : message.find(prefix);
+  if (at == std::string::npos) return message;
+  const std::string rest = message.substr(at + prefix.size());
+  for (const auto& key : controller_overrides) {
+    const bool match = rest.rfind(key, 0) == 0 && (rest.size() == key.size() || rest[key.size()] == ':' ||
+                                                   rest[key.size()] == '.' || rest[key.size()] == '[');
+    if (match) return message.substr(0, at) + file + ": --set controller." + rest;
+  }
+  return message;
+}
+
+Scenario parseScenario(const std::string& text_in, const std::string& file, const std::string& base_dir,
+                       const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text_in);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  std::set<std::string> overridden;
+  {
+    Ctx pre(file, {});
+    if (!root.IsMap()) pre.failFile("the scenario must be a YAML map");
+    for (const auto& spec : overrides) overridden.insert(applyOverride(pre, root, spec));
+  }
+  std::vector<std::string> controller_overrides;
+  for (const auto& key : overridden)
+    if (key.rfind("controller.", 0) == 0) controller_overrides.push_back(key.substr(11));
+  const Ctx c(file, overridden);
+  Scenario s;
+  s.file = file;
+  s.name = fs::path(file).stem().string();
+  s.controller_overrides = controller_overrides;
+
+  checkKeys(c, root, "",
+            {"description", "robot", "controller_config", "controller_configs", "controller", "duration", "initial",
+             "harness", "physics", "contacts", "disturbances", "termination", "metrics"});
+  s.description = text(c, root, "description", "", "");
+  s.robot = resolve(base_dir, text(c, root, "robot", "", "", true));
+  s.duration = number(c, root, "duration", "", 5.0, 0.0, 1e6, true);
+
+  // Controller configuration: file, then the scenario's `controller:` map deep-merged over it.
+  parseControllerConfig(c, root, s, base_dir);
+  // Physics first: the control period bounds other values.
+  parsePhysics(c, root, s);
+  if (s.duration < s.physics.control_period)
+    c.fail(root["duration"], "duration", "must be >= physics.control_period (" + fmt(s.physics.control_period) + "), got " + fmt(s.duration));
+
+  parseInitial(c, root, s);
+  parseHarness(c, root, s);
+  parseContacts(c, root, s);
+  parseDisturbances(c, root, s);
+  parseTermination(c, root, s);
+  parseMetrics(c, root, s);
 
   YAML::Emitter e;
   e << root;

@@ -1,5 +1,7 @@
 #include "pushbench/host/svg_plot.hpp"
 
+#include "pushbench/host/format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,11 +25,7 @@ std::string esc(const std::string& s) {
   return o;
 }
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string num(double v) { return formatNumber(v, "%.6g"); }
 
 // "Nice" tick step (1, 2 or 5 x 10^k) giving about n ticks over [lo, hi].
 double tickStep(double lo, double hi, int n) {

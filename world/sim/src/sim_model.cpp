@@ -140,7 +140,7 @@ SimGeom readGeometry(const std::string& file, const std::string& link, const urd
       }
       fail(file, place,
            "collision mesh '" + m.filename +
-               "' is not supported (box, sphere, cylinder only; PhysicsSettings::skip_mesh_collisions ignores meshes)");
+               "' is not supported (box, sphere, cylinder only; the scenario key physics.skip_mesh_collisions: true drops mesh collisions)");
     }
     default:
       fail(file, place, "unknown collision geometry type");
@@ -157,25 +157,11 @@ int SimModel::findLink(const std::string& name) const {
   return -1;
 }
 
-SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
-  SimModel model;
-  model.path = path;
-  const std::string& file = path;
+// The steps of loadSimModel, in order; each reads what the previous ones built.
+namespace {
 
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(file, "urdf", "cannot open file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  model.text = buf.str();
-
-  // 1. XML and raw numbers (tinyxml keeps document order and the attribute text).
-  TiXmlDocument doc;
-  doc.Parse(model.text.c_str());
-  if (doc.Error())
-    fail(file, "line " + std::to_string(doc.ErrorRow()), std::string("XML error: ") + doc.ErrorDesc());
-  const TiXmlElement* robot = doc.RootElement();
-  if (robot == nullptr || std::string(robot->Value()) != "robot") fail(file, "urdf", "root element is not <robot>");
-
+// 1a. <link> elements: names in document order and their raw inertials.
+std::map<std::string, RawInertial> readLinks(const std::string& file, const TiXmlElement* robot, SimModel& model) {
   std::map<std::string, RawInertial> inertials;
   for (const TiXmlElement* el = robot->FirstChildElement("link"); el; el = el->NextSiblingElement("link")) {
     const char* n = el->Attribute("name");
@@ -186,6 +172,12 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
   }
   if (model.link_names.empty()) fail(file, "urdf", "no <link>");
 
+  return inertials;
+}
+
+// 1b. <joint> elements: type, parent and child, limits; the tree property per child.
+std::vector<RawJoint> readJoints(const std::string& file, const TiXmlElement* robot,
+                                 const std::map<std::string, RawInertial>& inertials) {
   std::vector<RawJoint> raw_joints;
   std::map<std::string, std::string> parent_of;  // child link -> joint name
   for (const TiXmlElement* el = robot->FirstChildElement("joint"); el; el = el->NextSiblingElement("joint")) {
@@ -224,29 +216,31 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
     raw_joints.push_back(j);
   }
 
+  return raw_joints;
+}
+
+// 1c. The one root link (the floating base).
+std::string rootLink(const std::string& file, const SimModel& model, const std::vector<RawJoint>& raw_joints) {
+  std::set<std::string> children;
+  for (const auto& j : raw_joints) children.insert(j.child);
   std::vector<std::string> roots;
   for (const auto& n : model.link_names)
-    if (!parent_of.count(n)) roots.push_back(n);
+    if (!children.count(n)) roots.push_back(n);
   if (roots.empty()) fail(file, "urdf", "no root link (every link is the child of a joint)");
   if (roots.size() > 1) fail(file, "urdf", "several root links ('" + roots[0] + "', '" + roots[1] + "'): the robot must be one tree");
 
-  // 2. Kinematics and geometry from urdfdom (its own messages silenced: we report ours).
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  urdf::ModelInterfaceSharedPtr urdf_model;
-  try {
-    urdf_model = urdf::parseURDF(model.text);
-  } catch (const std::exception& e) {
-    fail(file, "urdf", std::string("urdfdom rejected the file: ") + e.what());
-  }
-  if (!urdf_model) fail(file, "urdf", "urdfdom rejected the file (malformed origin, axis, limit or geometry)");
+  return roots[0];
+}
 
-  // 3. Tree in topological order (breadth first, children in document order).
+// 3. Tree in topological order (breadth first, children in document order).
+void buildTree(const std::string& file, const std::vector<RawJoint>& raw_joints, const std::string& root,
+               const urdf::ModelInterface& urdf_model, SimModel& model) {
   std::map<std::string, std::vector<const RawJoint*>> children;
   for (const auto& j : raw_joints) children[j.parent].push_back(&j);
   std::map<std::string, int> index;
   model.links.push_back(SimLink{});
-  model.links[0].name = roots[0];
-  index[roots[0]] = 0;
+  model.links[0].name = root;
+  index[root] = 0;
   std::map<std::string, int> joint_index;
   {
     int k = 0;
@@ -257,7 +251,7 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
   for (size_t i = 0; i < model.links.size(); ++i) {
     const std::string parent_name = model.links[i].name;
     for (const RawJoint* rj : children[parent_name]) {
-      const urdf::JointConstSharedPtr uj = urdf_model->getJoint(rj->name);
+      const urdf::JointConstSharedPtr uj = urdf_model.getJoint(rj->name);
       if (!uj) fail(file, "joint '" + rj->name + "'", "missing after parsing");
       SimLink l;
       l.name = rj->child;
@@ -290,11 +284,14 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
   }
   if (model.links.size() != model.link_names.size()) {
     for (const auto& n : model.link_names)
-      if (!index.count(n)) fail(file, "link '" + n + "'", "is not connected to the root '" + roots[0] + "' (cycle?)");
+      if (!index.count(n)) fail(file, "link '" + n + "'", "is not connected to the root '" + root + "' (cycle?)");
   }
 
-  // 4. Bodies: a link owns a body if it is the root or the child of a moving joint;
-  //    otherwise it is merged into its parent's body with a fixed offset.
+}
+
+// 4. Bodies: a link owns a body if it is the root or the child of a moving joint;
+//    otherwise it is merged into its parent's body with a fixed offset.
+void assignBodies(SimModel& model) {
   for (auto& l : model.links) {
     if (l.parent < 0 || l.joint >= 0) {
       l.body = static_cast<int>(model.bodies.size());
@@ -310,13 +307,17 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
     }
   }
 
-  // Combined mass, CoM and inertia (parallel-axis theorem, all in the owner link frame).
+}
+
+// Combined mass, CoM and inertia (parallel-axis theorem, all in the owner link frame).
+void combineInertia(const std::string& file, std::map<std::string, RawInertial>& inertials,
+                    const urdf::ModelInterface& urdf_model, SimModel& model) {
   std::vector<Eigen::Vector3d> first_moment(model.bodies.size(), Eigen::Vector3d::Zero());
   for (const auto& l : model.links) {
     const RawInertial& ri = inertials[l.name];
     if (!ri.present || ri.mass == 0.0) continue;
     requirePositiveDefinite(file, "link '" + l.name + "'", ri.inertia, "inertia");
-    const auto ui = urdf_model->getLink(l.name)->inertial;
+    const auto ui = urdf_model.getLink(l.name)->inertial;
     const Eigen::Isometry3d t = l.in_owner * (ui ? toIsometry(ui->origin) : Eigen::Isometry3d::Identity());
     SimBody& b = model.bodies[l.body];
     b.mass += ri.mass;
@@ -333,7 +334,7 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
   for (const auto& l : model.links) {
     const RawInertial& ri = inertials[l.name];
     if (!ri.present || ri.mass == 0.0) continue;
-    const auto ui = urdf_model->getLink(l.name)->inertial;
+    const auto ui = urdf_model.getLink(l.name)->inertial;
     const Eigen::Isometry3d t = l.in_owner * (ui ? toIsometry(ui->origin) : Eigen::Isometry3d::Identity());
     SimBody& b = model.bodies[l.body];
     const Eigen::Matrix3d r = t.linear();
@@ -346,9 +347,13 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
     model.total_mass += b.mass;
   }
 
-  // 5. Collision geometry, placed in the owner link frame.
+}
+
+// 5. Collision geometry, placed in the owner link frame.
+void readCollisions(const std::string& file, const urdf::ModelInterface& urdf_model, bool skip_mesh_collisions,
+                    SimModel& model) {
   for (const auto& l : model.links) {
-    const auto ul = urdf_model->getLink(l.name);
+    const auto ul = urdf_model.getLink(l.name);
     for (const auto& c : ul->collision_array) {
       if (!c) continue;
       bool skipped = false;
@@ -358,6 +363,46 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
       model.bodies[l.body].geoms.push_back(g);
     }
   }
+}
+
+}  // namespace
+
+SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
+  SimModel model;
+  model.path = path;
+  const std::string& file = path;
+
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(file, "urdf", "cannot open file");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  model.text = buf.str();
+
+  // 1. XML and raw numbers (tinyxml keeps document order and the attribute text).
+  TiXmlDocument doc;
+  doc.Parse(model.text.c_str());
+  if (doc.Error())
+    fail(file, "line " + std::to_string(doc.ErrorRow()), std::string("XML error: ") + doc.ErrorDesc());
+  const TiXmlElement* robot = doc.RootElement();
+  if (robot == nullptr || std::string(robot->Value()) != "robot") fail(file, "urdf", "root element is not <robot>");
+  std::map<std::string, RawInertial> inertials = readLinks(file, robot, model);
+  const std::vector<RawJoint> raw_joints = readJoints(file, robot, inertials);
+  const std::string root = rootLink(file, model, raw_joints);
+
+  // 2. Kinematics and geometry from urdfdom (its own messages silenced: we report ours).
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  try {
+    urdf_model = urdf::parseURDF(model.text);
+  } catch (const std::exception& e) {
+    fail(file, "urdf", std::string("urdfdom rejected the file: ") + e.what());
+  }
+  if (!urdf_model) fail(file, "urdf", "urdfdom rejected the file (malformed origin, axis, limit or geometry)");
+
+  buildTree(file, raw_joints, root, *urdf_model, model);
+  assignBodies(model);
+  combineInertia(file, inertials, *urdf_model, model);
+  readCollisions(file, *urdf_model, skip_mesh_collisions, model);
   return model;
 }
 

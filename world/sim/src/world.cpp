@@ -172,6 +172,15 @@ struct World::Impl {
     // Bodies at their CoM, axes = owner link axes, in the zero pose (base at the origin).
     std::vector<Eigen::Isometry3d> zero;
     detail::forwardKinematics(model, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(model.joints.size()), zero);
+    createBodies();
+    placeBodies(zero);
+    createHinges(zero);
+    createEnvironment();
+    reserveBuffers();
+  }
+
+  // One ODE body per model body, with its collision geoms.
+  void createBodies() {
     for (size_t b = 0; b < model.bodies.size(); ++b) {
       const SimBody& sb = model.bodies[b];
       dBodyID body = dBodyCreate(world);
@@ -197,8 +206,10 @@ struct World::Impl {
         robot_geoms.push_back(geom);
       }
     }
-    placeBodies(zero);
 
+  }
+
+  void createHinges(const std::vector<Eigen::Isometry3d>& zero) {
     // Hinges set up in the zero pose, so ODE's zero angle is the URDF zero pose.
     // Attached (child, parent): ODE's angle and torque are then the child's rotation
     // about the axis relative to the parent, the URDF sign.
@@ -222,6 +233,9 @@ struct World::Impl {
       hinges.push_back(hinge);
     }
 
+  }
+
+  void createEnvironment() {
     // Environment: static geoms (no body).
     if (physics.ground_plane) {
       dCreatePlane(env_space, 0, 0, 1, 0);
@@ -236,6 +250,10 @@ struct World::Impl {
       ++env_geom_count;
     }
 
+  }
+
+  // Sized once, so that stepping does not allocate.
+  void reserveBuffers() {
     const int cap = physics.max_contacts_per_pair * static_cast<int>(robot_geoms.size()) * env_geom_count;
     contact_geoms.resize(physics.max_contacts_per_pair);
     feedback.resize(cap);

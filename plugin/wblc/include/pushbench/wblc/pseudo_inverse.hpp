@@ -5,7 +5,7 @@
 // so the singular vectors U and values s_i = sqrt(lambda_i) come from the
 // symmetric eigen-decomposition J J^T = U S^2 U^T (m x m, cheaper than a
 // Jacobi SVD of J for the wide task Jacobians here). Singular values with
-// s_i <= threshold are zeroed (paper-notes 1: 1e-3). For m > n the same is
+// s_i <= threshold are zeroed (1e-3 in the shipped configurations, docs/wblc.md). For m > n the same is
 // done on J^T J. The absolute threshold suits the O(1) Jacobians of a
 // metre-sized robot; eigenvalues are accurate to ~eps * ||J||^2, far below
 // threshold^2 = 1e-6.

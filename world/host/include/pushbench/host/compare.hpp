@@ -1,20 +1,76 @@
 // `pushbench compare` and `pushbench sweep` (docs/cli.md): many runs of one
 // scenario, each in its own child process (`pushbench run ...` re-executed),
 // so that a crashing or NaN-producing controller fails its own run only.
+// These return data; the reports are written by reports.hpp and the command
+// line prints.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/run_record.hpp"
+#include "pushbench/host/scenario.hpp"
 
 namespace pb::host {
 
-// Both return the process exit code (0: every run completed or fell; 1: some
-// run failed or crashed; 2 is thrown as UsageError / ScenarioError). argv
-// holds the arguments after the command word.
-int compareCommand(int argc, char** argv);
-int sweepCommand(int argc, char** argv);
+struct BatchOptions {
+  std::string scenario;                  // scenario file
+  std::vector<std::string> controllers;  // names or .so paths, in table order
+  std::vector<std::string> sets;         // --set KEY=VALUE (sweep: KEY=V1,V2,...)
+  std::string out_dir;                   // "" -> runs/compare-<scenario> / runs/sweep-<scenario>
+  int parallel = 2;                      // child runs at once
+  // Called as each child run ends (done, total, label).
+  std::function<void(std::size_t, std::size_t, const std::string&)> on_run_done;
+};
+
+// One child run and what it left behind.
+struct ChildRun {
+  std::string label;                // folder-safe controller label, table row
+  std::string controller;           // as given
+  std::vector<std::string> sets;    // the --set it ran with
+  std::string dir;                  // its run folder
+  RunResult result;                 // its summary.json (outcome "crashed" if it died from a signal)
+  bool failed() const { return result.outcome == outcome::kFailed || result.outcome == outcome::kCrashed; }
+};
+
+struct CompareResult {
+  Scenario scenario;
+  std::string out_dir;
+  std::vector<ChildRun> runs;  // one per controller, in the order given
+  bool anyFailed() const;
+};
+
+// Throws ScenarioError / PluginError / HostError for bad input, checked once
+// before any child starts.
+CompareResult compare(const BatchOptions& options);
+
+struct SweepResult {
+  Scenario scenario;  // with the fixed (single-value) --set applied
+  std::string out_dir;
+  std::vector<std::string> keys;                 // swept keys; keys[0] is the amplitude
+  std::vector<std::vector<std::string>> values;  // values[k]: the values of keys[k]
+  std::vector<std::vector<std::size_t>> grid;    // grid points: one value index per key
+  std::vector<ChildRun> runs;                    // every point, per controller
+  std::vector<std::size_t> point_of;             // runs[i] ran grid point point_of[i]
+  std::vector<double> amplitude;                 // per grid point: |value of keys[0]| (norm for a list)
+  struct Best {
+    std::string label;
+    double amplitude = NAN;  // largest amplitude whose run completed (NaN: none)
+    int completed = 0;       // runs that completed
+  };
+  std::vector<Best> best;  // per controller, in the order given
+  bool anyFailed() const;
+};
+
+// Throws UsageError if no --set has more than one value; validates every grid
+// point before any child starts.
+SweepResult sweep(const BatchOptions& options);
+
+// The number of runs sweep() will start (for a progress line).
+std::size_t sweepRunCount(const BatchOptions& options);
 
 // "a,[1,2],{b: 3}" -> {"a", "[1,2]", "{b: 3}"}: commas inside brackets, braces
 // or quotes do not split.

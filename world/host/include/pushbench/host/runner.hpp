@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "pushbench/host/metrics.hpp"
+#include "pushbench/host/run_record.hpp"
 #include "pushbench/host/scenario.hpp"
 
 namespace pb::host {
@@ -19,22 +19,6 @@ namespace pb::host {
 struct RunOptions {
   std::string controller;  // name (looked up on the plugin path) or path of a .so
   std::string out_dir;     // "" -> runs/<scenario>-<controller name>
-};
-
-struct RunResult {
-  std::string outcome;     // "completed" | "fell" | "failed"
-  std::string reason;      // why it fell or failed ("" if completed)
-  double end_time = 0.0;   // [s] simulation time the run stopped
-  double fall_time = NAN;  // [s] first fall detection (also when end_on_fall is false)
-  std::string out_dir;
-  std::string controller_name, controller_version, controller_file;
-  long ticks = 0;
-  double tick_median_us = NAN, tick_p99_us = NAN, tick_max_us = NAN, real_time_factor = NAN;
-  std::vector<std::string> joint_names;
-  std::vector<long> clamps;  // per joint: ticks whose torque was clamped
-  long solver_messages = 0;        // ODE warnings during the run (e.g. LCP internal error)
-  std::string last_solver_message;
-  Metrics metrics;
 };
 
 // Runs the scenario and writes log.csv, summary.json, scenario.yaml and
@@ -48,7 +32,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 // NaN outside a run. Async-signal-safe to read.
 double currentRunTime();
 
-// The summary.json text of a result.
-std::string summaryJson(const Scenario& scenario, const RunResult& result);
+// The default output folder of a run: runs/<scenario>-<controller name>.
+std::string defaultRunFolder(const Scenario& scenario, const std::string& controller_name);
 
 }  // namespace pb::host

@@ -53,13 +53,25 @@ struct MetricsSettings {
   double rms_t0 = 0.0, rms_t1 = std::numeric_limits<double>::infinity();  // CoM error RMS window
 };
 
+// A controller configuration as handed to create(): the file it came from and
+// the text, with the scenario's `controller:` map (and --set controller.*) merged over it.
+struct ControllerConfig {
+  std::string path;  // absolute, "" if none
+  std::string text;  // YAML
+};
+
 struct Scenario {
   std::string file;          // as given (used in messages)
   std::string name;          // file stem, e.g. "draco2_hang"
   std::string description;
   std::string robot;         // absolute URDF path
-  std::string controller_config_path;  // absolute, "" if none
-  std::string controller_config_text;  // YAML: config file with `controller:` merged over it
+  std::string controller_config_path;  // the default configuration's file (absolute, "" if none)
+  std::string controller_config_text;  // the default configuration: file with `controller:` merged over it
+  // Per controller (plugin) name, and "default" for any other (always present):
+  // `controller_config` is the default, `controller_configs` names them; with
+  // neither, the default is the `controller:` map alone.
+  std::map<std::string, ControllerConfig> controller_configs;
+  std::vector<std::string> controller_overrides;  // keys under `controller.` that --set replaced
   double duration = 5.0;     // [s]
   Eigen::Vector3d base_position = Eigen::Vector3d(0, 0, 1);
   Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
@@ -76,6 +88,11 @@ struct Scenario {
 
   // Number of control ticks the run lasts.
   long ticks() const;
+  // The configuration for a controller (by plugin name), else the default.
+  const ControllerConfig& configFor(const std::string& controller_name) const;
+  // A plugin names a bad key as "CONFIG_PATH: KEY: problem"; when KEY came
+  // from --set, the message names "SCENARIO: --set controller.KEY" instead.
+  std::string attributeConfigError(const ControllerConfig& config, const std::string& message) const;
 };
 
 // Read and validate a scenario file, applying `--set key=value` overrides

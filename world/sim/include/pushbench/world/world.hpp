@@ -97,7 +97,7 @@ struct BodyInfo {
   double mass = 0.0;
   Eigen::Vector3d com_world = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia_world = Eigen::Matrix3d::Zero();  // about the body CoM, world axes
-  // Added (world/sim engineer): body CoM velocity and angular velocity, world frame.
+  // Body CoM velocity and angular velocity, world frame.
   Eigen::Vector3d com_velocity_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity_world = Eigen::Vector3d::Zero();
 };
@@ -141,7 +141,6 @@ class World {
   bool harnessActive() const;
   Eigen::Matrix<double, 6, 1> harnessWrench() const;    // [force; torque] applied to the base last step
 
-  // Additions (world/sim engineer):
   // state() into caller storage: no allocation once out.q/out.qd have the right size (per-tick use).
   void readState(RobotState& out) const;
   // [rad] URDF position limits per joint (continuous joints: -inf / +inf).

@@ -13,7 +13,7 @@
 #     C++ standard library's headers give template instantiations default
 #     visibility, and those would otherwise leak out as weak symbols;
 #   - -Wl,--no-undefined, so a missing symbol fails the link, not the dlopen;
-#   - linked to the ABI header target.
+#   - linked to the SDK headers (pushbench::abi).
 # In the pushbench tree the plugin is also installed next to the host's plugins.
 include_guard(GLOBAL)
 
@@ -25,11 +25,7 @@ function(pushbench_add_controller name)
     set(PUSHBENCH_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
   endif()
   add_library(${name} MODULE ${ARGN})
-  if(TARGET pushbench::abi)
-    target_link_libraries(${name} PRIVATE pushbench::abi)
-  else()
-    target_link_libraries(${name} PRIVATE pushbench_abi)
-  endif()
+  target_link_libraries(${name} PRIVATE pushbench::abi)
   set_target_properties(${name} PROPERTIES
     PREFIX ""
     SUFFIX ".so"

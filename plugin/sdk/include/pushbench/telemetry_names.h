@@ -1,0 +1,31 @@
+/*
+ * Telemetry channel names the host reads (docs/abi.md "Reserved telemetry").
+ *
+ * A plugin may publish any channel; these names have a meaning to the host:
+ * they feed the metrics and the compare plots. A plugin that publishes one of
+ * them must give it this meaning and unit. Every other channel is only logged
+ * (as `tm.<name>` in log.csv).
+ *
+ * This header compiles as C99 and as C++.
+ */
+#ifndef PUSHBENCH_TELEMETRY_NAMES_H
+#define PUSHBENCH_TELEMETRY_NAMES_H
+
+/* [m] the CoM position the controller tracks this tick, world frame. When all
+ * three are published, the metrics measure the CoM error against it; without
+ * them, against the CoM at the start of the metrics window. */
+#define PB_TM_COM_DES_X "com.des.x"
+#define PB_TM_COM_DES_Y "com.des.y"
+#define PB_TM_COM_DES_Z "com.des.z"
+
+/* [N] the controller's estimate of the external force on the robot, world
+ * frame; compared with the force the scenario applied. */
+#define PB_TM_EST_FORCE_X "est.force.x"
+#define PB_TM_EST_FORCE_Y "est.force.y"
+#define PB_TM_EST_FORCE_Z "est.force.z"
+
+/* Prefix of the gains in use (e.g. "gain.kp_h.lKnee"); `pushbench compare`
+ * plots the first ten such channels of each controller. */
+#define PB_TM_GAIN_PREFIX "gain."
+
+#endif /* PUSHBENCH_TELEMETRY_NAMES_H */

@@ -1,0 +1,127 @@
+// Every example the command line shows (each command's `--help` footer) and
+// every example in docs/cli.md runs and exits 0, with short durations via
+// --set so the suite stays fast; every option a command's help lists is
+// described in that command's section of docs/cli.md.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSrc = PB_SOURCE_DIR;
+const std::string kExe = PB_PUSHBENCH;
+const std::vector<std::string> kCommands = {"run", "compare", "sweep", "list", "model inspect"};
+
+struct Proc {
+  int status;
+  std::string out;
+};
+
+// Runs "pushbench ARGS" in the source folder (the examples use paths relative to it).
+Proc pushbench(const std::string& args) {
+  const fs::path out = fs::temp_directory_path() / ("pb_cli_examples_" + std::to_string(::getpid()) + ".out");
+  const std::string cmd = "cd '" + kSrc + "' && '" + kExe + "' " + args + " > '" + out.string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(out);
+  std::stringstream s;
+  s << in.rdbuf();
+  fs::remove(out);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, s.str()};
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string l; std::getline(s, l);) out.push_back(l);
+  return out;
+}
+
+// The example lines of a help text: "  pushbench ..." after "examples:".
+std::vector<std::string> helpExamples(const std::string& help) {
+  std::vector<std::string> ex;
+  bool in = false;
+  for (const auto& l : lines(help)) {
+    if (l == "examples:") in = true;
+    else if (in && l.rfind("  pushbench ", 0) == 0) ex.push_back(l.substr(12));
+    else if (in) in = false;
+  }
+  return ex;
+}
+
+// The lines of docs/cli.md's ```sh blocks (runnable examples, one command a line).
+std::vector<std::string> docExamples(const std::string& doc) {
+  std::vector<std::string> ex;
+  bool in = false;
+  for (const auto& l : lines(doc)) {
+    if (l == "```sh") in = true;
+    else if (l.rfind("```", 0) == 0) in = false;
+    else if (in && l.rfind("pushbench ", 0) == 0) ex.push_back(l.substr(10));
+  }
+  return ex;
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A short version of an example: runs end after a few ticks, outputs go to a temporary folder.
+std::string shortened(const std::string& example, int i) {
+  const std::string cmd = example.substr(0, example.find(' '));
+  if (cmd != "run" && cmd != "compare" && cmd != "sweep") return example;
+  const fs::path out = fs::temp_directory_path() / ("pb_cli_examples_" + std::to_string(::getpid())) / std::to_string(i);
+  return example + " --set duration=0.02 --out " + out.string() + (cmd == "run" ? " --quiet" : "");
+}
+
+}  // namespace
+
+TEST(CliExamples, HelpAndDocExamplesRun) {
+  std::vector<std::string> examples;
+  for (const auto& c : kCommands) {
+    const Proc h = pushbench(c + " --help");
+    ASSERT_EQ(h.status, 0) << c << "\n" << h.out;
+    const auto ex = helpExamples(h.out);
+    EXPECT_FALSE(ex.empty()) << c << " --help shows no example";
+    examples.insert(examples.end(), ex.begin(), ex.end());
+  }
+  const auto doc = docExamples(slurp(kSrc + "/docs/cli.md"));
+  EXPECT_GE(doc.size(), kCommands.size());
+  examples.insert(examples.end(), doc.begin(), doc.end());
+  for (std::size_t i = 0; i < examples.size(); ++i) {
+    const std::string args = shortened(examples[i], static_cast<int>(i));
+    const Proc p = pushbench(args);
+    EXPECT_EQ(p.status, 0) << "pushbench " << args << "\n" << p.out;
+  }
+  fs::remove_all(fs::temp_directory_path() / ("pb_cli_examples_" + std::to_string(::getpid())));
+}
+
+TEST(CliExamples, EveryOptionInHelpIsInTheDocs) {
+  const std::string doc = slurp(kSrc + "/docs/cli.md");
+  for (const auto& c : kCommands) {
+    // The command's section: from "## `<command>`" to the next "## ".
+    const std::string title = "## `" + c + "`";
+    const std::size_t at = doc.find(title);
+    ASSERT_NE(at, std::string::npos) << "docs/cli.md has no section " << title;
+    const std::string section = doc.substr(at, doc.find("\n## ", at + 1) - at);
+    const Proc h = pushbench(c + " --help");
+    const std::regex option(R"(^\s+(-[a-z]|--[a-z][a-z_-]*)(,|\s|$))");
+    std::smatch m;
+    for (const auto& l : lines(h.out)) {
+      if (!std::regex_search(l, m, option)) continue;
+      const std::string o = m[1].str();
+      if (o == "-h" || o == "--help") continue;
+      EXPECT_NE(section.find("`" + o), std::string::npos) << c << ": " << o << " not in " << title;
+    }
+  }
+}

@@ -1,0 +1,80 @@
+// `pushbench run SCENARIO --controller NAME|PATH` (docs/cli.md "run").
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "crash_report.hpp"
+#include "pushbench/host/format.hpp"
+#include "pushbench/host/plugin.hpp"
+#include "pushbench/host/runner.hpp"
+
+namespace pb::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string scenario, controller, out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+void printResult(const pb::host::RunResult& r) {
+  using pb::host::formatOrNa;
+  std::printf("%s with %s: %s at t=%s s%s%s\n", r.scenario.name.c_str(), r.controller_name.c_str(), r.outcome.c_str(),
+              formatOrNa(r.end_time, "%.3f").c_str(), r.reason.empty() ? "" : ": ", r.reason.c_str());
+  std::printf("  controller tick: median %s us, p99 %s us, max %s us; real-time factor %s\n",
+              formatOrNa(r.tick_median_us).c_str(), formatOrNa(r.tick_p99_us).c_str(), formatOrNa(r.tick_max_us).c_str(),
+              formatOrNa(r.real_time_factor).c_str());
+  const auto& m = r.metrics;
+  std::printf("  metrics over [%s, %s] s%s: IAE %s m s, d_max %s m, peak deviation %s m, settling %s s, clamps %ld\n",
+              formatOrNa(r.scenario.metrics.t0).c_str(), formatOrNa(r.scenario.metrics.t1).c_str(),
+              m.window_complete ? "" : " (window not completed)", formatOrNa(m.iae).c_str(), formatOrNa(m.d_max).c_str(),
+              formatOrNa(m.peak_deviation).c_str(), formatOrNa(m.settling_time).c_str(), r.clampsTotal());
+  std::printf("  log: %s/log.csv  summary: %s/summary.json\n", r.out_dir.c_str(), r.out_dir.c_str());
+}
+
+int run(const RunArgs& a) {
+  const pb::host::Scenario sc = pb::host::loadScenario(a.scenario, a.sets);
+  pb::host::RunOptions opt;
+  opt.controller = a.controller;
+  opt.out_dir = a.out;
+  if (opt.out_dir.empty()) {
+    // Named after the plugin's own name, as the runner does; known before the run for the crash report.
+    auto plugin = pb::host::Plugin::load(pb::host::resolveController(a.controller));
+    opt.out_dir = pb::host::defaultRunFolder(sc, plugin->name());
+  }
+  installCrashReport(opt.out_dir);
+  const pb::host::RunResult r = pb::host::runScenario(sc, opt);
+  if (!a.quiet) printResult(r);
+  if (r.outcome == pb::host::outcome::kFailed) std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
+  return r.outcome == pb::host::outcome::kFailed ? kFailed : kOk;
+}
+
+}  // namespace
+
+void registerRun(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "run one scenario with one controller");
+  cmd->add_option("SCENARIO", a->scenario, "scenario file (docs/scenarios.md)")->required();
+  cmd->add_option("--controller", a->controller, "controller plugin: a name (see `pushbench list`) or a .so path")
+      ->type_name("NAME|PATH")
+      ->required();
+  addSetOption(*cmd, a->sets,
+               "override a scenario key by dotted path; VALUE is YAML; `controller.` keys go into the controller "
+               "configuration (repeatable)");
+  cmd->add_option("--out", a->out,
+                  "output folder (default runs/<scenario>-<controller>/): log.csv, summary.json, scenario.yaml, "
+                  "controller.yaml")
+      ->type_name("DIR");
+  cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors");
+  cmd->footer(
+      "examples:\n"
+      "  pushbench run scenarios/draco2_hang.yaml --controller joint_pd --set duration=8\n"
+      "  pushbench run scenarios/draco2_hang.yaml --controller joint_pd --set controller.kp.lKnee=300\n"
+      "  pushbench run scenarios/draco2_push_stand.yaml --controller wblc_fixed --set disturbances.0.force=[0,-15,0]\n"
+      "\n"
+      "exit codes: 0 completed or fell, 1 failed (controller error/non-finite torque), 2 bad input");
+  cmd->callback([a, &exit_code] { exit_code = run(*a); });
+}
+
+}  // namespace pb::cli

@@ -1,0 +1,76 @@
+#include "crash_report.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "pushbench/host/runner.hpp"
+
+namespace pb::cli {
+
+namespace {
+
+char g_crash_log[4096];
+
+void writeAll(const char* s) {
+  std::size_t n = std::strlen(s);
+  while (n > 0) {
+    ssize_t w = ::write(STDERR_FILENO, s, n);
+    if (w <= 0) return;
+    s += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+// t with three decimals into the end of buf, without stdio (async-signal-safe).
+const char* formatTime(double t, char* buf, std::size_t size) {
+  char* p = buf + size;
+  *--p = '\0';
+  if (!(std::isfinite(t) && t >= 0 && t < 1e9)) {
+    *--p = '?';
+    return p;
+  }
+  long ms = static_cast<long>(t * 1000.0 + 0.5);
+  for (int i = 0; i < 3; ++i) {
+    *--p = static_cast<char>('0' + ms % 10);
+    ms /= 10;
+  }
+  *--p = '.';
+  do {
+    *--p = static_cast<char>('0' + ms % 10);
+    ms /= 10;
+  } while (ms > 0);
+  return p;
+}
+
+// Async-signal-safe: no stdio, no allocation.
+void crashHandler(int sig) {
+  const char* name = sig == SIGSEGV ? "SIGSEGV" : sig == SIGBUS ? "SIGBUS" : sig == SIGFPE ? "SIGFPE"
+                   : sig == SIGILL ? "SIGILL" : sig == SIGABRT ? "SIGABRT" : "signal";
+  char buf[64];
+  writeAll("pushbench: run crashed with ");
+  writeAll(name);
+  writeAll(" at t=");
+  writeAll(formatTime(pb::host::currentRunTime(), buf, sizeof buf));
+  writeAll(" s; log kept in ");
+  writeAll(g_crash_log);
+  writeAll("\n");
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+}  // namespace
+
+void installCrashReport(const std::string& log_dir) {
+  std::snprintf(g_crash_log, sizeof g_crash_log, "%s", log_dir.c_str());
+  struct sigaction sa {};
+  sa.sa_handler = crashHandler;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+  for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(s, &sa, nullptr);
+}
+
+}  // namespace pb::cli

@@ -1,0 +1,13 @@
+// A crash inside a run (usually the plugin) is reported with the signal and
+// the simulation time; the log is already on disk (flushed every tick).
+#pragma once
+
+#include <string>
+
+namespace pb::cli {
+
+// Installs handlers for SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT that print
+// "pushbench: run crashed with SIG at t=T s; log kept in DIR" and re-raise.
+void installCrashReport(const std::string& log_dir);
+
+}  // namespace pb::cli

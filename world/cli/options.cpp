@@ -1,0 +1,32 @@
+// Options several commands share.
+#include "commands.hpp"
+#include "pushbench/host/compare.hpp"
+
+namespace pb::cli {
+
+void addSetOption(CLI::App& cmd, std::vector<std::string>& sets, const std::string& help) {
+  cmd.add_option("--set", sets, help)
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+void addControllerOption(CLI::App& cmd, std::vector<std::string>& controllers, bool many) {
+  cmd.add_option("--controller", controllers,
+                 many ? "controller plugin, once per controller: a name (see `pushbench list`) or a .so path"
+                      : "controller plugin: a name (see `pushbench list`) or a .so path")
+      ->type_name("NAME|PATH")
+      ->required()
+      ->expected(1)
+      ->multi_option_policy(many ? CLI::MultiOptionPolicy::TakeAll : CLI::MultiOptionPolicy::Throw);
+}
+
+void addBatchOptions(CLI::App& cmd, pb::host::BatchOptions& o, const std::string& set_help) {
+  cmd.add_option("SCENARIO", o.scenario, "scenario file (docs/scenarios.md)")->required();
+  addControllerOption(cmd, o.controllers, true);
+  addSetOption(cmd, o.sets, set_help);
+  cmd.add_option("--out", o.out_dir, "output folder")->type_name("DIR");
+  cmd.add_option("-j", o.parallel, "child runs at once")->default_val(2)->check(CLI::Range(1, 64));
+}
+
+}  // namespace pb::cli

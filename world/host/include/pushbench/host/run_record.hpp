@@ -1,0 +1,68 @@
+// The record of one run, and its one serialised form: summary.json.
+//
+// `to_json` / `from_json` are the only place the summary.json keys are spelled
+// (docs/cli.md shows the layout); `pushbench compare`/`sweep` read a child's
+// run back through `readRunRecord`, and scripts/results_report.py reads the
+// same keys. `kRunRecordSchemaVersion` grows whenever a key is renamed or
+// removed, so readers can refuse a file they do not understand.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "pushbench/host/metrics.hpp"
+
+namespace pb::host {
+
+constexpr int kRunRecordSchemaVersion = 1;
+
+// What a run ended as. "crashed" is only ever written by the parent of a child
+// run (compare/sweep) that died from a signal.
+namespace outcome {
+constexpr const char* kCompleted = "completed";
+constexpr const char* kFell = "fell";
+constexpr const char* kFailed = "failed";
+constexpr const char* kCrashed = "crashed";
+}  // namespace outcome
+
+// The parts of the scenario a record carries, so that it reads alone.
+struct RunScenarioInfo {
+  std::string name, file, robot;
+  double duration = NAN;        // [s]
+  double control_period = NAN;  // [s]
+  MetricsSettings metrics;      // the windows the metrics were computed over
+};
+
+struct RunResult {
+  RunScenarioInfo scenario;
+  std::string outcome;     // outcome::k*
+  std::string reason;      // why it fell, failed or crashed ("" if completed)
+  double end_time = NAN;   // [s] simulation time the run stopped (NaN: unknown, it did not finish)
+  double fall_time = NAN;  // [s] first fall detection (also when end_on_fall is false)
+  std::string out_dir;     // not serialised: where the record is
+  std::string controller_name, controller_version, controller_file;
+  long ticks = 0;
+  double tick_median_us = NAN, tick_p99_us = NAN, tick_max_us = NAN, real_time_factor = NAN;
+  std::vector<std::string> joint_names;
+  std::vector<long> clamps;  // per joint: ticks whose torque was clamped
+  long solver_messages = 0;  // ODE warnings during the run (e.g. LCP internal error)
+  std::string last_solver_message;
+  Metrics metrics;
+
+  long clampsTotal() const;
+};
+
+// Non-finite numbers are written as null and read back as NaN.
+void to_json(nlohmann::ordered_json& j, const RunResult& r);
+// Throws HostError naming the key when a key is missing or has the wrong type,
+// or when schema_version is not kRunRecordSchemaVersion.
+void from_json(const nlohmann::ordered_json& j, RunResult& r);
+
+// summary.json text (two-space indent, trailing newline).
+std::string summaryJson(const RunResult& r);
+void writeRunRecord(const std::string& path, const RunResult& r);
+// Throws HostError "PATH: problem".
+RunResult readRunRecord(const std::string& path);
+
+}  // namespace pb::host

@@ -1,0 +1,24 @@
+#include "pushbench/host/format.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace pb::host {
+
+std::string formatNumber(double v, const char* spec) {
+  char b[64];
+  std::snprintf(b, sizeof b, spec, v);
+  return b;
+}
+
+std::string formatOrNa(double v, const char* spec) { return std::isfinite(v) ? formatNumber(v, spec) : "n/a"; }
+
+std::pair<std::string, std::string> formatDistinct(double a, double b) {
+  for (const char* spec : {"%.3f", "%.4f", "%.5f", "%.6f"}) {
+    std::pair<std::string, std::string> s{formatNumber(a, spec), formatNumber(b, spec)};
+    if (s.first != s.second || a == b) return s;
+  }
+  return {formatNumber(a), formatNumber(b)};
+}
+
+}  // namespace pb::host
