@@ -1,5 +1,6 @@
 # Host side: the ODE world, scenarios, plugin loading, logging and the CLI.
-foreach(sub sim host cli)
+# The viewer page first: the CLI compiles in where it is built.
+foreach(sub viewer sim host cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

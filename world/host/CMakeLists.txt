@@ -7,6 +7,8 @@ add_library(pb_host_core STATIC
   src/metrics.cpp
   src/json.cpp
   src/csv_log.cpp
+  src/log_reader.cpp
+  src/trajectory.cpp
   src/svg_plot.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -1,0 +1,240 @@
+// `pushbench view RUN_DIR ...`: the viewer page (world/viewer) with the runs'
+// trajectories and URDFs inlined, served on 127.0.0.1 or written to a file.
+// The page is the same in both cases: one self-contained HTML document that
+// needs no network (the served page is the --static file sent over HTTP).
+#include "view.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifdef PUSHBENCH_HAVE_HTTPLIB
+#include <httplib.h>
+#endif
+
+#include "pushbench/host/errors.hpp"
+#include "pushbench/host/json.hpp"
+#include "pushbench/host/log_reader.hpp"
+#include "pushbench/host/trajectory.hpp"
+
+namespace fs = std::filesystem;
+using pb::host::HostError;
+using pb::host::UsageError;
+
+namespace pb::cli {
+
+namespace {
+
+const char* kViewHelp =
+    "usage: pushbench view RUN_DIR [RUN_DIR ...] [--static] [--out FILE] [--port N] [--rate HZ] [--robot URDF]\n"
+    "\n"
+    "  RUN_DIR        a run folder (pushbench run), or a compare/sweep folder: all runs in it\n"
+    "  --static       write a self-contained page (no server) to --out, default view.html in the\n"
+    "                 first RUN_DIR given\n"
+    "  --out FILE     where --static writes the page\n"
+    "  --port N       serve the page on http://127.0.0.1:N/ (default 8765; 0 picks a free port)\n"
+    "  --rate HZ      display rate of the exported trajectory (default 100; every tick's extremes\n"
+    "                 are kept for the plotted channels)\n"
+    "  --robot URDF   the robot's URDF, if the run's scenario no longer finds it\n"
+    "\n"
+    "From another machine: ssh -L 8765:127.0.0.1:8765 HOST, then open http://127.0.0.1:8765/.\n";
+
+// The name the page's data block is found by in the built viewer.html.
+const char* kDataMarker = "/*PUSHBENCH-DATA*/null";
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw HostError(p.string() + ": cannot read the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string base64(const std::string& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string o;
+  o.reserve((in.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+    o += k[v >> 18];
+    o += k[(v >> 12) & 63];
+    o += k[(v >> 6) & 63];
+    o += k[v & 63];
+  }
+  if (i < in.size()) {
+    unsigned v = static_cast<unsigned char>(in[i]) << 16;
+    if (i + 1 < in.size()) v |= static_cast<unsigned char>(in[i + 1]) << 8;
+    o += k[v >> 18];
+    o += k[(v >> 12) & 63];
+    o += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
+    o += '=';
+  }
+  return o;
+}
+
+// The built page: next to the build's viewer output, or installed under share/.
+fs::path findViewerPage() {
+  if (const char* env = std::getenv("PUSHBENCH_VIEWER_HTML"); env && *env) return env;
+  std::vector<fs::path> c;
+#ifdef PUSHBENCH_VIEWER_HTML
+  c.push_back(PUSHBENCH_VIEWER_HTML);
+#endif
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) c.push_back(exe.parent_path().parent_path() / "share/pushbench/viewer/viewer.html");
+  for (const auto& p : c)
+    if (fs::is_regular_file(p, ec)) return p;
+  throw HostError(
+      "pushbench view: the viewer page was not built (world/viewer needs node and npm when configuring; "
+      "see docs/cli.md \"view\")");
+}
+
+// Mesh files a URDF names, keyed by the filename attribute as written:
+// package://PKG/rest is looked up in a folder PKG above the URDF, a relative
+// path against the URDF's folder.
+std::map<std::string, std::string> meshesOf(const std::string& urdf_text, const fs::path& urdf) {
+  std::map<std::string, std::string> out;
+  static const std::regex re("filename\\s*=\\s*\"([^\"]+)\"");
+  for (std::sregex_iterator it(urdf_text.begin(), urdf_text.end(), re), end; it != end; ++it) {
+    const std::string name = (*it)[1];
+    if (out.count(name)) continue;
+    fs::path file;
+    if (name.rfind("package://", 0) == 0) {
+      const std::string rest = name.substr(10);
+      const std::string pkg = rest.substr(0, rest.find('/'));
+      const std::string sub = rest.find('/') == std::string::npos ? "" : rest.substr(rest.find('/') + 1);
+      for (fs::path d = urdf.parent_path(); !d.empty(); d = d.parent_path()) {
+        if (d.filename() == pkg) {
+          file = d / sub;
+          break;
+        }
+        std::error_code ec;
+        if (fs::is_directory(d / pkg, ec)) {
+          file = d / pkg / sub;
+          break;
+        }
+        if (d == d.parent_path()) break;
+      }
+    } else if (name.rfind("file://", 0) == 0) {
+      file = name.substr(7);
+    } else {
+      file = fs::path(name).is_absolute() ? fs::path(name) : urdf.parent_path() / name;
+    }
+    std::error_code ec;
+    if (file.empty() || !fs::is_regular_file(file, ec))
+      throw HostError(urdf.string() + ": mesh '" + name + "' not found" + (file.empty() ? "" : " (" + file.string() + ")"));
+    out[name] = readFile(file);
+  }
+  return out;
+}
+
+std::string buildPage(const std::vector<fs::path>& dirs, const std::string& robot, const pb::host::TrajectoryOptions& opt) {
+  std::string page = readFile(findViewerPage());
+  const std::size_t at = page.find(kDataMarker);
+  if (at == std::string::npos) throw HostError("viewer.html: no data marker (rebuild the viewer)");
+  std::string data = "{\"version\":1,\"runs\":[";
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const pb::host::RunForView run = pb::host::describeRun(dirs[i], robot);
+    const auto log = pb::host::openRunLog(dirs[i]);
+    const std::string traj = pb::host::encodeTrajectory(*log, run.run_json, run.control_period, opt);
+    const std::string urdf = readFile(run.urdf_path);
+    data += std::string(i ? "," : "") + "{\"label\":" + pb::host::JsonWriter::quote(run.label) +
+            ",\"urdf\":\"" + base64(urdf) + "\",\"trajectory\":\"" + base64(traj) + "\",\"meshes\":{";
+    bool first = true;
+    for (const auto& [name, bytes] : meshesOf(urdf, run.urdf_path)) {
+      data += std::string(first ? "" : ",") + pb::host::JsonWriter::quote(name) + ":\"" + base64(bytes) + "\"";
+      first = false;
+    }
+    data += "}}";
+  }
+  data += "]}";
+  // Inside <script>, "</" would end the element; JSON allows "<\/".
+  for (std::size_t p = 0; (p = data.find("</", p)) != std::string::npos; p += 3) data.replace(p, 2, "<\\/");
+  return page.replace(at, std::strlen(kDataMarker), data);
+}
+
+}  // namespace
+
+int runView(int argc, char** argv) {
+  std::vector<std::string> paths;
+  std::string out, robot;
+  bool static_page = false;
+  int port = 8765;
+  pb::host::TrajectoryOptions opt;
+  auto need = [&](int& i, const std::string& o) -> std::string {
+    if (i + 1 >= argc) throw UsageError("view: " + o + ": needs a value");
+    return argv[++i];
+  };
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kViewHelp, stdout);
+      return 0;
+    } else if (a == "--static") {
+      static_page = true;
+    } else if (a == "--out") {
+      out = need(i, a);
+      static_page = true;
+    } else if (a == "--robot") {
+      robot = need(i, a);
+    } else if (a == "--port" || a == "--rate") {
+      const std::string v = need(i, a);
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end) throw UsageError("view: " + a + " " + v + ": not a number");
+      if (a == "--rate") {
+        if (!(x > 0) || x > 1e6) throw UsageError("view: --rate " + v + ": must be in (0, 1e6] Hz");
+        opt.rate_hz = x;
+      } else {
+        if (x < 0 || x > 65535 || x != static_cast<int>(x)) throw UsageError("view: --port " + v + ": must be 0..65535");
+        port = static_cast<int>(x);
+      }
+    } else if (!a.empty() && a[0] == '-') {
+      throw UsageError("view: unknown option '" + a + "' (pushbench view --help)");
+    } else {
+      paths.push_back(a);
+    }
+  }
+  if (paths.empty()) throw UsageError("view: missing RUN_DIR (pushbench view --help)");
+  std::vector<fs::path> dirs;
+  for (const auto& p : paths)
+    for (const auto& d : pb::host::runFoldersOf(p)) dirs.push_back(d);
+  const std::string page = buildPage(dirs, robot, opt);
+
+  if (static_page) {
+    const fs::path file = out.empty() ? fs::path(paths[0]) / "view.html" : fs::path(out);
+    std::ofstream f(file, std::ios::binary);
+    if (!f || !f.write(page.data(), static_cast<std::streamsize>(page.size())))
+      throw HostError(file.string() + ": cannot write the page");
+    std::printf("written: %s (%zu run%s, %.1f MB)\n", file.string().c_str(), dirs.size(), dirs.size() == 1 ? "" : "s",
+                static_cast<double>(page.size()) / 1e6);
+    return 0;
+  }
+#ifdef PUSHBENCH_HAVE_HTTPLIB
+  httplib::Server svr;
+  svr.Get("/", [&](const httplib::Request&, httplib::Response& res) { res.set_content(page, "text/html; charset=utf-8"); });
+  const int bound = port == 0 ? svr.bind_to_any_port("127.0.0.1") : (svr.bind_to_port("127.0.0.1", port) ? port : -1);
+  if (bound < 0) throw HostError("view: --port " + std::to_string(port) + ": cannot listen on 127.0.0.1 (in use?)");
+  std::printf("pushbench view: %zu run%s at http://127.0.0.1:%d/  (Ctrl-C stops)\n", dirs.size(),
+              dirs.size() == 1 ? "" : "s", bound);
+  std::printf("  from another machine: ssh -N -L %d:127.0.0.1:%d <this host>, then open http://127.0.0.1:%d/\n",
+              bound, bound, bound);
+  std::fflush(stdout);
+  if (!svr.listen_after_bind()) throw HostError("view: the server stopped with an error");
+  return 0;
+#else
+  throw UsageError("view: this build has no HTTP server (libcpp-httplib-dev); use --static");
+#endif
+}
+
+}  // namespace pb::cli

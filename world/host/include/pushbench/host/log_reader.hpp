@@ -1,0 +1,39 @@
+// Read access to a run's per-tick log, independent of how it is stored.
+//
+// A log is a table: one row per control tick, one named channel per column
+// (docs/cli.md "log.csv columns"). Consumers (the trajectory exporter, plots)
+// see only this interface, so the storage format of the log can change
+// without touching them: openRunLog() picks the reader for what the run
+// folder holds.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pb::host {
+
+class LogReader {
+ public:
+  virtual ~LogReader() = default;
+  // Channel names in log order (the first one is "time").
+  virtual const std::vector<std::string>& channels() const = 0;
+  // Number of rows (ticks) in the log.
+  virtual std::size_t rows() const = 0;
+  // The whole column of channel index `c` (< channels().size()), rows() values.
+  virtual const std::vector<double>& column(std::size_t c) const = 0;
+  // Index of a channel by name, or -1 if the log has no such channel.
+  long find(const std::string& name) const;
+};
+
+// The log of the run folder `run_dir`. Throws HostError "FILE: PLACE: PROBLEM"
+// if there is no log or it is malformed (a short last row, from a run killed
+// mid-write, is dropped, not an error).
+std::unique_ptr<LogReader> openRunLog(const std::filesystem::path& run_dir);
+
+// A CSV log as written by CsvLog (header row, then one row of numbers per tick).
+std::unique_ptr<LogReader> readCsvLog(const std::filesystem::path& file);
+
+}  // namespace pb::host

@@ -1,0 +1,86 @@
+#include "pushbench/host/log_reader.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "pushbench/host/errors.hpp"
+
+namespace pb::host {
+
+namespace fs = std::filesystem;
+
+long LogReader::find(const std::string& name) const {
+  const auto& ch = channels();
+  for (std::size_t i = 0; i < ch.size(); ++i)
+    if (ch[i] == name) return static_cast<long>(i);
+  return -1;
+}
+
+namespace {
+
+// Column-major storage of a fully read log.
+class TableLog final : public LogReader {
+ public:
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;
+  std::size_t n_rows = 0;
+  const std::vector<std::string>& channels() const override { return names; }
+  std::size_t rows() const override { return n_rows; }
+  const std::vector<double>& column(std::size_t c) const override { return cols.at(c); }
+};
+
+}  // namespace
+
+std::unique_ptr<LogReader> readCsvLog(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw HostError(file.string() + ": cannot read the log: " + std::strerror(errno));
+  auto log = std::make_unique<TableLog>();
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) throw HostError(file.string() + ": line 1: no header row");
+  {
+    std::stringstream hs(line);
+    std::string cell;
+    while (std::getline(hs, cell, ',')) log->names.push_back(cell);
+  }
+  if (log->names.empty() || log->names[0] != "time")
+    throw HostError(file.string() + ": line 1: the first column must be 'time'");
+  const std::size_t n = log->names.size();
+  log->cols.resize(n);
+  std::vector<double> row(n);
+  std::size_t line_no = 1;
+  bool short_row = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (short_row)  // only the last row may be cut short
+      throw HostError(file.string() + ": line " + std::to_string(line_no - 1) + ": expected " + std::to_string(n) +
+                      " values");
+    const char* p = line.c_str();
+    std::size_t i = 0;
+    for (; i < n && *p; ++i) {
+      char* end = nullptr;
+      row[i] = std::strtod(p, &end);
+      if (end == p) throw HostError(file.string() + ": line " + std::to_string(line_no) + ": column '" + log->names[i] +
+                                    "': not a number");
+      p = *end == ',' ? end + 1 : end;
+    }
+    if (i < n) {
+      short_row = true;
+      continue;
+    }
+    for (std::size_t c = 0; c < n; ++c) log->cols[c].push_back(row[c]);
+    ++log->n_rows;
+  }
+  return log;
+}
+
+std::unique_ptr<LogReader> openRunLog(const fs::path& run_dir) {
+  const fs::path csv = run_dir / "log.csv";
+  std::error_code ec;
+  if (fs::is_regular_file(csv, ec)) return readCsvLog(csv);
+  throw HostError(run_dir.string() + ": no run log (log.csv) in this folder");
+}
+
+}  // namespace pb::host
