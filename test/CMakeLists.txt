@@ -1,6 +1,6 @@
 # One folder per area; each registers its GoogleTest binaries with ctest.
 include(GoogleTest)
-foreach(sub common abi world scenario host model qp robots wblc adaptive)
+foreach(sub common abi world scenario host model qp robots wblc adaptive viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

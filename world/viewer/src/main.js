@@ -127,7 +127,9 @@ class RunScene {
       if (!o.isMesh) return;
       const solid = o.material.clone();
       if (solid.color && solid.color.r === 1 && solid.color.g === 1 && solid.color.b === 1) solid.color.setHex(ROBOT_DEFAULT);
-      const ghost = new THREE.MeshLambertMaterial({ color: run.color, transparent: true, opacity: 0.35, depthWrite: false });
+      const ghost = new THREE.MeshLambertMaterial({
+        color: run.color, transparent: true, opacity: 0.35, depthWrite: false, polygonOffset: true, polygonOffsetFactor: -2,
+      });
       this.materials.push({ mesh: o, solid, ghost });
       o.material = solid;
     });
@@ -458,7 +460,7 @@ function main() {
   const camera = new THREE.PerspectiveCamera(40, 1, 0.02, 200);
   camera.up.set(0, 0, 1);
   const target = new THREE.Vector3(base0.x, base0.y, box0.min.z + 0.55 * height);
-  camera.position.copy(target).add(new THREE.Vector3(1, 0.55, 0.35).normalize().multiplyScalar(2.6 * height + 0.5));
+  camera.position.copy(target).add(new THREE.Vector3(1, 0.55, 0.35).normalize().multiplyScalar(1.9 * height + 0.3));
   const controls = new OrbitControls(camera, canvas);
   controls.target.copy(target);
   controls.update();
