@@ -9,7 +9,7 @@
 // PB_CHROMIUM (optional; else `chromium` on PATH). Exit 77 (skipped) when
 // Chromium is missing, unless PUSHBENCH_REQUIRE_CHROMIUM=1 (CI), then a failure.
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
@@ -163,4 +163,26 @@ test('two runs overlaid: one view, both robots', async () => {
   assert.equal(st.views.length, 1);
   assert.equal(st.views[0].runs.length, 2);
   assert.ok(st.views[0].runs.every((r) => r.pushes[0].visible === false));
+});
+
+test('served on 127.0.0.1: the same page over HTTP', async () => {
+  const server = spawn(pushbench, ['view', cmp, '--port', '0', '--rate', String(RATE)], { cwd: src, stdio: ['ignore', 'pipe', 'pipe'] });
+  try {
+    const url = await new Promise((resolve, reject) => {
+      let text = '';
+      const timer = setTimeout(() => reject(new Error(`no URL printed: ${text}`)), 60000);
+      server.stdout.on('data', (d) => {
+        text += d;
+        const m = /http:\/\/127\.0\.0\.1:\d+\//.exec(text);
+        if (m) { clearTimeout(timer); resolve(m[0]); }
+      });
+      server.on('exit', (code) => reject(new Error(`server exited (${code}): ${text}`)));
+    });
+    const st = await browser.open(url + '?test=1&t=1.5', 'window.pbStatus && (window.pbStatus.ready || window.pbStatus.error) && window.pbStatus');
+    assert.equal(st.error, null);
+    assert.equal(st.runs.length, 2);
+    assert.equal(st.views.length, 2);
+  } finally {
+    server.kill();
+  }
 });
