@@ -1,7 +1,7 @@
 # Runs of the Draco2 scenarios through the whole host: hang/fall outcomes,
 # determinism, fall detection reasons, controller failures and crashes.
-# The trajectory export of `pushbench view` needs only pb_host_core.
-add_executable(test_trajectory test_trajectory.cpp)
+# The trajectory export of `pushbench view` and the SVG writer need only pb_host_core.
+add_executable(test_trajectory test_trajectory.cpp test_svg_plot.cpp)
 target_link_libraries(test_trajectory PRIVATE pb_host_core GTest::gtest_main)
 gtest_discover_tests(test_trajectory DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 60)
 

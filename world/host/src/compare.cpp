@@ -373,6 +373,8 @@ int compareCommand(int argc, char** argv) {
   std::vector<Log> logs;
   for (const auto& j : jobs) logs.push_back(readLog(j.dir / "log.csv"));
   md += "\n";
+  std::vector<Band> pushes;
+  for (const auto& d : sc.disturbances) pushes.push_back({d.start, d.start + d.duration});
   for (const char* axis : {"y", "x", "z"}) {
     std::vector<Series> ss;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -383,21 +385,25 @@ int compareCommand(int argc, char** argv) {
       if (t && d) ss.push_back({jobs[i].label + " desired", *t, *d, true});
     }
     const std::string file = std::string("com_") + axis + ".svg";
-    writeText(out / file, svgPlot("CoM " + std::string(axis) + " - " + sc.name, "time [s]", std::string("CoM ") + axis + " [m]", ss));
+    const std::string svg = svgPlot("CoM " + std::string(axis) + " - " + sc.name, "time [s]", std::string("CoM ") + axis + " [m]", ss, pushes);
+    if (svg.empty()) continue;
+    writeText(out / file, svg);
     md += "![CoM " + std::string(axis) + "](" + file + ")\n\n";
   }
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     std::vector<Series> ss;
     const auto* t = logs[i].col("time");
-    for (std::size_t k = 0; t && k < logs[i].header.size() && ss.size() < 10; ++k)
+    for (std::size_t k = 0; t && k < logs[i].header.size(); ++k)
       if (logs[i].header[k].rfind("tm.gain.", 0) == 0) ss.push_back({logs[i].header[k].substr(3), *t, logs[i].cols[k], false});
-    if (ss.empty()) continue;
     const std::string file = "gains_" + jobs[i].label + ".svg";
-    writeText(out / file, svgPlot("gains - " + jobs[i].label, "time [s]", "gain", ss));
+    const std::string svg = svgPlot("gains - " + jobs[i].label, "time [s]", "gain", ss, pushes);
+    if (svg.empty()) continue;
+    writeText(out / file, svg);
     md += "![gains " + jobs[i].label + "](" + file + ")\n\n";
   }
   {
     std::vector<Series> ss;
+    bool any_est = false;  // without an estimate there is nothing to compare
     for (const char* axis : {"x", "y", "z"}) {
       // True applied force: the sum of the disturbance columns (same in every run).
       for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -414,6 +420,7 @@ int compareCommand(int argc, char** argv) {
         }
         const auto* est = logs[i].col(std::string("tm.est.force.") + axis);
         if (est) ss.push_back({jobs[i].label + " est " + axis, *t, *est, false});
+        any_est |= est != nullptr;
         if (any && i == 0) ss.push_back({std::string("true ") + axis, *t, sum, true});
       }
     }
@@ -426,8 +433,12 @@ int compareCommand(int argc, char** argv) {
       s.x.erase(s.x.begin(), s.x.begin() + k);
       s.y.erase(s.y.begin(), s.y.begin() + k);
     }
-    writeText(out / "force_estimate.svg", svgPlot("external force: estimated vs true - " + sc.name, "time [s]", "force [N]", ss));
-    md += "![force estimate](force_estimate.svg)\n";
+    const std::string svg =
+        any_est ? svgPlot("external force: estimated vs true - " + sc.name, "time [s]", "force [N]", ss, pushes) : "";
+    if (!svg.empty()) {
+      writeText(out / "force_estimate.svg", svg);
+      md += "![force estimate](force_estimate.svg)\n";
+    }
   }
   writeText(out / "compare.md", md);
   writeText(out / "compare.csv", csv);
@@ -560,9 +571,32 @@ int sweepCommand(int argc, char** argv) {
     md += " " + j.outcome + " | " + fmt(j.end_time, "%.3f") + " | " + fmt(j.iae) + " | " + fmt(j.d_max) + " | " +
           fmt(j.settling) + " | " + j.reason + " |\n";
   }
+  // Plots over the amplitude: peak CoM deviation and end time (a fall ends early), per controller.
+  md += "\n";
+  for (const auto& [file, metric] : {std::pair<std::string, std::string>{"sweep_peak_deviation.svg", "peak CoM deviation [m]"},
+                                     {"sweep_end_time.svg", "end time [s]"}}) {
+    std::vector<Series> ss;
+    for (const auto& l : order) {
+      std::vector<std::pair<double, double>> pts;
+      for (std::size_t i = 0; i < jobs.size(); ++i)
+        if (jobs[i].label == l)
+          pts.push_back({amplitude(grid[point_of[i]]), file == "sweep_end_time.svg" ? jobs[i].end_time : jobs[i].peak});
+      std::sort(pts.begin(), pts.end());
+      Series s{l, {}, {}, false, true};
+      for (const auto& p : pts) {
+        s.x.push_back(p.first);
+        s.y.push_back(p.second);
+      }
+      ss.push_back(s);
+    }
+    const std::string svg = svgPlot(metric + " - " + sc.name, "amplitude |" + keys[0] + "|", metric, ss);
+    if (svg.empty()) continue;
+    writeText(out / file, svg);
+    md += "![" + metric + "](" + file + ")\n\n";
+  }
   writeText(out / "sweep.csv", csv);
   writeText(out / "sweep.md", md);
-  std::printf("written: %s/{sweep.md, sweep.csv}\n", out.string().c_str());
+  std::printf("written: %s/{sweep.md, sweep.csv, *.svg}\n", out.string().c_str());
   return any_failed ? 1 : 0;
 }
 

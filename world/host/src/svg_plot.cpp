@@ -10,6 +10,7 @@ namespace {
 
 const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
                          "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+const char* kBandColor = "#ff00ff";  // the push colour of the viewer too
 
 std::string esc(const std::string& s) {
   std::string o;
@@ -39,9 +40,50 @@ double tickStep(double lo, double hi, int n) {
 
 }  // namespace
 
+std::vector<std::size_t> reducePoints(const Series& s, double x0, double x1, int columns) {
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  std::vector<std::size_t> keep;
+  if (n <= 4 * static_cast<std::size_t>(std::max(1, columns)) || !(x1 > x0)) {
+    keep.resize(n);
+    for (std::size_t i = 0; i < n; ++i) keep[i] = i;
+    return keep;
+  }
+  const double scale = columns / (x1 - x0);
+  long col = 0;
+  std::size_t first = 0, lo = 0, hi = 0, last = 0;
+  bool open = false;
+  auto flush = [&]() {
+    if (!open) return;
+    std::size_t b[4] = {first, lo, hi, last};
+    std::sort(b, b + 4);
+    for (int k = 0; k < 4; ++k)
+      if (k == 0 || b[k] != b[k - 1]) keep.push_back(b[k]);
+    open = false;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+      flush();
+      keep.push_back(i);  // a gap
+      continue;
+    }
+    const long c = static_cast<long>(std::floor((s.x[i] - x0) * scale));
+    if (!open || c != col) {
+      flush();
+      col = c;
+      first = lo = hi = last = i;
+      open = true;
+      continue;
+    }
+    if (s.y[i] < s.y[lo]) lo = i;
+    if (s.y[i] > s.y[hi]) hi = i;
+    last = i;
+  }
+  flush();
+  return keep;
+}
+
 std::string svgPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                    const std::vector<Series>& series) {
-  const double W = 900, H = 420, L = 80, R = 200, T = 40, B = 50;  // canvas and margins
+                    const std::vector<Series>& series, const std::vector<Band>& bands) {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
@@ -51,7 +93,11 @@ std::string svgPlot(const std::string& title, const std::string& x_label, const 
         y0 = std::min(y0, s.y[i]);
         y1 = std::max(y1, s.y[i]);
       }
-  if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  if (!std::isfinite(x0)) return "";
+  // The legend takes as many columns of kRows entries as it needs; the plot area stays the same.
+  constexpr int kRows = 18;
+  const int legend_cols = std::max(1, static_cast<int>((series.size() + 1 + kRows - 1) / kRows));
+  const double L = 80, T = 40, B = 50, R = 200.0 * legend_cols, W = 700 + R, H = 420;  // canvas and margins
   if (x1 - x0 < 1e-12) x1 = x0 + 1;
   if (y1 - y0 < 1e-12 * std::max(1.0, std::abs(y0))) {
     const double pad = std::max(1e-6, 0.05 * std::abs(y0));
@@ -67,7 +113,16 @@ std::string svgPlot(const std::string& title, const std::string& x_label, const 
 
   std::string o = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(W) + "\" height=\"" + num(H) +
                   "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o += "<text x=\"" + num(W / 2 - R / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" + esc(title) + "</text>\n";
+  o += "<text x=\"" + num((L + W - R) / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" + esc(title) + "</text>\n";
+  // Shaded intervals first, behind the grid and the series.
+  bool any_band = false;
+  for (const Band& b : bands) {
+    const double a = std::max(b.x0, x0), e = std::min(b.x1, x1);
+    if (!(e > a)) continue;
+    any_band = true;
+    o += "<rect x=\"" + num(px(a)) + "\" y=\"" + num(T) + "\" width=\"" + num(std::max(1.0, px(e) - px(a))) + "\" height=\"" +
+         num(H - T - B) + "\" fill=\"" + kBandColor + "\" fill-opacity=\"0.12\"/>\n";
+  }
   // Grid and ticks.
   const double sx = tickStep(x0, x1, 8), sy = tickStep(y0, y1, 6);
   for (double x = std::ceil(x0 / sx) * sx; x <= x1 + 1e-9 * sx; x += sx) {
@@ -85,31 +140,45 @@ std::string svgPlot(const std::string& title, const std::string& x_label, const 
   o += "<text x=\"" + num((L + W - R) / 2) + "\" y=\"" + num(H - 10) + "\" text-anchor=\"middle\">" + esc(x_label) + "</text>\n";
   o += "<text x=\"16\" y=\"" + num((T + H - B) / 2) + "\" text-anchor=\"middle\" transform=\"rotate(-90 16 " +
        num((T + H - B) / 2) + ")\">" + esc(y_label) + "</text>\n";
-  // Series: at most ~2000 points each (a plot has fewer pixels than that).
+  const int columns = static_cast<int>(W - L - R);
+  constexpr std::size_t kNColors = sizeof(kColors) / sizeof(kColors[0]);
+  std::size_t entry = 0;
+  auto legendAt = [&](std::size_t k, double& lx, double& ly) {
+    lx = W - R + 12 + 200.0 * static_cast<double>(k / kRows);
+    ly = T + 14 + 18 * static_cast<double>(k % kRows);
+  };
   for (std::size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
-    const std::string color = kColors[k % (sizeof(kColors) / sizeof(kColors[0]))];
-    const std::size_t n = std::min(s.x.size(), s.y.size());
-    const std::size_t stride = std::max<std::size_t>(1, n / 2000);
-    std::string pts;
+    const std::string color = kColors[k % kNColors];
+    // Past the palette, solid lines become dotted so that no two series look alike.
+    const std::string dash = s.dashed ? " stroke-dasharray=\"6 4\"" : (k / kNColors) % 2 ? " stroke-dasharray=\"2 2\"" : "";
+    std::string pts, dots;
     auto flush = [&]() {
       if (!pts.empty())
-        o += "<polyline fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.5\"" +
-             (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + " points=\"" + pts + "\"/>\n";
+        o += "<polyline fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.5\"" + dash + " points=\"" + pts + "\"/>\n";
       pts.clear();
     };
-    for (std::size_t i = 0; i < n; i += stride) {
+    for (std::size_t i : reducePoints(s, x0, x1, columns)) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
         flush();
         continue;
       }
       pts += num(px(s.x[i])) + "," + num(py(s.y[i])) + " ";
+      if (s.markers) dots += "<circle cx=\"" + num(px(s.x[i])) + "\" cy=\"" + num(py(s.y[i])) + "\" r=\"3\" fill=\"" + color + "\"/>\n";
     }
     flush();
-    const double ly = T + 14 + 18 * static_cast<double>(k);
-    o += "<line x1=\"" + num(W - R + 12) + "\" y1=\"" + num(ly - 4) + "\" x2=\"" + num(W - R + 36) + "\" y2=\"" +
-         num(ly - 4) + "\" stroke=\"" + color + "\" stroke-width=\"2\"" + (s.dashed ? " stroke-dasharray=\"6 4\"" : "") +
-         "/>\n<text x=\"" + num(W - R + 42) + "\" y=\"" + num(ly) + "\">" + esc(s.label) + "</text>\n";
+    o += dots;
+    double lx, ly;
+    legendAt(entry++, lx, ly);
+    o += "<line x1=\"" + num(lx) + "\" y1=\"" + num(ly - 4) + "\" x2=\"" + num(lx + 24) + "\" y2=\"" + num(ly - 4) +
+         "\" stroke=\"" + color + "\" stroke-width=\"2\"" + dash + "/>\n<text x=\"" + num(lx + 30) + "\" y=\"" + num(ly) +
+         "\">" + esc(s.label) + "</text>\n";
+  }
+  if (any_band) {
+    double lx, ly;
+    legendAt(entry++, lx, ly);
+    o += "<rect x=\"" + num(lx) + "\" y=\"" + num(ly - 10) + "\" width=\"24\" height=\"10\" fill=\"" + kBandColor +
+         "\" fill-opacity=\"0.25\"/>\n<text x=\"" + num(lx + 30) + "\" y=\"" + num(ly) + "\">push window</text>\n";
   }
   return o + "</svg>\n";
 }

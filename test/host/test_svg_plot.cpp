@@ -1,0 +1,110 @@
+// The static-report SVG writer: the per-column reduction keeps every peak
+// (the old every-Nth-point stride drew a -1496 N impact as -1406 N), push
+// windows are shaded, the legend grows columns, an empty plot is not written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <string>
+
+#include "pushbench/host/svg_plot.hpp"
+
+namespace {
+
+using pb::host::Band;
+using pb::host::reducePoints;
+using pb::host::Series;
+using pb::host::svgPlot;
+
+Series impactSeries(std::size_t n, std::size_t at, double peak) {
+  Series s;
+  s.label = "force";
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x.push_back(0.001 * static_cast<double>(i));
+    s.y.push_back(std::sin(0.01 * static_cast<double>(i)));
+  }
+  s.y[at] = peak;
+  return s;
+}
+
+// The smallest and largest y pixel of the polylines of an SVG.
+std::pair<double, double> polylineYRange(const std::string& svg) {
+  double lo = INFINITY, hi = -INFINITY;
+  const std::regex poly("<polyline[^>]*points=\"([^\"]*)\"");
+  const std::regex pt("([-0-9.e]+),([-0-9.e]+)");
+  for (std::sregex_iterator it(svg.begin(), svg.end(), poly), end; it != end; ++it) {
+    const std::string pts = (*it)[1];
+    for (std::sregex_iterator p(pts.begin(), pts.end(), pt); p != end; ++p) {
+      const double y = std::stod((*p)[2]);
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+  }
+  return {lo, hi};
+}
+
+TEST(SvgPlot, ReductionKeepsEveryExtremeOfEveryColumn) {
+  for (std::size_t at : {0ul, 12346ul, 24001ul, 29999ul}) {
+    const Series s = impactSeries(30000, at, -1496.0);
+    const auto keep = reducePoints(s, 0.0, 29.999, 620);
+    EXPECT_LE(keep.size(), 4u * 621u);
+    EXPECT_TRUE(std::is_sorted(keep.begin(), keep.end()));
+    EXPECT_NE(std::find(keep.begin(), keep.end(), at), keep.end()) << "spike at " << at << " dropped";
+    // And per column, the column's own min and max.
+    const double scale = 620 / 29.999;
+    for (long c = 0; c < 620; c += 37) {
+      double mn = INFINITY, mx = -INFINITY, kmn = INFINITY, kmx = -INFINITY;
+      for (std::size_t i = 0; i < s.x.size(); ++i)
+        if (static_cast<long>(std::floor(s.x[i] * scale)) == c) mn = std::min(mn, s.y[i]), mx = std::max(mx, s.y[i]);
+      for (std::size_t i : keep)
+        if (static_cast<long>(std::floor(s.x[i] * scale)) == c) kmn = std::min(kmn, s.y[i]), kmx = std::max(kmx, s.y[i]);
+      EXPECT_EQ(mn, kmn);
+      EXPECT_EQ(mx, kmx);
+    }
+  }
+  // Few points: all of them.
+  EXPECT_EQ(reducePoints(impactSeries(100, 5, 3.0), 0, 0.099, 620).size(), 100u);
+}
+
+TEST(SvgPlot, ImpactPeakReachesTheBottomOfThePlot) {
+  // The y range is padded by 5 % each side: the minimum is drawn at
+  // H - B - 0.05 / 1.1 * (H - T - B) = 370 - 15 = 355 px.
+  // Tick 12346 is not a multiple of the old stride (30000 / 2000 = 15).
+  const std::string svg = svgPlot("t", "x", "y", {impactSeries(30000, 12346, -1496.0)});
+  const auto [lo, hi] = polylineYRange(svg);
+  EXPECT_NEAR(hi, 370.0 - 0.05 / 1.1 * 330.0, 0.01);
+  EXPECT_NEAR(lo, 40.0 + 0.05 / 1.1 * 330.0, 0.01);
+}
+
+TEST(SvgPlot, PushWindowsAreShadedWhenInRange) {
+  const Series s = impactSeries(3000, 10, 2.0);
+  const std::string with = svgPlot("t", "x", "y", {s}, {Band{1.0, 2.0}});
+  EXPECT_NE(with.find("push window"), std::string::npos);
+  EXPECT_NE(with.find("fill=\"#ff00ff\" fill-opacity=\"0.12\""), std::string::npos);
+  const std::string outside = svgPlot("t", "x", "y", {s}, {Band{10.0, 12.0}});
+  EXPECT_EQ(outside.find("push window"), std::string::npos);
+}
+
+TEST(SvgPlot, ManySeriesGetLegendColumnsAndDistinctStyles) {
+  std::vector<Series> ss;
+  for (int k = 0; k < 30; ++k) {
+    Series s = impactSeries(50, 1, k);
+    s.label = "gain." + std::to_string(k);
+    ss.push_back(s);
+  }
+  const std::string svg = svgPlot("gains", "t", "g", ss);
+  for (int k = 0; k < 30; ++k) EXPECT_NE(svg.find(">gain." + std::to_string(k) + "<"), std::string::npos) << k;
+  EXPECT_NE(svg.find("width=\"1100\""), std::string::npos);  // 2 legend columns of 18
+  EXPECT_NE(svg.find("stroke-dasharray=\"2 2\""), std::string::npos);
+}
+
+TEST(SvgPlot, NoFiniteDataNoPlot) {
+  EXPECT_EQ(svgPlot("t", "x", "y", {}), "");
+  Series nan;
+  nan.x = {0, 1};
+  nan.y = {NAN, NAN};
+  EXPECT_EQ(svgPlot("t", "x", "y", {nan}), "");
+}
+
+}  // namespace
