@@ -1,5 +1,6 @@
 // `pushbench view` in headless Chromium: a short shipped run (draco2_push_stand
-// shortened, the push moved to [1, 2) s) and an A/B compare of it are opened
+// shortened: released at 0.5 s, so the robot moves and the camera follows it,
+// the push moved to [1, 2) s) and an A/B compare of it are opened
 // as --static pages; the page's status (#pb-status / window.pbStatus) and
 // screenshots must show the robot, the push arrow only inside the push
 // window, the run's frame count and duration, and two runs side by side.
@@ -56,7 +57,7 @@ function sh(args) {
 let browser;
 before(async () => {
   sh(['compare', 'scenarios/draco2_push_stand.yaml', '--controller', 'wblc_fixed', '--controller', 'wblc_adaptive',
-    '--set', 'duration=3', '--set', `disturbances.0.start=${PUSH[0]}`, '--set', `disturbances.0.duration=${PUSH[1] - PUSH[0]}`,
+    '--set', 'duration=3', '--set', 'harness.release_time=0.5', '--set', `disturbances.0.start=${PUSH[0]}`, '--set', `disturbances.0.duration=${PUSH[1] - PUSH[0]}`,
     '--out', cmp, '-j', '2']);
   sh(['view', join(cmp, 'wblc_fixed'), '--out', single, '--rate', String(RATE)]);
   sh(['view', cmp, '--out', both, '--rate', String(RATE)]);
@@ -163,6 +164,22 @@ test('two runs overlaid: one view, both robots', async () => {
   assert.equal(st.views.length, 1);
   assert.equal(st.views[0].runs.length, 2);
   assert.ok(st.views[0].runs.every((r) => r.pushes[0].visible === false));
+});
+
+test('replay: the clock runs at wall time x speed while playing and stops at the end', async () => {
+  await browser.open(pathToFileURL(single).href + '?play=1&speed=0.5&t=0.2', 'window.pbStatus && window.pbStatus.ready');
+  const a = await browser.evaluate('[window.pbClock.t, performance.now()]');
+  await new Promise((r) => setTimeout(r, 1500));
+  const b = await browser.evaluate('[window.pbClock.t, performance.now(), window.pbClock.playing]');
+  const rate = (b[0] - a[0]) / ((b[1] - a[1]) / 1000);
+  assert.ok(b[2], 'still playing');
+  // Frames on a loaded machine may come late, never early: at most the speed.
+  assert.ok(rate > 0.05 && rate <= 0.5 + 0.02, `replay rate ${rate} s/s at speed 0.5`);
+  await browser.evaluate('window.pbClock.seek(window.pbClock.t1 - 0.05), window.pbClock.speed = 1, 0');
+  await new Promise((r) => setTimeout(r, 1000));
+  const c = await browser.evaluate('[window.pbClock.t, window.pbClock.t1, window.pbClock.playing]');
+  assert.equal(c[0], c[1], 'stops at the end');
+  assert.equal(c[2], false);
 });
 
 test('served on 127.0.0.1: the same page over HTTP', async () => {

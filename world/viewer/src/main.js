@@ -515,7 +515,17 @@ function main() {
 
   let frameState = [];
   let lastFollow = target.clone();
+  let rendering = false;  // controls.update() below emits 'change', which renders: not again from inside
   function render() {
+    if (rendering) return;
+    rendering = true;
+    try {
+      draw();
+    } finally {
+      rendering = false;
+    }
+  }
+  function draw() {
     const t = clock.t;
     frameState = runScenes.map((rs) => rs.update(t));
     if (follow) {
@@ -627,6 +637,7 @@ function main() {
   drawLabels();
   render();
   updateStatus();
+  window.pbClock = clock;  // the replay clock, for the tests
   if (testMode) return;
   if (params.get('play') === '1') clock.play();
   let last = performance.now();
