@@ -1,3 +1,8 @@
+# The threshold search is pure (pb_host_core): synthetic outcome functions.
+add_executable(test_threshold test_threshold.cpp)
+target_link_libraries(test_threshold PRIVATE pb_host_core GTest::gtest_main)
+gtest_discover_tests(test_threshold DISCOVERY_MODE PRE_TEST)
+
 # Runs of the Draco2 scenarios through the whole host: hang/fall outcomes,
 # determinism, fall detection reasons, controller failures and crashes.
 if(NOT TARGET pb_host OR NOT TARGET pushbench)

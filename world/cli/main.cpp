@@ -20,6 +20,7 @@
 #include "pushbench/host/runner.hpp"
 #include "pushbench/host/scenario.hpp"
 #include "pushbench/world/world.hpp"
+#include "threshold_command.hpp"
 #ifdef PUSHBENCH_HAVE_MODEL_INSPECT
 #include "model_inspect.hpp"
 #endif
@@ -43,6 +44,7 @@ const char* kMainHelp =
     "  run SCENARIO --controller NAME|PATH   run one scenario with one controller\n"
     "  compare SCENARIO --controller A --controller B ...   A/B runs in child processes\n"
     "  sweep SCENARIO --set KEY=V1,V2,... --controller ...  grid of runs in parallel\n"
+    "  threshold SCENARIO --controller ... --along KEY --max M   survival threshold by bisection\n"
     "  list                                  controller plugins found on the plugin path\n"
     "  model inspect URDF ...                the controller model of a URDF (docs/model.md)\n"
     "\n"
@@ -275,6 +277,7 @@ int main(int argc, char** argv) {
     if (cmd == "model") return cmdModel(argc - 2, argv + 2);
     if (cmd == "compare") return pb::host::compareCommand(argc - 2, argv + 2);
     if (cmd == "sweep") return pb::host::sweepCommand(argc - 2, argv + 2);
+    if (cmd == "threshold") return pb::cli::thresholdCommand(argc - 2, argv + 2);
     throw UsageError("unknown command '" + cmd + "' (pushbench --help)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "pushbench: %s\n", e.what());

@@ -1,5 +1,5 @@
 # pb_host: scenario parsing, plugin loading with the ABI checks, the run loop,
-# logs and metrics, compare/sweep. pb_host_core is everything that does not
+# logs and metrics, compare/sweep, the threshold search. pb_host_core is everything that does not
 # need the ODE world (the ABI and scenario tests link only that).
 add_library(pb_host_core STATIC
   src/plugin.cpp
@@ -7,7 +7,8 @@ add_library(pb_host_core STATIC
   src/metrics.cpp
   src/json.cpp
   src/csv_log.cpp
-  src/svg_plot.cpp)
+  src/svg_plot.cpp
+  src/threshold.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)

@@ -80,21 +80,9 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// One child run and what it left behind.
-struct Job {
-  std::string label;       // folder name and table row
-  std::string controller;  // as given
-  std::vector<std::string> sets;
-  fs::path dir;
-  pid_t pid = -1;
-  int status = 0;
-  // Collected:
-  std::string outcome = "failed", reason, name;
-  double end_time = NAN, iae = NAN, d_max = NAN, peak = NAN, settling = NAN, rms = NAN, tick_median = NAN, tick_p99 = NAN;
-  long clamps = 0;
-};
+}  // namespace
 
-pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& log) {
+static pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& log) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -115,13 +103,12 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
   return pid;
 }
 
-// Run every job with at most `parallel` children at once.
-void runAll(std::vector<Job>& jobs, const std::string& scenario, int parallel, bool verbose) {
+void runChildren(std::vector<ChildRun>& jobs, const std::string& scenario, int parallel, bool verbose) {
   const std::string exe = selfExe();
   std::size_t next = 0, running = 0, done = 0;
   while (done < jobs.size()) {
     while (running < static_cast<std::size_t>(parallel) && next < jobs.size()) {
-      Job& j = jobs[next++];
+      ChildRun& j = jobs[next++];
       fs::create_directories(j.dir);
       std::vector<std::string> args = {"pushbench", "run", scenario, "--controller", j.controller,
                                        "--out", j.dir.string(), "--quiet"};
@@ -149,7 +136,7 @@ void runAll(std::vector<Job>& jobs, const std::string& scenario, int parallel, b
   }
 }
 
-double num(const YAML::Node& n) {
+static double num(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return NAN;
   try {
     return n.as<double>();
@@ -158,8 +145,7 @@ double num(const YAML::Node& n) {
   }
 }
 
-// Read summary.json (JSON is YAML) and the exit status into the job.
-void collect(Job& j) {
+void collectChild(ChildRun& j) {
   const std::string log = slurp(j.dir / "run.log");
   auto lastLine = [&]() {
     std::string s = log;
@@ -198,6 +184,8 @@ void collect(Job& j) {
     j.reason = lastLine();
   }
 }
+
+namespace {
 
 struct Log {
   std::vector<std::string> header;
@@ -286,15 +274,14 @@ Common parseArgs(int argc, char** argv, const char* help, bool& show_help) {
   return c;
 }
 
-// Folder-safe label of a controller argument: "joint_pd", "/x/my.so" -> "my".
-std::string labelOf(const std::string& controller) {
+}  // namespace
+
+std::string controllerLabel(const std::string& controller) {
   std::string s = fs::path(controller).stem().string();
   for (char& ch : s)
     if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
   return s.empty() ? "controller" : s;
 }
-
-}  // namespace
 
 std::vector<std::string> splitValues(const std::string& list) {
   std::vector<std::string> out;
@@ -331,19 +318,19 @@ int compareCommand(int argc, char** argv) {
   const fs::path out = c.out.empty() ? fs::path("runs") / ("compare-" + sc.name) : fs::path(c.out);
   fs::create_directories(out);
 
-  std::vector<Job> jobs;
+  std::vector<ChildRun> jobs;
   std::map<std::string, int> seen;
   for (const auto& ctrl : c.controllers) {
-    Job j;
+    ChildRun j;
     j.controller = ctrl;
-    j.label = labelOf(ctrl);
+    j.label = controllerLabel(ctrl);
     if (seen[j.label]++) j.label += "_" + std::to_string(seen[j.label]);
     j.sets = c.sets;
     j.dir = out / j.label;
     jobs.push_back(j);
   }
-  runAll(jobs, c.scenario, c.parallel, false);
-  for (auto& j : jobs) collect(j);
+  runChildren(jobs, c.scenario, c.parallel, false);
+  for (auto& j : jobs) collectChild(j);
 
   // Table: stdout, compare.md, compare.csv.
   std::string md = "# " + sc.name + ": " + std::to_string(jobs.size()) + " controllers\n\n";
@@ -492,14 +479,14 @@ int sweepCommand(int argc, char** argv) {
     return static_cast<double>(NAN);
   };
 
-  std::vector<Job> jobs;
+  std::vector<ChildRun> jobs;
   std::vector<std::size_t> point_of;
   std::map<std::string, int> seen;
   for (const auto& ctrl : c.controllers) {
-    std::string label = labelOf(ctrl);
+    std::string label = controllerLabel(ctrl);
     if (seen[label]++) label += "_" + std::to_string(seen[label]);
     for (std::size_t p = 0; p < grid.size(); ++p) {
-      Job j;
+      ChildRun j;
       j.controller = ctrl;
       j.label = label;
       j.sets = setsOf(grid[p]);
@@ -510,8 +497,8 @@ int sweepCommand(int argc, char** argv) {
   }
   std::fprintf(stderr, "sweep: %zu runs (%zu points x %zu controllers), %d at once\n", jobs.size(), grid.size(),
                c.controllers.size(), c.parallel);
-  runAll(jobs, c.scenario, c.parallel, true);
-  for (auto& j : jobs) collect(j);
+  runChildren(jobs, c.scenario, c.parallel, true);
+  for (auto& j : jobs) collectChild(j);
 
   std::string csv = "controller,run";
   for (const auto& k : keys) csv += "," + csvCell(k);
@@ -523,7 +510,7 @@ int sweepCommand(int argc, char** argv) {
   std::vector<std::string> order;
   bool any_failed = false;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const Job& j = jobs[i];
+    const ChildRun& j = jobs[i];
     const double a = amplitude(grid[point_of[i]]);
     if (!best.count(j.label)) {
       best[j.label] = {NAN, 0};
@@ -554,7 +541,7 @@ int sweepCommand(int argc, char** argv) {
   for (std::size_t k = 0; k < keys.size(); ++k) md += "---|";
   md += "---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const Job& j = jobs[i];
+    const ChildRun& j = jobs[i];
     md += "| " + j.label + " | run" + std::to_string(point_of[i]) + " |";
     for (std::size_t k = 0; k < keys.size(); ++k) md += " `" + values[k][grid[point_of[i]][k]] + "` |";
     md += " " + j.outcome + " | " + fmt(j.end_time, "%.3f") + " | " + fmt(j.iae) + " | " + fmt(j.d_max) + " | " +
