@@ -355,3 +355,18 @@ TEST(AdaptivePlugin, PlainWblcConfigUsesTheSiblingAdaptationSection) {
   EXPECT_EQ(r.channel("adapt.ed.rAnkle"), 0.0);
   EXPECT_NEAR(r.channel("adapt.ed.lKnee"), 3.0 * std::sqrt(250.0) - 30.0 + r.channel("adapt.zd.lKnee"), 1e-9);
 }
+
+// The two named configurations reach the law: the `paper` one (xi 200, its own
+// wblc_adaptive.yaml beside paper/wblc.yaml) and the `stiff` one (xi 100). With the
+// torque side's gains equal to the force side's, z_d = xi dt z_p at every joint.
+TEST(AdaptivePlugin, PaperAndStiffConfigurationsCarryTheirXi) {
+  Plugin pa("wblc_adaptive");
+  for (const auto& [config, xi] : {std::pair<std::string, double>{"paper/wblc", 200.0}, {"wblc", 100.0}}) {
+    WorldRun r(pa.api, config);
+    for (int k = 0; k < 5; ++k) r.tick();
+    const double zp = r.channel("adapt.zp.lKnee");
+    EXPECT_GT(std::abs(zp), 1e-6) << config;
+    EXPECT_NEAR(r.channel("adapt.zd.lKnee"), xi * 1e-3 * zp, 1e-9 * (1.0 + std::abs(zp))) << config;
+    EXPECT_EQ(r.channel("adapt.ed.lAnkle"), 0.0) << config;
+  }
+}

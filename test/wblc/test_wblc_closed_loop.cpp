@@ -29,10 +29,11 @@ struct Summary {
   }
 };
 
-Summary run(const std::string& scenario) {
-  const std::string out = std::string(PB_RUN_DIR) + "/" + scenario;
+// `args`: extra command-line arguments (--set ...); `tag` names the run folder.
+Summary run(const std::string& scenario, const std::string& args = "", const std::string& tag = "") {
+  const std::string out = std::string(PB_RUN_DIR) + "/" + scenario + tag;
   const std::string cmd = std::string("\"") + PB_PUSHBENCH_EXE + "\" run \"" + PB_SOURCE_DIR + "/scenarios/" + scenario +
-                          ".yaml\" --controller \"" + PB_WBLC_FIXED_SO + "\" --quiet --out \"" + out + "\"";
+                          ".yaml\" --controller \"" + PB_WBLC_FIXED_SO + "\" --quiet --out \"" + out + "\" " + args;
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << cmd;
   std::ifstream f(out + "/summary.json");
@@ -71,4 +72,24 @@ TEST(WblcClosedLoop, Draco2StandsThroughAFiveNewtonPush) {
   EXPECT_DOUBLE_EQ(s.number("end_time"), 20.0);
   std::cout << "draco2_push5_stand: IAE " << s.number("iae") << " m s, peak CoM deviation "
             << s.number("peak_com_deviation") << " m\n";
+}
+
+// The `paper` configuration (eq. 4 as printed, the reference's Draco QP weights) is
+// as compliant as the paper's fixed Draco (83.5 mm under -12 N, Section 4.1.1); the
+// `stiff` one is not. Shortened timeline: release at 2.5 s, stand-up over 2 s, a
+// static -12 N on the pelvis over [5.5, 8.5] s (the deflection has settled by then).
+TEST(WblcClosedLoop, Draco2PaperConfigYieldsLikeThePaperUnderTwelveNewtons) {
+  const std::string shorter =
+      "--set harness.release_time=2.5 --set controller.reference.com.move.start=2.5 "
+      "--set controller.reference.com.move.duration=2 --set disturbances.0.start=5.5 "
+      "--set disturbances.0.duration=3 --set 'metrics.window=[5.5,8.5]' --set duration=8.5";
+  const Summary paper = run("draco2_push_stand", shorter + " --set controller_config=../robots/draco2/paper/wblc.yaml", "_paper");
+  EXPECT_EQ(paper.outcome(), "completed");
+  EXPECT_GE(paper.number("d_max_com"), 0.070);
+  EXPECT_LE(paper.number("d_max_com"), 0.095);
+  const Summary stiff = run("draco2_push_stand", shorter + " --set controller_config=../robots/draco2/wblc.yaml", "_stiff");
+  EXPECT_EQ(stiff.outcome(), "completed");
+  EXPECT_LT(stiff.number("d_max_com"), 0.02);
+  std::cout << "-12 N static deflection: paper " << paper.number("d_max_com") << " m, stiff " << stiff.number("d_max_com")
+            << " m\n";
 }
