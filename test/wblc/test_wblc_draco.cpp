@@ -121,6 +121,40 @@ TEST(WblcDraco, KinematicLevelIsEq4WithoutTaskFeedback) {
   }
 }
 
+TEST(WblcDraco, ForceReferenceCarriesTheComFeedForward) {
+  // Paper weights (W_F 1.0 against W_qdd 10), CoM reference a lateral sinusoid,
+  // 0.03 m at 0.5 Hz, at its peak acceleration -A w^2 = -0.296 m/s^2 (t = 0.5 s),
+  // robot at rest on the reference.
+  // Pulling W_F toward zero, the QP plans only a fraction of the lateral force
+  // M_r ydd^d the reference needs; pulling it toward the CoM feed-forward share
+  // (with qdd^d in the floating rows of the input), it plans it.
+  const std::string path = std::string(PB_SOURCE_DIR) + "/robots/draco2/paper/wblc.yaml";
+  std::string text = draco_test::readFile(path);
+  const std::string move = "move: {start: 0.0, duration: 3.0, shape: min_jerk}";
+  text.replace(text.find(move), move.size(),
+               "move: {start: 100.0, duration: 3.0, shape: min_jerk}\n    sinusoid: {amplitude: 0.03, frequency: 0.5, axis: y, start: 0.0}");
+  const pm::Model m = pm::buildModelFromUrdfFile(draco_test::urdfPath());
+  const double ydd = -0.03 * M_PI * M_PI;
+  double fy[2];
+  for (int k = 0; k < 2; ++k) {
+    WblcConfig c = parseConfig(text, path);
+    c.force_reference_com = c.floating_base_feedforward = (k == 1);
+    Wblc w(c, m, 1e-3);
+    RobotInput in = draco_test::standInput(w);
+    w.reset(in);
+    in.q[1] += 0.03;  // the whole robot translated onto the reference: no tracking error
+    in.time = 0.5;
+    Eigen::VectorXd tau(m.nj);
+    ASSERT_TRUE(w.step(in, tau.data()));
+    fy[k] = 0.0;
+    for (const ContactOutput& o : w.last().contacts) fy[k] += o.force.y();
+  }
+  const double need = m.total_mass * ydd;
+  std::cout << "lateral force planned / M_r ydd^d: zero reference " << fy[0] / need << ", CoM feed-forward " << fy[1] / need << "\n";
+  EXPECT_LT(std::abs(fy[0] / need), 0.5);
+  EXPECT_NEAR(fy[1] / need, 1.0, 0.1);
+}
+
 TEST(WblcDraco, BackendsAgree) {
   auto a = makeDraco();
   auto b = makeDraco("", "solver: goldfarb_idnani", "solver: nlopt_slsqp");

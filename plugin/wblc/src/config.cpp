@@ -289,13 +289,18 @@ WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) 
   cfg.kd_h.default_value = 10.0;
   if (r.has("qp")) {
     const Node q = r.child("qp");
-    q.allowKeys({"solver", "max_iterations", "kp_h", "kd_h", "w_qddot", "w_force", "w_force_normal", "w_contact_acc", "torque_limits"});
+    q.allowKeys({"solver", "max_iterations", "kp_h", "kd_h", "w_qddot", "w_force", "w_force_x", "w_force_y", "w_force_normal",
+                 "w_contact_acc", "torque_limits", "floating_base_feedforward", "force_reference"});
     if (q.has("solver")) cfg.solver = q.child("solver").oneOf({"goldfarb_idnani", "nlopt_slsqp"});
     if (q.has("max_iterations")) cfg.max_iterations = static_cast<int>(q.child("max_iterations").number(0, 1e6));
     if (q.has("kp_h")) cfg.kp_h = q.child("kp_h").gains(-kBig, kBig);
     if (q.has("kd_h")) cfg.kd_h = q.child("kd_h").gains(-kBig, kBig);
     if (q.has("w_qddot")) cfg.w_qddot = q.child("w_qddot").number(1e-9, kBig);
     if (q.has("w_force")) cfg.w_force = q.child("w_force").number(1e-9, kBig);
+    if (q.has("w_force_x")) cfg.w_force_x = q.child("w_force_x").number(1e-9, kBig);
+    if (q.has("w_force_y")) cfg.w_force_y = q.child("w_force_y").number(1e-9, kBig);
+    if (q.has("floating_base_feedforward")) cfg.floating_base_feedforward = q.child("floating_base_feedforward").boolean();
+    if (q.has("force_reference")) cfg.force_reference_com = q.child("force_reference").oneOf({"zero", "com_feedforward"}) == "com_feedforward";
     if (q.has("w_force_normal")) cfg.w_force_normal = q.child("w_force_normal").number(1e-9, kBig);
     if (q.has("w_contact_acc")) cfg.w_contact_acc = q.child("w_contact_acc").number(1e-9, kBig);
     if (q.has("torque_limits")) cfg.torque_limits = q.child("torque_limits").boolean();

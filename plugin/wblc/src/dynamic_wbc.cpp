@@ -18,6 +18,7 @@ void DynamicWbc::configure(const DynamicWbcSizes& sizes, const std::string& solv
   result_.resize(n_, m_eq_, m_in_);
   w_qdd.setOnes(nv);
   w_force.setOnes(nc);
+  f_ref.setZero(nc);
   w_xc.setOnes(nc);
   tau_max.setConstant(nj, 1e9);
   U_c.setZero(s_.contact_rows, nc);
@@ -36,12 +37,13 @@ bool DynamicWbc::solve(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, const
   const int nv = s_.nv, nc = s_.nc, nj = nv - 6;
   qp::Problem& P = problem_;
 
-  // Cost: diagonal, no linear term (forces and accelerations pulled to zero).
+  // Cost: diagonal; forces pulled toward f_ref (0 unless set), accelerations to zero.
   P.H.setZero();
   P.H.diagonal().segment(0, nv) = w_qdd;
   P.H.diagonal().segment(nv, nc) = w_force;
   P.H.diagonal().segment(nv + nc, nc) = w_xc;
   P.c.setZero();
+  P.c.segment(nv, nc) = -w_force.cwiseProduct(f_ref);
 
   // tau_bias = M qdd_in + b: the generalized force needed with dqdd = 0, F = 0.
   tau_bias_ = b;

@@ -108,6 +108,8 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
   for (const ContactSlot& s : slots_) {
     // World-axis weights; the normal component is world z (flat ground).
     dyn_.w_force.segment(s.offset, contactDim(s.type)).setConstant(cfg_.w_force);
+    if (cfg_.w_force_x > 0.0) dyn_.w_force[s.offset] = cfg_.w_force_x;
+    if (cfg_.w_force_y > 0.0) dyn_.w_force[s.offset + 1] = cfg_.w_force_y;
     dyn_.w_force[s.offset + 2] = cfg_.w_force_normal;
   }
   if (cfg_.torque_limits) {
@@ -232,6 +234,7 @@ void Wblc::evaluateTasks(double t) {
         for (const ContactOutput& c : out_.contacts) center += c.point;
         if (!out_.contacts.empty()) center /= static_cast<double>(out_.contacts.size());
         com_ref_.evaluate(t, data_.com, center, x, xd, xdd);
+        com_acc_ref_ = xdd;
         st.J = data_.J_com;
         st.Jdot_v = data_.dJcom_v;
         st.error = x - data_.com;
@@ -324,11 +327,20 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
   out_.qd_des = kin_.qd_des;
   out_.qdd_des = kin_.qdd_des;
 
-  // 4. QP input acceleration: floating rows 0, actuated rows with K_p^h, K_d^h.
+  // 4. QP input acceleration: floating rows 0 (or qdd^d), actuated rows with K_p^h, K_d^h.
   auto e = kin_.dq.tail(nj_);
-  out_.qdd_cmd.head<6>().setZero();
+  if (cfg_.floating_base_feedforward)
+    out_.qdd_cmd.head<6>() = kin_.qdd_des.head<6>();
+  else
+    out_.qdd_cmd.head<6>().setZero();
   out_.qdd_cmd.tail(nj_) = kin_.qdd_des.tail(nj_) + kp_h_.cwiseProduct(e) +
                            kd_h_.cwiseProduct(kin_.qd_des.tail(nj_) - v_.tail(nj_));
+
+  if (cfg_.force_reference_com && !slots_.empty()) {
+    const Eigen::Vector3d share = model_.total_mass * (com_acc_ref_ - model_.gravity) / static_cast<double>(slots_.size());
+    dyn_.f_ref.setZero();
+    for (const ContactSlot& s : slots_) dyn_.f_ref.segment<3>(s.offset) = share;
+  }
 
   // 5. dynamic level (5)-(6).
   const bool ok = dyn_.solve(data_.M, data_.b, Jc_, Jcdot_v_, out_.qdd_cmd);

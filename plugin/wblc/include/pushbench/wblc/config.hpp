@@ -104,6 +104,15 @@ struct WblcConfig {
   int max_iterations = 0;
   GainSpec kp_h, kd_h;               // QP feedback gains, eq. (5)
   double w_qddot = 10.0, w_force = 1.0, w_force_normal = 0.001, w_contact_acc = 100.0;
+  // W_F per world axis for the tangential components; unset (< 0) = w_force.
+  double w_force_x = -1.0, w_force_y = -1.0;
+  // Floating-base rows of the QP input acceleration: false = 0 (the reference
+  // implementation), true = the kinematic level's qdd^d there (eq. 5 as printed,
+  // with qdd^d over all nv coordinates: the CoM feed-forward reaches the QP).
+  bool floating_base_feedforward = false;
+  // W_F pulls the contact forces toward: false = 0 (the reference), true = an equal
+  // share of M_r (pdd^d_com - g), the forces that realise the CoM reference.
+  bool force_reference_com = false;
   bool torque_limits = true;
 
   double pinv_threshold = 1e-3;      // singular values below are treated as zero

@@ -31,6 +31,9 @@ class DynamicWbc {
   // weight vectors: w_qdd [nv], w_force [nc], w_xc [nc]; tau_max [nv - 6].
   void configure(const DynamicWbcSizes& sizes, const std::string& solver, int max_iterations);
   Eigen::VectorXd w_qdd, w_force, w_xc, tau_max;
+  // Force the W_F term pulls toward (default 0, the reference's cost): the cost is
+  // (F - f_ref)' W_F (F - f_ref) / 2 [nc].
+  Eigen::VectorXd f_ref;
 
   // Contact constraint rows (filled by the caller each tick): U_c F_c >= u_c.
   Eigen::MatrixXd U_c;   // [contact_rows x nc]

@@ -167,6 +167,7 @@ class Wblc {
   Eigen::VectorXd Jcdot_v_;
   pb::model::Matrix6Xd J6_;
   ComReference com_ref_;
+  Eigen::Vector3d com_acc_ref_ = Eigen::Vector3d::Zero();  // reference CoM acceleration this tick
   KinematicWbc kin_;
   DynamicWbc dyn_;
   Eigen::VectorXd tau_ff_good_, pd_, pd_full_, mpd_;
