@@ -10,7 +10,8 @@ add_library(pb_locomotion STATIC
   src/com_from_dcm.cpp
   src/swing_trajectory.cpp
   src/contact_transition.cpp
-  src/walking_generator.cpp)
+  src/walking_generator.cpp
+  src/telemetry.cpp)
 target_include_directories(pb_locomotion PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -9,7 +9,8 @@ add_executable(test_locomotion
   test_dcm.cpp
   test_swing.cpp
   test_transitions.cpp
-  test_generator.cpp)
+  test_generator.cpp
+  test_telemetry.cpp)
 target_link_libraries(test_locomotion PRIVATE pb_test_alloc_counter pb_locomotion yaml-cpp GTest::gtest_main)
 # malloc and friends are interposed by test/common/alloc_counter.cpp: export them.
 set_target_properties(test_locomotion PROPERTIES ENABLE_EXPORTS ON)

@@ -4,6 +4,7 @@
 
 #include <alloc_counter.hpp>
 #include <cmath>
+#include <pushbench/locomotion/telemetry.hpp>
 #include <pushbench/locomotion/walking_generator.hpp>
 #include <string>
 #include <vector>
@@ -191,18 +192,20 @@ TEST(LocomotionGenerator, ReplanningContinuity) {
   EXPECT_GT(cp, 5e-3) << "restarting the CoM at the DCM steps it by b xdot";
 }
 
-TEST(LocomotionGenerator, QueryDoesNotAllocate) {
+TEST(LocomotionGenerator, QueryAndTelemetryDoNotAllocate) {
   loco::WalkingConfig c;
   c.touchdown_tolerance = 0.003;  // the kinematic touchdown test runs every swing tick
   loco::WalkingGenerator gen(c);
   loco::WalkingInput in = pbtest::standingInput(0.27, 0.4);
   gen.update(in);  // any first-tick work outside the count is allowed, yet none is expected
   double sink = 0;
+  std::vector<double> channels(loco::walkingChannelCount());
   pbtest::startCountingAllocations();
   for (long k = 1; k <= 12000; ++k) {
     in = pbtest::trackedInput(static_cast<double>(k) * 1e-3, gen.reference());
     const auto& r = gen.update(in);
-    sink += r.com.acc.x() + r.foot[0].normal_force_cap;
+    loco::writeWalkingChannels(r, channels.data());
+    sink += r.com.acc.x() + r.foot[0].normal_force_cap + channels[0];
   }
   const std::size_t n = pbtest::stopCountingAllocations();
   EXPECT_EQ(n, 0u);

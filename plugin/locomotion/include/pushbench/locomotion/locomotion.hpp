@@ -8,6 +8,7 @@
 //   swing_trajectory.hpp    swing foot (swing_trajectory.cpp)
 //   contact_transition.hpp  force-cap ramps and eq. (39) (contact_transition.cpp)
 //   walking_generator.hpp   state machine and per-tick output (walking_generator.cpp)
+//   telemetry.hpp           walking telemetry channels (telemetry.cpp)
 #pragma once
 
 #include <pushbench/locomotion/config.hpp>
@@ -18,3 +19,4 @@
 #include <pushbench/locomotion/orientation.hpp>
 #include <pushbench/locomotion/swing_trajectory.hpp>
 #include <pushbench/locomotion/walking_generator.hpp>
+#include <pushbench/locomotion/telemetry.hpp>
