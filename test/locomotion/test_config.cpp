@@ -37,6 +37,7 @@ walking:
   com_height: 1.0
   touchdown_tolerance: 0.003
   touchdown_after: 0.6
+  touchdown_extension: 0.1
   nominal_cap: 1200
   weights: {contact_stance: 50, contact_swing: 0.01, foot_stance: 30, foot_swing: 10}
   dcm_velocity_filter: 0.2
@@ -61,6 +62,7 @@ walking:
   EXPECT_DOUBLE_EQ(c.com_height, 1.0);
   EXPECT_DOUBLE_EQ(c.touchdown_tolerance, 0.003);
   EXPECT_DOUBLE_EQ(c.touchdown_after, 0.6);
+  EXPECT_DOUBLE_EQ(c.touchdown_extension, 0.1);
   EXPECT_DOUBLE_EQ(c.nominal_cap, 1200);
   EXPECT_DOUBLE_EQ(c.w_contact_stance, 50);
   EXPECT_DOUBLE_EQ(c.w_contact_swing, 0.01);

@@ -143,6 +143,44 @@ TEST(LocomotionGenerator, KinematicTouchdownEndsTheSwingEarly) {
   EXPECT_NEAR(gen.reference().foot[loco::kLeft].pos.z(), 0.004, 1e-12);
 }
 
+// A foot still above the band at the planned end (held 1 cm up until 50 ms past
+// it): by default it lands on time, in the air; with touchdown_extension the
+// swing waits, holding the target, until the foot is down or the extension runs out.
+TEST(LocomotionGenerator, TouchdownExtensionWaitsForALateFoot) {
+  const double swing0 = 2.675, end = swing0 + 0.75;
+  auto landing = [&](double extension, int& late, double& held_z) {
+    loco::WalkingConfig c;
+    c.touchdown_extension = extension;
+    loco::WalkingGenerator gen(c);
+    pbtest::walk(
+        gen, pbtest::standingInput(), 1e-3, 3.6,
+        [&](const loco::WalkingReference& r) {
+          if (r.phase == Phase::kSwing && r.step == 0 && r.time > end) {
+            // Waiting: the reference holds the target at rest.
+            EXPECT_LT(r.foot[loco::kLeft].pos.z(), 1e-12);
+            EXPECT_LT(r.foot[loco::kLeft].lin_vel.norm(), 1e-12);
+          }
+        },
+        [&](loco::WalkingInput& in) {
+          const double tau = in.time - end;
+          if (tau > -0.1 && tau < 0.05) in.foot_pos[loco::kLeft].z() = 0.01;
+        });
+    late = gen.reference().touchdowns_late;
+    held_z = gen.reference().foot[loco::kLeft].pos.z();
+    return gen.touchdownTime(0);
+  };
+  int late = -1;
+  double z = -1;
+  EXPECT_NEAR(landing(0.0, late, z), end, 1e-12);
+  EXPECT_EQ(late, 0);
+  EXPECT_NEAR(z, 0.01, 1e-12) << "without the extension the foot is held in the air";
+  EXPECT_NEAR(landing(0.1, late, z), end + 0.05, 1.5e-3);
+  EXPECT_EQ(late, 1);
+  EXPECT_LT(z, 1e-3) << "with it the foot is held where it came down";
+  EXPECT_NEAR(landing(0.02, late, z), end + 0.02, 1.5e-3);
+  EXPECT_EQ(late, 1);
+}
+
 // At every touchdown the DCM is replanned. From the running reference the DCM
 // is continuous in position and velocity; from a perturbed measurement the CoM
 // reference stays continuous (com_restart: reference) while restarting it at

@@ -27,7 +27,7 @@ TEST(LocomotionTelemetry, NamesMatchValues) {
   EXPECT_EQ(loco::walkingChannelName(n), nullptr);
 
   std::map<std::string, double> expect{
-      {"walk.phase", 3}, {"walk.step", 0}, {"walk.swing_side", loco::kLeft}, {"walk.early_touchdowns", 0},
+      {"walk.phase", 3}, {"walk.step", 0}, {"walk.swing_side", loco::kLeft}, {"walk.early_touchdowns", 0}, {"walk.late_touchdowns", 0},
       {"walk.lf.contact", 0}, {"walk.rf.contact", 1}, {"walk.lf.cap", 0}, {"walk.rf.cap", 1500},
       {"walk.lf.w_contact", mid.foot[0].contact_weight}, {"walk.rf.w_contact", mid.foot[1].contact_weight},
       {"walk.lf.w_task", 20}, {"walk.rf.w_task", 40}};

@@ -75,7 +75,7 @@ WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& sour
   r.allowKeys(node, "",
               {"steps", "stride", "width", "first_side", "yaw", "square_up", "swing_height", "t_ss", "t_ds", "alpha",
                "initial_transfer", "settle", "start_time", "stand_time", "com_height", "touchdown_tolerance",
-               "touchdown_after", "nominal_cap", "weights", "dcm_velocity_filter", "replan_from", "com_restart"});
+               "touchdown_after", "touchdown_extension", "nominal_cap", "weights", "dcm_velocity_filter", "replan_from", "com_restart"});
   auto has = [&](const char* k) { return node[k] && !node[k].IsNull(); };
   if (has("steps")) c.steps = r.integer(node["steps"], "steps", 1, 50);
   if (has("stride")) c.stride = r.number(node["stride"], "stride", -0.6, 0.8);
@@ -95,6 +95,8 @@ WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& sour
   if (has("touchdown_tolerance"))
     c.touchdown_tolerance = r.number(node["touchdown_tolerance"], "touchdown_tolerance", 0.0, 0.05);
   if (has("touchdown_after")) c.touchdown_after = r.number(node["touchdown_after"], "touchdown_after", 0.0, 1.0);
+  if (has("touchdown_extension"))
+    c.touchdown_extension = r.number(node["touchdown_extension"], "touchdown_extension", 0.0, 1.0);
   if (has("nominal_cap")) c.nominal_cap = r.number(node["nominal_cap"], "nominal_cap", 1.0, 1e5);
   if (has("weights")) {
     const YAML::Node w = node["weights"];

@@ -5,7 +5,7 @@ namespace pb::locomotion {
 namespace {
 
 constexpr const char* kNames[] = {
-    "walk.phase",       "walk.step",        "walk.swing_side",  "walk.early_touchdowns",
+    "walk.phase",       "walk.step",        "walk.swing_side",  "walk.early_touchdowns", "walk.late_touchdowns",
     "walk.com.x",       "walk.com.y",       "walk.com.z",       "walk.com.vx",
     "walk.com.vy",      "walk.com.vz",      "walk.com.ax",      "walk.com.ay",
     "walk.com.az",      "walk.dcm.x",       "walk.dcm.y",       "walk.dcm.z",
@@ -34,6 +34,7 @@ void writeWalkingChannels(const WalkingReference& r, double* out) {
   put(r.step);
   put(r.swing_side);
   put(r.touchdowns_early);
+  put(r.touchdowns_late);
   put3(r.com.pos);
   put3(r.com.vel);
   put3(r.com.acc);

@@ -80,7 +80,8 @@ void WalkingGenerator::reset() {
   started_ = walking_ = false;
   phase_ = Phase::kInitialStand;
   next_ = 0;
-  early_ = 0;
+  early_ = late_ = 0;
+  waiting_ = false;
   steps_.clear();
   std::fill(liftoff_t_.begin(), liftoff_t_.end(), std::numeric_limits<double>::quiet_NaN());
   std::fill(touchdown_t_.begin(), touchdown_t_.end(), std::numeric_limits<double>::quiet_NaN());
@@ -200,6 +201,7 @@ void WalkingGenerator::enterSwing(const WalkingInput& in, double t) {
   phase_ = Phase::kSwing;
   phase_t0_ = t;
   phase_t1_ = t + cfg_.t_ss;
+  waiting_ = false;
   cap_[s].hold(0.0);
   w_contact_[s].hold(cfg_.w_contact_swing);
   w_task_[s].hold(cfg_.w_foot_swing);
@@ -244,20 +246,32 @@ bool WalkingGenerator::advance(const WalkingInput& in) {
       return true;
     case Phase::kSwing: {
       const Footstep& f = steps_[static_cast<std::size_t>(next_)];
-      const bool on_time = t >= phase_t1_;
-      bool early = false;
-      if (!on_time && t - phase_t0_ >= cfg_.touchdown_after * cfg_.t_ss) {
+      const double ground = f.pose.position.z(), tol = cfg_.touchdown_tolerance;
+      const bool in_band = in.foot_pos[f.side].z() - ground <= tol;
+      const double late = t - phase_t1_;
+      double td = t;
+      if (late >= 0.0) {
+        // Past the planned end: land, unless the extension lets a foot still above the band
+        // come down first (the reference holds the target at rest meanwhile).
+        if (!in_band && late < cfg_.touchdown_extension) {
+          waiting_ = true;
+          return false;
+        }
+        if (waiting_) {
+          ++late_;
+        } else {
+          td = phase_t1_;
+        }
+      } else {
+        if (t - phase_t0_ < cfg_.touchdown_after * cfg_.t_ss || !in_band) return false;
         // Landed early: the foot is within the tolerance of its target height while its
         // reference is still above that band. A foot that tracks its reference enters the
         // band with it and lands on time, so tracking alone never shortens a step.
         FootMotion planned;
         swing_.evaluate(t, planned);
-        const double ground = f.pose.position.z(), tol = cfg_.touchdown_tolerance;
-        early = in.foot_pos[f.side].z() - ground <= tol && planned.pos.z() - ground > tol;
+        if (planned.pos.z() - ground <= tol) return false;
+        ++early_;
       }
-      if (!on_time && !early) return false;
-      const double td = on_time ? phase_t1_ : t;
-      if (early) ++early_;
       hold_[f.side] = measuredFoot(in, f.side);
       touchdown_t_[static_cast<std::size_t>(next_)] = td;
       ++next_;
@@ -311,6 +325,7 @@ void WalkingGenerator::fill(const WalkingInput& in) {
   pelvis_.evaluate(t, q, r.pelvis_ang_vel, r.pelvis_ang_acc);
   r.pelvis_quat = toWxyz(q);
   r.touchdowns_early = early_;
+  r.touchdowns_late = late_;
 }
 
 const WalkingReference& WalkingGenerator::update(const WalkingInput& in) {

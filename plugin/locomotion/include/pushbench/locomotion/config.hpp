@@ -60,6 +60,7 @@ struct WalkingConfig {
   // Touchdown without force sensing.
   double touchdown_tolerance = 0.002;  // [m] swing-foot height above its target that counts as landed
   double touchdown_after = 0.5;        // fraction of t_ss before which a touchdown is not accepted
+  double touchdown_extension = 0.0;    // [s] longest wait past t_ss for a foot still above the band (0: none)
   // Contact transitions.
   double nominal_cap = 1500.0;        // [N] normal-force cap of a loaded foot
   double w_contact_stance = 1000.0;   // contact-acceleration weight W_xc, loaded foot (eq. 39)

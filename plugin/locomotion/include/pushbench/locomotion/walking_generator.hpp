@@ -16,7 +16,9 @@
 //   Swing         single support: the swing foot follows its trajectory with cap 0.
 //                 Ends at the planned time, or earlier (after touchdown_after t_ss)
 //                 when the measured foot is within touchdown_tolerance of its target
-//                 height while its reference is still above that band.
+//                 height while its reference is still above that band, or, with
+//                 touchdown_extension > 0, up to that much later while the foot is
+//                 still above the band (the reference holds the target meanwhile).
 //   FinalStand    the plan has settled: both feet loaded, everything held.
 #pragma once
 
@@ -74,6 +76,7 @@ struct WalkingReference {
   Eigen::Vector3d pelvis_ang_vel = Eigen::Vector3d::Zero();   // [rad/s] world
   Eigen::Vector3d pelvis_ang_acc = Eigen::Vector3d::Zero();   // [rad/s^2] world
   int touchdowns_early = 0;  // swings that ended on the kinematic touchdown test so far
+  int touchdowns_late = 0;   // swings that ended after their planned time (touchdown_extension)
 };
 
 // Inputs of a robot that is not a robot, for plan previews and tests:
@@ -145,7 +148,8 @@ class WalkingGenerator {
   Eigen::Vector3d stand_from_ = Eigen::Vector3d::Zero(), stand_to_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d xi_meas_ = Eigen::Vector3d::Zero(), xi_dot_filt_ = Eigen::Vector3d::Zero();
   double last_t_ = 0.0;
-  int early_ = 0;
+  int early_ = 0, late_ = 0;
+  bool waiting_ = false;  // the swing is past its planned end, waiting for the foot (touchdown_extension)
   WalkingReference ref_;
 };
 
