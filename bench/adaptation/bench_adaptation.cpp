@@ -2,6 +2,7 @@
 //   BM_Adaptation     pb_adaptation alone: snapshot (FK, CRBA, CoM, A_G, H_G, J_t) + Algorithm 1
 //   BM_TickFixed      the wblc_fixed controller's step (pb_wblc)
 //   BM_TickAdaptive   the wblc_adaptive controller's step (pb_wblc + Algorithm 1)
+// The adaptive benchmarks take the law as their argument: 0 paper, 1 invariant, 2 coupling, 3 stiffness.
 // Standing pose of robot-facts A6 with the contact points on the ground and a
 // small base motion, stepping forward in time.
 #include <benchmark/benchmark.h>
@@ -51,9 +52,13 @@ pb::wblc::RobotInput standInput(const pb::model::Model& m) {
   return in;
 }
 
+const char* const kLaws[] = {"paper", "invariant", "coupling", "stiffness"};
+
 template <class Controller>
-void tickBenchmark(benchmark::State& state, const std::string& config) {
-  Controller c(context(config));
+void tickBenchmark(benchmark::State& state, const std::string& config, const char* law = nullptr) {
+  pb::wblc::CreateContext ctx = context(config);
+  if (law) ctx.config_text += std::string("  law: ") + law + "\n";  // the adaptation section is the file's last
+  Controller c(ctx);
   pb::wblc::RobotInput in = standInput(c.model());
   c.reset(in);
   Eigen::VectorXd tau(c.model().nj);
@@ -72,13 +77,14 @@ void tickBenchmark(benchmark::State& state, const std::string& config) {
 
 void BM_TickFixed(benchmark::State& s) { tickBenchmark<pb::wblc::WblcController>(s, "wblc"); }
 void BM_TickAdaptive(benchmark::State& s) {
-  tickBenchmark<pb::wblc_adaptive::AdaptiveController>(s, "wblc_adaptive");
+  tickBenchmark<pb::wblc_adaptive::AdaptiveController>(s, "wblc_adaptive", kLaws[s.range(0)]);
 }
 
 void BM_Adaptation(benchmark::State& state) {
   const pb::model::Model m = pb::model::buildModelFromUrdfFile(kSrc + "/robots/draco2/draco2.urdf");
   pb::adaptation::Config cfg;
   cfg.zero_eps_d_joints = {"lAnkle", "rAnkle"};
+  cfg.law = static_cast<pb::adaptation::Config::Law>(state.range(0));
   const pb::adaptation::AdaptationModel am(m, cfg, 1e-3);
   pb::adaptation::AdaptationData ad(am);
   pb::adaptation::Snapshot s[2] = {pb::adaptation::Snapshot(m, am), pb::adaptation::Snapshot(m, am)};
@@ -104,7 +110,7 @@ void BM_Adaptation(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_Adaptation)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Adaptation)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TickFixed)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_TickAdaptive)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TickAdaptive)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK_MAIN();

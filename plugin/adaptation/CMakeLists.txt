@@ -12,6 +12,8 @@ add_library(pb_adaptation STATIC
   src/moving_average.cpp
   src/disturbance_estimate.cpp
   src/closed_loop_terms.cpp
+  src/invariant_law.cpp
+  src/stiffness_law.cpp
   src/gain_update.cpp
   src/adapt_gains.cpp)
 target_include_directories(pb_adaptation PUBLIC

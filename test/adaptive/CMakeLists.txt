@@ -2,7 +2,7 @@
 if(NOT TARGET pb_adaptation)
   return()
 endif()
-add_executable(test_adaptive test_adaptation.cpp)
+add_executable(test_adaptive test_adaptation.cpp test_invariance.cpp)
 target_link_libraries(test_adaptive PRIVATE pb_test_alloc_counter pb_adaptation pb_model yaml-cpp GTest::gtest_main)
 target_compile_definitions(test_adaptive PRIVATE PUSHBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # malloc and friends are interposed by test/common/alloc_counter.cpp: export them.

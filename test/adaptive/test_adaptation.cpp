@@ -541,6 +541,8 @@ gate_condition1: false
 gate_condition2: true
 estimate_filter_window: 0.01
 z_filter_window: 0.005
+law: stiffness
+stiffness_length: 0.1
 )");
   const Config c = adaptation::parseConfig(n, "x.yaml");
   EXPECT_EQ(c.disturbance_frame, "torso");
@@ -554,6 +556,11 @@ z_filter_window: 0.005
   EXPECT_TRUE(c.sigma_a);
   EXPECT_FALSE(c.z_terms);
   EXPECT_FALSE(c.gate_condition1);
+  EXPECT_EQ(c.law, Config::Law::Stiffness);
+  EXPECT_DOUBLE_EQ(c.stiffness_length, 0.1);
+  for (const auto& [name, law] : {std::pair{"paper", Config::Law::Paper}, std::pair{"invariant", Config::Law::Invariant},
+                                  std::pair{"coupling", Config::Law::Coupling}})
+    EXPECT_EQ(adaptation::parseConfig(YAML::Load(std::string("law: ") + name), "x.yaml").law, law) << name;
   const AdaptationModel am(tinyModel(), c, 1e-3);
   EXPECT_EQ(am.estimate_filter_length, 10);
   EXPECT_EQ(am.z_filter_length, 5);
@@ -566,6 +573,7 @@ z_filter_window: 0.005
   EXPECT_DOUBLE_EQ(d.eps_d_max, 60);
   EXPECT_DOUBLE_EQ(d.damping_ratio, 1.5);
   EXPECT_TRUE(!d.sigma_a && d.z_terms);
+  EXPECT_EQ(d.law, Config::Law::Paper);  // the paper reproduction's law
   const AdaptationModel ad(tinyModel(), d, 1e-3);
   EXPECT_DOUBLE_EQ(ad.eta_f, 2000.0);
   EXPECT_DOUBLE_EQ(ad.xi_f, 100.0);
@@ -588,6 +596,8 @@ TEST(AdaptationConfig, RejectsBadInputWithOneLineMessages) {
   EXPECT_EQ(msg("xi: .nan"), "cfg.yaml: adaptation.xi: must be finite");
   EXPECT_EQ(msg("z_terms: maybe"), "cfg.yaml: adaptation.z_terms: expected a boolean (true/false/on/off)");
   EXPECT_EQ(msg("[1, 2]"), "cfg.yaml: adaptation.: expected a map");
+  EXPECT_EQ(msg("law: sideways"), "cfg.yaml: adaptation.law: expected paper, invariant, coupling or stiffness");
+  EXPECT_EQ(msg("stiffness_length: 0"), "cfg.yaml: adaptation.stiffness_length: must be > 0");
   const model::Model m = tinyModel();
   Config c;
   c.disturbance_frame = "nope";
@@ -612,26 +622,30 @@ TEST(AdaptGains, AllocationCounterSeesAllocations) {
 }
 
 TEST(AdaptGains, DoesNotAllocate) {
-  GainFixture f;
-  Config cfg = torsoConfig();
-  cfg.z_filter_window = 0.01;
-  AdaptationModel am(f.m, cfg, 1e-3);
-  AdaptationData ad(am);
-  Snapshot s[2] = {Snapshot(f.m, am), Snapshot(f.m, am)};
-  VectorXd q, v;
-  genericState(f.m, q, v, 4);
-  const VectorXd q_des = model::integrate(f.m, q, 0.01 * VectorXd::Ones(f.m.nv), 1.0);
-  Eigen::Matrix3Xd F = Eigen::Matrix3Xd::Random(3, 2), P = Eigen::Matrix3Xd::Random(3, 2);
-  adaptation::PlannedContacts pc{&F, &P, nullptr};
-  std::size_t allocs = 0;
-  for (int k = 0; k < 40; ++k) {
-    if (k >= 5) pbtest::startCountingAllocations();  // after the first full ticks
-    adaptation::evaluateSnapshot(f.m, am, s[k % 2], q, v);
-    adaptation::adaptGains(f.m, am, ad, s[(k + 1) % 2], s[k % 2], q_des, pc, f.kp, f.kd, f.kph, f.kdh);
-    if (k >= 5) allocs += pbtest::stopCountingAllocations();
-    model::integrateInPlace(f.m, q, v, 1e-3);
+  for (Config::Law law : {Config::Law::Paper, Config::Law::Invariant, Config::Law::Coupling, Config::Law::Stiffness}) {
+    GainFixture f;
+    Config cfg = torsoConfig();
+    cfg.z_filter_window = 0.01;
+    cfg.law = law;
+    AdaptationModel am(f.m, cfg, 1e-3);
+    AdaptationData ad(am);
+    Snapshot s[2] = {Snapshot(f.m, am), Snapshot(f.m, am)};
+    VectorXd q, v;
+    genericState(f.m, q, v, 4);
+    const VectorXd q_des = model::integrate(f.m, q, 0.01 * VectorXd::Ones(f.m.nv), 1.0);
+    Eigen::Matrix3Xd F = Eigen::Matrix3Xd::Random(3, 2), P = Eigen::Matrix3Xd::Random(3, 2);
+    adaptation::PlannedContacts pc{&F, &P, nullptr};
+    std::size_t allocs = 0;
+    for (int k = 0; k < 40; ++k) {
+      if (k >= 5) pbtest::startCountingAllocations();  // after the first full ticks
+      adaptation::evaluateSnapshot(f.m, am, s[k % 2], q, v);
+      adaptation::adaptGains(f.m, am, ad, s[(k + 1) % 2], s[k % 2], q_des, pc, f.kp, f.kd, f.kph, f.kdh);
+      if (k >= 5) allocs += pbtest::stopCountingAllocations();
+      model::integrateInPlace(f.m, q, v, 1e-3);
+    }
+    EXPECT_EQ(allocs, 0u) << "law " << static_cast<int>(law);
+    EXPECT_TRUE(ad.F_hat.allFinite());
+    EXPECT_TRUE(ad.kp_h.allFinite() && ad.kd_h.allFinite());
+    EXPECT_GT(ad.z_p.norm(), 0.0) << "law " << static_cast<int>(law) << ": degenerate (z = 0)";
   }
-  EXPECT_EQ(allocs, 0u);
-  EXPECT_TRUE(ad.F_hat.allFinite());
-  EXPECT_TRUE(ad.kp_h.allFinite() && ad.kd_h.allFinite());
 }

@@ -13,7 +13,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <algorithm>
 #include <map>
+#include <regex>
 #include <pushbench/controller_abi.h>
 #include <pushbench/model/model.hpp>
 #include <pushbench/world/world.hpp>
@@ -63,15 +65,22 @@ struct WorldRun {
   std::size_t allocs = 0;
   int ticks = 0;
 
-  WorldRun(const pb_controller_api* a, const std::string& config) : api(a) {
+  Eigen::Vector3d push{0, -20.0, 0};  // on the Torso from 0.35 s
+  std::vector<double> base;            // world base position and orientation (w, x, y, z) of every tick
+
+  // `config` names robots/draco2/<config>.yaml; `config_text`, if given,
+  // replaces that file's text (the path still resolves `base:`).
+  WorldRun(const pb_controller_api* a, const std::string& config, const std::string& urdf = kUrdf,
+           const std::string& config_text = "", const Eigen::Vector3d& push_force = Eigen::Vector3d(0, -20.0, 0))
+      : api(a), push(push_force) {
     pb::world::PhysicsSettings ph;
     pb::world::HarnessSettings hs;
     hs.enabled = true;
     hs.release_time = 0.3;
-    world = std::make_unique<pb::world::World>(kUrdf, ph, hs);
+    world = std::make_unique<pb::world::World>(urdf, ph, hs);
     joint_names = world->jointNames();
     // Stand pose (robot-facts A6) with the contact points on the ground.
-    const pb::model::Model m = pb::model::buildModelFromUrdfFile(kUrdf);
+    const pb::model::Model m = pb::model::buildModelFromUrdfFile(urdf);
     Eigen::VectorXd qm = m.neutral();
     const double leg[5] = {0.0, 0.0, -0.785, 1.3565, 1.0};
     const char* nm[5] = {"HipYaw", "HipRoll", "HipPitch", "Knee", "Ankle"};
@@ -86,8 +95,8 @@ struct WorldRun {
     world->setInitialState(Eigen::Vector3d(0, 0, -zmin), Eigen::Quaterniond::Identity(), qj);
 
     const std::string config_path = kSrc + "/robots/draco2/" + config + ".yaml";
-    const pbtest::AbiCreateInfo create_info(readFile(kUrdf), kUrdf, joint_names, contacts, readFile(config_path),
-                                            config_path);
+    const pbtest::AbiCreateInfo create_info(readFile(urdf), urdf, joint_names, contacts,
+                                            config_text.empty() ? readFile(config_path) : config_text, config_path);
     char err[512] = "";
     ctrl = api->create(create_info.get(), err, sizeof err);
     if (!ctrl) throw std::runtime_error(std::string("create: ") + err);
@@ -142,11 +151,24 @@ struct WorldRun {
     if (st.time >= 0.35) {
       pb::world::ExternalWrench w;
       w.link = "Torso";
-      w.force_world = Eigen::Vector3d(0, -20.0, 0);
+      w.force_world = push;
       world->addExternalWrench(w);
     }
+    for (int k = 0; k < 3; ++k) base.push_back(st.base_position[k]);
+    base.insert(base.end(), {st.base_orientation.w(), st.base_orientation.x(), st.base_orientation.y(),
+                             st.base_orientation.z()});
     world->step();
     ++ticks;
+  }
+
+  // `name` at every tick.
+  std::vector<double> series(const std::string& name) const {
+    const std::size_t stride = tau.size() + tel_names.size();
+    std::vector<double> out;
+    for (std::size_t i = 0; i < tel_names.size(); ++i)
+      if (tel_names[i] == name)
+        for (std::size_t k = 0; k * stride < record.size(); ++k) out.push_back(record[k * stride + tau.size() + i]);
+    return out;
   }
 
   double channel(const std::string& name) const {
@@ -354,4 +376,215 @@ TEST(AdaptivePlugin, PlainWblcConfigUsesTheSiblingAdaptationSection) {
   EXPECT_EQ(r.channel("adapt.ed.lAnkle"), 0.0);
   EXPECT_EQ(r.channel("adapt.ed.rAnkle"), 0.0);
   EXPECT_NEAR(r.channel("adapt.ed.lKnee"), 3.0 * std::sqrt(250.0) - 30.0 + r.channel("adapt.zd.lKnee"), 1e-9);
+}
+
+// ---- invariance in closed loop -----------------------------------------------
+
+namespace {
+
+// robots/draco2/wblc_adaptive.yaml with `law:` appended to its adaptation
+// section (the file's last section).
+std::string adaptiveConfigWithLaw(const std::string& law) {
+  std::string cfg = readFile(kSrc + "/robots/draco2/wblc_adaptive.yaml");
+  if (cfg.find("\nadaptation:") == std::string::npos) throw std::runtime_error("wblc_adaptive.yaml: no adaptation section");
+  return cfg + "  law: " + law + "\n";
+}
+
+// max_k |a_k - b_k| / max_k |a_k| of two series (sign applies to b).
+double seriesRelDiff(const std::vector<double>& a, const std::vector<double>& b, double sign = 1.0) {
+  double diff = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+    diff = std::max(diff, std::abs(a[k] - sign * b[k]));
+    scale = std::max(scale, std::abs(a[k]));
+  }
+  return scale == 0.0 ? diff : diff / scale;
+}
+
+}  // namespace
+
+// Draco2 with both hip-roll axes reversed (`<axis xyz="-1 0 0"/>`; the limits
+// are symmetric and the stand pose has roll 0, so nothing else changes) in
+// the ODE world, pushed by -20 N from 0.35 s. The physics is the same robot:
+// the fixed WBLC and the invariant laws must give the same motion and the
+// same gains; the paper's law must not (its z flips on the hip rolls).
+// Measured over 0.7 s: 1e-13 relative (CoM, gains) under the invariant laws,
+// 0.12 (CoM) and 0.27 (gains) under the paper's; the test asks for the
+// issue's 1e-9 and prints the values.
+TEST(AdaptivePlugin, ReversedHipRollAxesChangeNothingUnderTheInvariantLaws) {
+  std::string urdf = readFile(kUrdf);
+  for (const char* joint : {"<joint name=\"lHipRoll\"", "<joint name=\"rHipRoll\""}) {
+    const auto at = urdf.find(joint);
+    ASSERT_NE(at, std::string::npos);
+    const auto ax = urdf.find("<axis xyz=\"1 0 0\"/>", at);
+    ASSERT_LT(ax, urdf.find("</joint>", at)) << joint;
+    urdf.replace(ax, 19, "<axis xyz=\"-1 0 0\"/>");
+  }
+  const std::string flipped = testing::TempDir() + "/draco2_flipped_hip_roll.urdf";
+  {
+    std::ofstream f(flipped);
+    f << urdf;
+  }
+  Plugin pa("wblc_adaptive");
+  const int ticks = 700;
+  for (const char* law : {"paper", "invariant", "coupling", "stiffness"}) {
+    const std::string cfg = adaptiveConfigWithLaw(law);
+    WorldRun a(pa.api, "wblc_adaptive", kUrdf, cfg), b(pa.api, "wblc_adaptive", flipped, cfg);
+    for (int k = 0; k < ticks; ++k) a.tick(), b.tick();
+    double com = 0.0, gains = 0.0, base = seriesRelDiff(a.base, b.base), roll_q = 0.0;
+    for (const char* c : {"com.x", "com.y", "com.z"}) com = std::max(com, seriesRelDiff(a.series(c), b.series(c)));
+    for (const auto& j : a.joint_names)
+      for (const char* g : {"gain.kp_h.", "gain.kd_h."})
+        gains = std::max(gains, seriesRelDiff(a.series(g + j), b.series(g + j)));
+    // The roll torques (and so angles) are mirrored exactly when the controller is invariant.
+    for (std::size_t k = 0; k < static_cast<std::size_t>(ticks); ++k)
+      for (std::size_t j = 0; j < a.joint_names.size(); ++j) {
+        const bool roll = a.joint_names[j].find("HipRoll") != std::string::npos;
+        const std::size_t ia = k * (a.tau.size() + a.tel_names.size()) + j;
+        const std::size_t ib = k * (b.tau.size() + b.tel_names.size()) + j;
+        roll_q = std::max(roll_q, std::abs(a.record[ia] - (roll ? -1.0 : 1.0) * b.record[ib]));
+      }
+    const double zp = a.channel("adapt.zp.lHipRoll");
+    std::printf("[ info ] law %s, reversed hip-roll axes, %d ticks: max rel diff CoM %.2e, base pose %.2e, "
+                "QP gains %.2e, max |tau - D tau'| %.2e N m (z_p lHipRoll %.2f vs %.2f)\n",
+                law, ticks, com, base, gains, roll_q, zp, b.channel("adapt.zp.lHipRoll"));
+    if (std::string(law) == "paper") {
+      EXPECT_GT(gains, 1e-2) << "the paper's law should see the axis convention";
+      EXPECT_GT(com, 1e-9);
+      // Up to the first tick where z_p differs the two runs are identical; there it is exactly negated.
+      const std::vector<double> za = a.series("adapt.zp.lHipRoll"), zb = b.series("adapt.zp.lHipRoll");
+      std::size_t k = 0;
+      while (k < za.size() && za[k] == zb[k]) ++k;
+      ASSERT_LT(k, za.size());
+      EXPECT_NEAR(zb[k], -za[k], 1e-9 * std::abs(za[k])) << "z_p flips on a reversed axis (tick " << k << ")";
+    } else {
+      EXPECT_LE(com, 1e-9) << law;
+      EXPECT_LE(base, 1e-9) << law;
+      EXPECT_LE(gains, 1e-9) << law;
+    }
+  }
+}
+
+namespace {
+
+// "-x" for "x" (and back); "0" stays "0".
+std::string negated(const std::string& x) {
+  if (!x.empty() && x[0] == '-') return x.substr(1);
+  return std::stod(x) == 0.0 ? x : "-" + x;
+}
+
+// Draco2 made exactly left/right symmetric: the torso's CoM and products of
+// inertia put on the sagittal plane, and the right leg replaced by the mirror
+// image of the left one (origins y -> -y, rpy (r, p, y) -> (-r, p, -y), ixy
+// and iyz negated, axes unchanged: the same convention as Draco2's own right
+// leg). The mirror then maps left roll/yaw to minus right roll/yaw.
+std::string symmetricDraco2Urdf() {
+  std::string u = readFile(kUrdf);
+  auto replaceOnce = [&](const std::string& from, const std::string& to) {
+    const auto at = u.find(from);
+    if (at == std::string::npos) throw std::runtime_error("draco2.urdf: '" + from + "' not found");
+    u.replace(at, from.size(), to);
+  };
+  replaceOnce("<origin xyz=\"-0.01339 0.0007535 0.1078\"", "<origin xyz=\"-0.01339 0 0.1078\"");
+  replaceOnce("ixy=\"-9.467e-05\"", "ixy=\"0\"");
+  replaceOnce("iyz=\"-0.0002306\"", "iyz=\"0\"");
+  const auto l0 = u.find("<joint name=\"lHipYaw\""), r0 = u.find("<joint name=\"rHipYaw\""), end = u.find("</robot>");
+  if (l0 == std::string::npos || r0 == std::string::npos || end == std::string::npos || !(l0 < r0 && r0 < end))
+    throw std::runtime_error("draco2.urdf: expected the left leg, then the right leg, then </robot>");
+  std::string leg = u.substr(l0, r0 - l0);
+  leg = std::regex_replace(leg, std::regex("(name|link)=\"l([A-Z])"), "$1=\"r$2");
+  std::string out;
+  const std::regex origin("<origin xyz=\"(\\S+) (\\S+) (\\S+)\" rpy=\"(\\S+) (\\S+) (\\S+)\"");
+  auto it = std::sregex_iterator(leg.begin(), leg.end(), origin);
+  std::size_t last = 0;
+  for (; it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    out += leg.substr(last, static_cast<std::size_t>(m.position(0)) - last);
+    out += "<origin xyz=\"" + m[1].str() + " " + negated(m[2].str()) + " " + m[3].str() + "\" rpy=\"" +
+           negated(m[4].str()) + " " + m[5].str() + " " + negated(m[6].str()) + "\"";
+    last = static_cast<std::size_t>(m.position(0) + m.length(0));
+  }
+  out += leg.substr(last);
+  for (const char* key : {"ixy", "iyz"}) {
+    const std::regex r(std::string(key) + "=\"(\\S+?)\"");
+    std::string res;
+    std::size_t at = 0;
+    for (auto i = std::sregex_iterator(out.begin(), out.end(), r); i != std::sregex_iterator(); ++i) {
+      res += out.substr(at, static_cast<std::size_t>(i->position(0)) - at) + key + "=\"" + negated((*i)[1].str()) + "\"";
+      at = static_cast<std::size_t>(i->position(0) + i->length(0));
+    }
+    out = res + out.substr(at);
+  }
+  return u.substr(0, r0) + out + u.substr(end);
+}
+
+}  // namespace
+
+// The symmetric Draco2 in the ODE world pushed by +20 N and by -20 N along y:
+// under an invariant law the two runs are mirror images (CoM y negated, the
+// gains of each joint equal to those of its mirror joint), under the paper's
+// they are not. ODE and the QP process left before right in both runs, so the
+// mirror holds to rounding, not bit for bit: measured 7e-14 relative for the
+// fixed WBLC (the world's own tolerance) and 6e-14..3e-12 for the invariant
+// laws over 0.7 s, so all are held to the issue's 1e-9.
+TEST(AdaptivePlugin, MirroredPushOnASymmetricRobotGivesMirroredMotionAndGains) {
+  const std::string sym = testing::TempDir() + "/draco2_symmetric.urdf";
+  {
+    std::ofstream f(sym);
+    f << symmetricDraco2Urdf();
+  }
+  // The generated model is symmetric: every left link and joint has its mirror.
+  {
+    const pb::model::Model m = pb::model::buildModelFromUrdfFile(sym);
+    Eigen::VectorXd q = m.neutral();
+    pb::model::Data d(m);
+    pb::model::forwardKinematics(m, d, q, Eigen::VectorXd::Zero(m.nv));
+    pb::model::centerOfMass(m, d);
+    EXPECT_LT(std::abs(d.com.y()), 1e-15);
+    for (const char* f : {"FootFront", "FootBack"}) {
+      const Eigen::Vector3d l = pb::model::framePlacement(m, d, m.frameId(std::string("l") + f)).translation();
+      const Eigen::Vector3d r = pb::model::framePlacement(m, d, m.frameId(std::string("r") + f)).translation();
+      EXPECT_LT((l - Eigen::Vector3d(r.x(), -r.y(), r.z())).norm(), 1e-15) << f;
+    }
+  }
+  Plugin pa("wblc_adaptive"), pf("wblc_fixed");
+  const int ticks = 700;
+  auto mirrorDiff = [&](const WorldRun& a, const WorldRun& b, double& com, double& gains) {
+    com = std::max({seriesRelDiff(a.series("com.x"), b.series("com.x")),
+                    seriesRelDiff(a.series("com.y"), b.series("com.y"), -1.0),
+                    seriesRelDiff(a.series("com.z"), b.series("com.z"))});
+    gains = 0.0;
+    for (const auto& j : a.joint_names) {
+      std::string mj = j;
+      mj[0] = j[0] == 'l' ? 'r' : 'l';
+      for (const char* g : {"gain.kp_h.", "gain.kd_h."})
+        gains = std::max(gains, seriesRelDiff(a.series(g + j), b.series(g + mj)));
+    }
+  };
+  double world_tol = 0.0;
+  {
+    WorldRun a(pf.api, "wblc", sym, "", Eigen::Vector3d(0, 20.0, 0)), b(pf.api, "wblc", sym, "", Eigen::Vector3d(0, -20.0, 0));
+    for (int k = 0; k < ticks; ++k) a.tick(), b.tick();
+    double gains = 0.0;
+    mirrorDiff(a, b, world_tol, gains);
+    std::printf("[ info ] wblc_fixed, symmetric Draco2, +-20 N: max rel mirror diff CoM %.2e\n", world_tol);
+    EXPECT_LT(world_tol, 1e-9) << "the world itself is not mirror-symmetric";
+  }
+  for (const char* law : {"paper", "invariant", "coupling", "stiffness"}) {
+    const std::string cfg = adaptiveConfigWithLaw(law);
+    WorldRun a(pa.api, "wblc_adaptive", sym, cfg, Eigen::Vector3d(0, 20.0, 0));
+    WorldRun b(pa.api, "wblc_adaptive", sym, cfg, Eigen::Vector3d(0, -20.0, 0));
+    for (int k = 0; k < ticks; ++k) a.tick(), b.tick();
+    double com = 0.0, gains = 0.0;
+    mirrorDiff(a, b, com, gains);
+    std::printf("[ info ] law %s, symmetric Draco2, +-20 N: max rel mirror diff CoM %.2e, QP gains %.2e "
+                "(z_p lHipRoll %.2f, mirror rHipRoll %.2f)\n",
+                law, com, gains, a.channel("adapt.zp.lHipRoll"), b.channel("adapt.zp.rHipRoll"));
+    const double tol = 1e-9;
+    if (std::string(law) == "paper") {
+      EXPECT_GT(gains, 1e-3) << "the paper's law should answer the two sides differently";
+    } else {
+      EXPECT_LE(com, tol) << law;
+      EXPECT_LE(gains, tol) << law;
+    }
+  }
 }

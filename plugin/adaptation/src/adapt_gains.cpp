@@ -11,8 +11,26 @@ void adaptGains(const model::Model& model, const AdaptationModel& am, Adaptation
   if (prev.valid && cur.valid) {
     estimateDisturbance(am, ad, prev, cur, contacts);
     ad.F_hat_filtered = ad.estimate_filter.push(ad.F_hat);
-    linearisationGains(model, am, ad, prev, q_des);
-    closedLoopTerms(am, ad, prev);
+    switch (am.config.law) {
+      case Config::Law::Paper:
+        linearisationGains(model, am, ad, prev, q_des);
+        closedLoopTerms(am, ad, prev);
+        break;
+      case Config::Law::Invariant:
+        invariantLinearisationGains(model, am, ad, prev, q_des);
+        closedLoopTerms(am, ad, prev);
+        // The sign fixed by construction: the coupling is always read as destabilising.
+        ad.z_p = ad.z_p.cwiseAbs();
+        ad.z_d = ad.z_d.cwiseAbs();
+        break;
+      case Config::Law::Coupling:
+        invariantLinearisationGains(model, am, ad, prev, q_des);
+        closedLoopTerms(am, ad, prev);
+        break;
+      case Config::Law::Stiffness:
+        stiffnessTerms(am, ad, prev);
+        break;
+    }
     if (!am.config.z_terms) {
       ad.z_p.setZero();
       ad.z_d.setZero();

@@ -54,12 +54,22 @@ Config parseConfig(const YAML::Node& node, const std::string& source) {
       "disturbance_frame", "disturbance_offset", "eta",      "xi",        "eta_tau",
       "xi_tau",            "wn_squared",         "damping_ratio", "eps_p_bounds", "eps_d_bounds",
       "zero_eps_d_joints", "sigma_a",            "z_terms",  "gate_condition1", "gate_condition2",
-      "estimate_filter_window", "z_filter_window"};
+      "estimate_filter_window", "z_filter_window", "law", "stiffness_length"};
   for (const auto& kv : node) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
     if (!known.count(key)) fail(source, key, "unknown key");
     const YAML::Node& v = kv.second;
-    if (key == "disturbance_frame") {
+    if (key == "law") {
+      const std::string law = readString(v, source, key);
+      if (law == "paper") c.law = Config::Law::Paper;
+      else if (law == "invariant") c.law = Config::Law::Invariant;
+      else if (law == "coupling") c.law = Config::Law::Coupling;
+      else if (law == "stiffness") c.law = Config::Law::Stiffness;
+      else fail(source, key, "expected paper, invariant, coupling or stiffness");
+    } else if (key == "stiffness_length") {
+      c.stiffness_length = readFinite(v, source, key);
+      if (c.stiffness_length <= 0.0) fail(source, key, "must be > 0");
+    } else if (key == "disturbance_frame") {
       c.disturbance_frame = readString(v, source, key);
     } else if (key == "disturbance_offset") {
       if (!v.IsSequence() || v.size() != 3) fail(source, key, "expected [x, y, z]");

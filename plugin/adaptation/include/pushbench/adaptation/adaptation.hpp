@@ -16,6 +16,8 @@
 //   estimateDisturbance       eqs. (15)-(17)     disturbance_estimate.cpp
 //   linearisationGains        k^f, k^tau of (20), (24)   closed_loop_terms.cpp
 //   closedLoopTerms           eqs. (22), (25), (27), (28)  closed_loop_terms.cpp
+//   invariantLinearisationGains  laws `invariant`, `coupling`: |q^d - q^P| in (20), (24)  invariant_law.cpp
+//   stiffnessTerms            law `stiffness`: z from F^_t, J_CoM and M_ii  stiffness_law.cpp
 //   updateGains               eq. (35), Conditions 1-3  gain_update.cpp
 //   adaptGains                Algorithm 1 (all of the above)  adapt_gains.cpp
 // Nothing allocates after construction.
@@ -44,6 +46,20 @@ class AdaptationError : public std::runtime_error {
 // Draco values or, where the paper gives none, the authors' reference
 // implementation (docs/adaptation.md, "Defaults").
 struct Config {
+  // How the disturbance is linearised in joint space before (28)
+  // (docs/adaptation.md, "Laws"):
+  //   Paper      k_pi = eta (q^d_i - q^P_i), eq. (20) as printed: a signed
+  //              per-joint factor, so z_i flips with joint i's axis convention.
+  //   Invariant  z_i = eta |q^d_i - q^P_i| |[M^-1 J_t^T A]_ii| = |z_i of the paper|:
+  //              the paper's magnitude, always read as destabilising (stiffens).
+  //   Coupling   k_pi = eta |q^d_i - q^P_i|: the paper's magnitude with the sign
+  //              left to the (axis-invariant) coupling [M^-1 J_t^T A]_ii.
+  //   Stiffness  z_i = [J_CoM^T K_w J_CoM]_ii / M_ii with the world-frame
+  //              stiffness K_w = f_h f_h^T / (|f_h| stiffness_length) of the
+  //              estimated horizontal push f_h (no joint-coordinate factor).
+  enum class Law { Paper, Invariant, Coupling, Stiffness };
+  Law law = Law::Paper;
+  double stiffness_length = 0.005;  // [m] law Stiffness: deflection at which K_w would hold f_h
   // Disturbance point r_t (eq. 17) and its Jacobian J_t (eq. 28): a model
   // frame (URDF link) plus an offset in that frame. "" = the root link.
   std::string disturbance_frame;
@@ -187,6 +203,15 @@ void linearisationGains(const model::Model& model, const AdaptationModel& amodel
 
 // (22), (25), (27), (28) with the gains in adata.kp_f ... kd_tau: Ks_p, Ks_d, G, z_p, z_d.
 void closedLoopTerms(const AdaptationModel& amodel, AdaptationData& adata, const Snapshot& prev);
+
+// Laws Invariant and Coupling: k^f, k^tau as (20)/(24) but with |q^d_i - q^P_i|
+// (then closedLoopTerms as for the paper; Invariant then takes |z|).
+void invariantLinearisationGains(const model::Model& model, const AdaptationModel& amodel, AdaptationData& adata,
+                                 const Snapshot& prev, const Eigen::Ref<const Eigen::VectorXd>& q_des);
+
+// Law Stiffness: z_pi = [J_CoM^T K_w J_CoM]_ii / M_ii with K_w from adata.F_hat_filtered,
+// z_di = xi dt z_pi (Ks_p = [K_w J_CoM; 0] kept for logging).
+void stiffnessTerms(const AdaptationModel& amodel, AdaptationData& adata, const Snapshot& prev);
 
 // (35), Conditions 1-3 and the update k^h = k^h_nom + eps, from adata.z_p_used,
 // z_d_used. Gains are per actuated joint in model joint order [nj].
