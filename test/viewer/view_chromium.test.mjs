@@ -182,6 +182,42 @@ test('replay: the clock runs at wall time x speed while playing and stops at the
   assert.equal(c[2], false);
 });
 
+// A binary STL box of size [sx, sy, sz] centred on the origin.
+function stlBox([sx, sy, sz]) {
+  const v = (i) => [(i & 1 ? 0.5 : -0.5) * sx, (i & 2 ? 0.5 : -0.5) * sy, (i & 4 ? 0.5 : -0.5) * sz];
+  const quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+  const tris = quads.flatMap(([a, b, c, d]) => [[a, b, c], [a, c, d]]);
+  const buf = Buffer.alloc(84 + 50 * tris.length);
+  buf.writeUInt32LE(tris.length, 80);
+  tris.forEach((t, k) => {
+    let o = 84 + 50 * k + 12;  // normal left 0: computed by the loader's consumer
+    for (const i of t) for (const c of v(i)) { buf.writeFloatLE(c, o); o += 4; }
+  });
+  return buf;
+}
+
+test('a URDF with an STL mesh (package:// path): the mesh is inlined, loaded and drawn', async () => {
+  const pkg = join(out, 'meshrobot');
+  mkdirSync(join(pkg, 'meshes'), { recursive: true });
+  writeFileSync(join(pkg, 'meshes', 'torso.stl'), stlBox([0.15, 0.25, 0.6]));
+  const urdf = readFileSync(join(src, 'robots', 'draco2', 'draco2.urdf'), 'utf8');
+  const visual = '<geometry><box size="0.15 0.25 0.3"/></geometry>';
+  assert.ok(urdf.includes(visual), 'the Torso visual of draco2.urdf');
+  // Only the first occurrence (the visual; the collision box follows it).
+  writeFileSync(join(pkg, 'draco2_mesh.urdf'), urdf.replace(visual, '<geometry><mesh filename="package://meshrobot/meshes/torso.stl"/></geometry>'));
+  const page = join(out, 'mesh.html');
+  sh(['view', join(cmp, 'wblc_fixed'), '--robot', join(pkg, 'draco2_mesh.urdf'), '--out', page]);
+  const prim = (await show(single, 't=0.2', 'primitive_torso.png')).st.views[0].runs[0];
+  const { st, img } = await show(page, 't=0.2', 'mesh_torso.png');
+  const r = st.views[0].runs[0];
+  assert.deepEqual(r.meshes, { loaded: 1, failed: [] });
+  // The mesh torso is 0.3 m taller than the box it replaces, centred at the same place: the
+  // robot's top rises by 0.15 m (upright at this time).
+  const rise = r.world.max[2] - prim.world.max[2];
+  assert.ok(Math.abs(rise - 0.15) < 0.01, `top rose by ${rise} m, expected 0.15 m`);
+  assertRobotDrawn(st, img, st.views[0], r);
+});
+
 test('served on 127.0.0.1: the same page over HTTP', async () => {
   const server = spawn(pushbench, ['view', cmp, '--port', '0', '--rate', String(RATE)], { cwd: src, stdio: ['ignore', 'pipe', 'pipe'] });
   try {

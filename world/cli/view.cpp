@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -142,9 +143,15 @@ std::string buildPage(const std::vector<fs::path>& dirs, const std::string& robo
   std::string page = readFile(findViewerPage());
   const std::size_t at = page.find(kDataMarker);
   if (at == std::string::npos) throw HostError("viewer.html: no data marker (rebuild the viewer)");
+  // Runs are named by their folder, or parent/folder where folder names repeat (sweep runs).
+  std::vector<std::string> labels;
+  for (const auto& d : dirs) labels.push_back(fs::absolute(d).lexically_normal().filename().string());
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    if (std::count(labels.begin(), labels.end(), fs::absolute(dirs[i]).lexically_normal().filename().string()) > 1)
+      labels[i] = fs::absolute(dirs[i]).lexically_normal().parent_path().filename().string() + "/" + labels[i];
   std::string data = "{\"version\":1,\"runs\":[";
   for (std::size_t i = 0; i < dirs.size(); ++i) {
-    const pb::host::RunForView run = pb::host::describeRun(dirs[i], robot);
+    const pb::host::RunForView run = pb::host::describeRun(dirs[i], robot, labels[i]);
     const auto log = pb::host::openRunLog(dirs[i]);
     const std::string traj = pb::host::encodeTrajectory(*log, run.run_json, run.control_period, opt);
     const std::string urdf = readFile(run.urdf_path);

@@ -2,18 +2,18 @@
 // sheet, src/style.css and the esbuild bundle of src/main.js inlined.
 //   node build.mjs --modules DIR/node_modules --out DIR/viewer.html
 import { readFileSync, writeFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { parseArgs } from 'node:util';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const { values } = parseArgs({ options: { modules: { type: 'string' }, out: { type: 'string' } } });
-const modules = values.modules ?? join(here, 'node_modules');
+const modules = resolve(values.modules ?? join(here, 'node_modules'));
 if (!values.out) {
   console.error('build.mjs: --out FILE is required');
   process.exit(2);
 }
-const esbuild = await import(join(modules, 'esbuild', 'lib', 'main.js'));
+const esbuild = await import(pathToFileURL(join(modules, 'esbuild', 'lib', 'main.js')).href);
 const result = await esbuild.build({
   entryPoints: [join(here, 'src', 'main.js')],
   bundle: true,

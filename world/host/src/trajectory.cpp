@@ -100,11 +100,6 @@ std::string encodeTrajectory(const LogReader& log, const std::string& run_json, 
 
   // The channels, plus the total disturbance force (what a force estimate is
   // compared with) as a derived plotted channel.
-  struct Channel {
-    std::string name;
-    std::vector<double> values;  // per tick
-  };
-  std::vector<Channel> chans;
   const auto& names = log.channels();
   std::vector<double> total[3];
   bool any_dist = false;
@@ -139,6 +134,10 @@ std::string encodeTrajectory(const LogReader& log, const std::string& run_json, 
         if (std::isnan(v[k])) continue;
         mn = std::min(mn, v[k]);
         mx = std::max(mx, v[k]);
+      }
+      if (mn > mx) {  // NaN throughout the interval
+        lo[f] = hi[f] = std::numeric_limits<float>::quiet_NaN();
+        continue;
       }
       // Rounded outwards so that the f32 band still contains every f64 value.
       lo[f] = static_cast<float>(mn);
@@ -181,10 +180,11 @@ std::string encodeTrajectory(const LogReader& log, const std::string& run_json, 
   return out + header + payload;
 }
 
-RunForView describeRun(const fs::path& dir, const std::string& robot_override) {
+RunForView describeRun(const fs::path& dir, const std::string& robot_override, const std::string& label) {
   RunForView r;
   r.dir = dir;
-  r.label = fs::absolute(dir).lexically_normal().filename().string();
+  r.label = label;
+  if (r.label.empty()) r.label = fs::absolute(dir).lexically_normal().filename().string();
   if (r.label.empty()) r.label = fs::absolute(dir).lexically_normal().parent_path().filename().string();
   const fs::path sc_file = dir / "scenario.yaml", sum_file = dir / "summary.json";
   const std::string sc_text = readText(sc_file);
@@ -306,8 +306,11 @@ std::vector<fs::path> runFoldersOf(const fs::path& path) {
     if (fs::is_regular_file(s / "log.csv", ec)) {
       out.push_back(s);
     } else {
+      std::vector<fs::path> inner;
       for (const auto& d : fs::directory_iterator(s, ec))
-        if (d.is_directory() && fs::is_regular_file(d.path() / "log.csv", ec)) out.push_back(d.path());
+        if (d.is_directory() && fs::is_regular_file(d.path() / "log.csv", ec)) inner.push_back(d.path());
+      std::sort(inner.begin(), inner.end());
+      out.insert(out.end(), inner.begin(), inner.end());
     }
   }
   if (out.empty()) throw HostError(path.string() + ": no run folder (with a log.csv) in it");

@@ -121,18 +121,26 @@ class RunScene {
     this.group = new THREE.Group();
     const loader = new URDFLoader(manager);
     loader.packages = (pkg) => 'package://' + pkg;  // keep names as written: the mesh table's keys
-    this.robot = loader.parse(run.urdf, '');
-    this.materials = [];
-    this.robot.traverse((o) => {
-      if (!o.isMesh) return;
-      const solid = o.material.clone();
-      if (solid.color && solid.color.r === 1 && solid.color.g === 1 && solid.color.b === 1) solid.color.setHex(ROBOT_DEFAULT);
-      const ghost = new THREE.MeshLambertMaterial({
-        color: run.color, transparent: true, opacity: 0.35, depthWrite: false, polygonOffset: true, polygonOffsetFactor: -2,
-      });
-      this.materials.push({ mesh: o, solid, ghost });
-      o.material = solid;
+    const defaultMesh = loader.defaultMeshLoader.bind(loader);
+    this.meshes = { loaded: 0, failed: [] };
+    loader.loadMeshCb = (path, mgr, material, done) => defaultMesh(path, mgr, material, (obj, err) => {
+      if (obj) {
+        ++this.meshes.loaded;
+        obj.traverse((o) => {
+          if (!o.isMesh) return;
+          // STL files often carry zero normals: shade from the geometry instead.
+          const n = o.geometry?.attributes?.normal;
+          if (o.geometry && (!n || n.array.every((x) => x === 0))) o.geometry.computeVertexNormals();
+          this.adopt(o);
+        });
+      } else {
+        this.meshes.failed.push(`${path}: ${err?.message ?? err ?? 'no loader for this file type'}`);
+      }
+      done(obj, err);
     });
+    this.materials = [];
+    this.robot = loader.parse(run.urdf, '');
+    this.robot.traverse((o) => { if (o.isMesh) this.adopt(o); });
     this.group.add(this.robot);
     this.joints = Object.keys(this.robot.joints).filter((j) => traj.get('q.' + j));
 
@@ -188,7 +196,21 @@ class RunScene {
     this.group.add(this.support, this.supportFill);
   }
 
+  // A visual mesh of the robot gets a solid and a ghost material (overlay mode).
+  adopt(mesh) {
+    if (this.materials.some((m) => m.mesh === mesh)) return;
+    const src = Array.isArray(mesh.material) ? mesh.material[0] : mesh.material;
+    const solid = src ? src.clone() : new THREE.MeshPhongMaterial();
+    if (solid.color && solid.color.r === 1 && solid.color.g === 1 && solid.color.b === 1) solid.color.setHex(ROBOT_DEFAULT);
+    const ghost = new THREE.MeshLambertMaterial({
+      color: this.run.color, transparent: true, opacity: 0.35, depthWrite: false, polygonOffset: true, polygonOffsetFactor: -2,
+    });
+    this.materials.push({ mesh, solid, ghost });
+    mesh.material = this.ghosted ? ghost : solid;
+  }
+
   setGhost(ghost) {
+    this.ghosted = ghost;
     for (const m of this.materials) m.mesh.material = ghost ? m.ghost : m.solid;
   }
 
@@ -445,7 +467,9 @@ function main() {
     makeEnvironment(s, r.info);
     return s;
   });
-  let mode = runs.length > 1 && params.get('mode') === 'overlay' ? 'overlay' : 'side';
+  // Side by side by default, overlaid past four runs (a sweep) or when asked.
+  let mode = params.get('mode') === 'overlay' || (runs.length > 4 && params.get('mode') !== 'side') ? 'overlay' : 'side';
+  if (runs.length === 1) mode = 'side';
 
   const [t0, t1] = commonSpan(runs);
   const clock = new Playback(t0, t1, { speed: Number(params.get('speed')) || 1, t: Number(params.get('t')) || t0 });
@@ -602,6 +626,8 @@ function main() {
           return {
             run: i,
             robot: boxOf(corners),
+            world: { min: b.min.toArray(), max: b.max.toArray() },
+            meshes: rs.meshes,
             pushes: frameState[i].pushes.map((p) => p.visible
               ? { index: p.index, visible: true, force: p.force, box: boxOf([project(new THREE.Vector3(...p.at), cam, v.rect), project(new THREE.Vector3(...p.from), cam, v.rect)]) }
               : { index: p.index, visible: false, force: p.force }),
@@ -636,8 +662,14 @@ function main() {
 
   drawLabels();
   render();
-  updateStatus();
   window.pbClock = clock;  // the replay clock, for the tests
+  // Meshes load asynchronously (from the page's data URLs): the status waits for them.
+  if (runs.some((r) => Object.keys(r.meshes).length)) {
+    manager.onLoad = () => { render(); updateStatus(); };
+    manager.onError = (url) => fail(`cannot load mesh ${url}`);
+  } else {
+    updateStatus();
+  }
   if (testMode) return;
   if (params.get('play') === '1') clock.play();
   let last = performance.now();

@@ -58,7 +58,7 @@ std::string encodeTrajectory(const LogReader& log, const std::string& run_json, 
 // One run folder (docs/cli.md `run`) ready for the viewer.
 struct RunForView {
   std::filesystem::path dir;
-  std::string label;        // the folder name
+  std::string label;        // the name shown on the page
   std::string urdf_path;    // the robot's URDF, absolute
   std::string run_json;     // the header's "run" object
   double control_period = 0;
@@ -68,8 +68,10 @@ struct RunForView {
 // if not empty, else the first existing of: the robot summary.json records,
 // the scenario's robot resolved against the folder of the scenario file the
 // run was made from (summary.json "scenario.file"), then against `dir`.
-// Throws HostError naming the file and the problem.
-RunForView describeRun(const std::filesystem::path& dir, const std::string& robot_override = "");
+// `label` names the run on the page (default: the folder name). Throws
+// HostError naming the file and the problem.
+RunForView describeRun(const std::filesystem::path& dir, const std::string& robot_override = "",
+                       const std::string& label = "");
 
 // The run folders `path` stands for: itself if it holds a log, else (a
 // `compare` or `sweep` folder) its sub-folders holding a log, depth first in
