@@ -307,8 +307,10 @@ TEST(Compare, EachControllerInItsOwnProcess) {
   EXPECT_NE(csv.find("\npbtest_segfault,crashed,0.02,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("killed by SIGSEGV at t=0.020 s"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\npbtest_nan,failed,"), std::string::npos) << csv;
-  for (const char* f : {"com_x.svg", "com_y.svg", "com_z.svg", "force_estimate.svg"})
-    EXPECT_EQ(slurp(out / f).rfind("<svg ", 0), 0u) << f;
+  for (const char* f : {"com_x.svg", "com_y.svg", "com_z.svg"}) EXPECT_EQ(slurp(out / f).rfind("<svg ", 0), 0u) << f;
+  // No controller here publishes a force estimate: no (empty) estimate plot, and no link to one.
+  EXPECT_FALSE(fs::exists(out / "force_estimate.svg"));
+  EXPECT_EQ(slurp(out / "compare.md").find("force_estimate.svg"), std::string::npos);
   EXPECT_NE(slurp(out / "compare.md").find("| joint_pd | completed |"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "joint_pd" / "log.csv"));
 }

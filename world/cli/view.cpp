@@ -101,7 +101,8 @@ fs::path findViewerPage() {
 }
 
 // Mesh files a URDF names, keyed by the filename attribute as written:
-// package://PKG/rest is looked up in a folder PKG above the URDF, a relative
+// package://PKG/rest is looked up in the nearest folder named PKG at or above
+// the URDF's folder, or a folder PKG inside one of those; a relative
 // path against the URDF's folder.
 std::map<std::string, std::string> meshesOf(const std::string& urdf_text, const fs::path& urdf) {
   std::map<std::string, std::string> out;

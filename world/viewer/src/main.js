@@ -437,11 +437,18 @@ class Plots {
       cursor.style.cssText = 'position:absolute;top:0;bottom:0;width:1px;background:#000;pointer-events:none';
       u.over.append(cursor);
       u.over.addEventListener('click', (e) => onSeek(u.posToVal(e.offsetX, 'x')));
-      this.plots.push({ u, cursor, title: spec.title, series: spec.series.length });
+      this.plots.push({ u, box, cursor, title: spec.title, series: spec.series.length });
     }
   }
   setTime(t) {
-    for (const p of this.plots) p.cursor.style.left = `${p.u.valToPos(t, 'x')}px`;
+    for (const p of this.plots) {
+      const x = p.u.valToPos(t, 'x');
+      p.cursor.style.display = x >= 0 && x <= p.u.over.clientWidth ? '' : 'none';  // outside a zoomed range
+      p.cursor.style.left = `${x}px`;
+    }
+  }
+  resize() {
+    for (const p of this.plots) p.u.setSize({ width: Math.max(300, p.box.clientWidth - 4), height: 170 });
   }
 }
 
@@ -649,7 +656,7 @@ function main() {
   followBox.addEventListener('change', () => { follow = followBox.checked; lastFollow = controls.target.clone(); render(); });
   modeSel.addEventListener('change', () => { mode = modeSel.value; views = layout(); drawLabels(); render(); });
   controls.addEventListener('change', () => { if (!clock.playing) render(); });
-  window.addEventListener('resize', () => { drawLabels(); render(); });
+  window.addEventListener('resize', () => { plots.resize(); drawLabels(); render(); });
   window.addEventListener('keydown', (e) => {
     if (e.target.tagName === 'SELECT' || e.target.tagName === 'INPUT' && e.target.type !== 'range') return;
     const dt = runs[0].traj.stride * runs[0].traj.controlPeriod;
