@@ -95,6 +95,7 @@ class WalkingGenerator {
   // Forget everything; the next update() is a first tick again.
   void reset();
   // One control tick. The first call latches the feet and the start CoM.
+  // Preconditions (not checked per tick): finite inputs, time non-decreasing.
   const WalkingReference& update(const WalkingInput& in);
 
   const WalkingReference& reference() const { return ref_; }
