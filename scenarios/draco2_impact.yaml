@@ -4,7 +4,9 @@
 # settling time after the hit (band in docs/scenarios.md); run long enough to settle.
 description: Draco2 - stand, -700 N lateral impact on the Torso for 0.01 s at t = 10 s (paper 4.1.3)
 robot: ../robots/draco2/draco2.urdf
-controller_config: ../robots/draco2/wblc.yaml
+# The `paper` configuration (docs/wblc.md); the `stiff` one:
+#   --set controller_config=../robots/draco2/wblc.yaml
+controller_config: ../robots/draco2/paper/wblc.yaml
 controller:
   reference:
     com:

@@ -5,7 +5,9 @@
 #   pushbench sweep scenarios/draco2_push_stand.yaml --set disturbances.0.force=[0,-10,0],[0,-12,0],...
 description: Draco2 - stand, -12 N lateral push on the Torso in [10, 15] s (paper 4.1.1)
 robot: ../robots/draco2/draco2.urdf
-controller_config: ../robots/draco2/wblc.yaml
+# The `paper` configuration (docs/wblc.md); the `stiff` one:
+#   --set controller_config=../robots/draco2/wblc.yaml
+controller_config: ../robots/draco2/paper/wblc.yaml
 controller:
   reference:
     com:

@@ -1,31 +1,25 @@
 #!/usr/bin/env python3
-"""Write docs/results.md from the runs scripts/results made (sweeps + compares).
+"""docs/results.md from the runs of scripts/results.
 
-Usage: results_report.py RUNS_DIR OUT_MD
-Reads RUNS_DIR/sweep-<exp>-<config>/sweep.csv, RUNS_DIR/compare-<exp>/compare.csv and the
-compare runs' summary.json; copies the compare SVG figures to docs/figures/.
+  results_report.py RUNS OUT_MD            write the report (appends docs/results_reading.md)
+  results_report.py --survived CSV LABEL   print LABEL's threshold from a threshold.csv
+
+No timings go into the report, so a rerun that changes only timings leaves it unchanged.
 """
 import csv
-import json
 import math
 import os
-import shutil
 import sys
 
-EXPERIMENTS = [  # (key, title, paper section)
-    ("push_stand", "push while standing", "4.1.1"),
-    ("push_swing", "push while swinging the CoM", "4.1.2"),
-    ("impact", "impact while standing", "4.1.3"),
-    ("push_stand_draco_qp", "push while standing, Draco QP weights", "4.1.1"),
-]
-CONFIGS = [("fixed", "wblc_fixed"), ("z_off", "wblc_adaptive, z terms off"), ("adaptive", "wblc_adaptive")]
-# Lee et al. 2021, Table 1 and Section 4.1 (see docs/paper-notes in the seed material).
+# The paper's Table 1 and Section 4.1 figures (Lee et al. 2021), -y pushes only.
 PAPER = {
-    "push_stand": {"fixed": 13, "adaptive": 17, "iae": (1.389, 1.208)},
-    "push_swing": {"fixed": 11, "adaptive": 16, "iae": (1.479, 1.153)},
-    "push_stand_draco_qp": {"fixed": 13, "adaptive": 17, "iae": (1.389, 1.208)},
-    "impact": {"fixed": 1300, "adaptive": 1900, "iae": (0.954, 0.712), "settling": (9.61, 5.90)},
+    "stand": {"fixed": 13, "adaptive": 17, "ratio": 130.7, "iae": (1.389, 1.208)},
+    "swing": {"fixed": 11, "adaptive": 16, "ratio": 145.5, "iae": (1.479, 1.153)},
+    "impact": {"fixed": 1300, "adaptive": 1900, "ratio": 146.2, "iae": (0.954, 0.712)},
 }
+PAPER_SETTLING_1300 = (9.61, 5.90)
+PAPER_DMAX_12 = (0.0835, 0.0709)
+LABELS = {"wblc_fixed": "fixed", "wblc_adaptive": "adaptive"}
 
 
 def num(x):
@@ -40,139 +34,163 @@ def fmt(x, spec="{:.4g}"):
     return "n/a" if x is None else spec.format(x)
 
 
-def load_sweep(runs, exp, config):
-    path = os.path.join(runs, f"sweep-{exp}-{config}", "sweep.csv")
+def pct(a, b):
+    return None if a is None or b in (None, 0) else 100.0 * a / b
+
+
+def threshold(path, label):
+    """(survived, fell, non_monotonic, runs) of one controller in a threshold.csv; None if absent."""
     if not os.path.exists(path):
-        return []
+        return None
+    rows = [r for r in csv.DictReader(open(path)) if r["controller"] == label]
+    if not rows:
+        return None
+    amps = [(float(r["amplitude"]), r["outcome"]) for r in rows]
+    falls = [a for a, o in amps if o != "completed"]
+    fell = min(falls) if falls else math.inf
+    ok = [a for a, o in amps if o == "completed" and a < fell]
+    survived = max(ok) if ok else 0.0
+    nonmono = any(o == "completed" and a > fell for a, o in amps)
+    return survived, fell, nonmono, len(rows)
+
+
+def compare(runs, name):
+    """{label: row} of a compare.csv."""
+    path = os.path.join(runs, "compare-" + name, "compare.csv")
+    if not os.path.exists(path):
+        return {}
+    return {r["controller"]: r for r in csv.DictReader(open(path))}
+
+
+def estimate_ratio(runs, name, label, t0, t1):
+    """Mean filtered estimate F^_y over [t0, t1] divided by the mean true push."""
+    path = os.path.join(runs, "compare-" + name, label, "log.csv")
+    if not os.path.exists(path):
+        return None
     with open(path) as f:
-        rows = list(csv.DictReader(f))
-    for r in rows:
-        r["amp"] = num(r["amplitude"])
-    return sorted(rows, key=lambda r: r["amp"])
+        r = csv.reader(f)
+        head = next(r)
+        it = head.index("time")
+        ie = head.index("tm.est.filt.force.y") if "tm.est.filt.force.y" in head else None
+        idist = [i for i, h in enumerate(head) if h.startswith("dist.") and h.endswith(".force.y")]
+        if ie is None or not idist:
+            return None
+        se = st = 0.0
+        for row in r:
+            t = float(row[it])
+            if t0 <= t <= t1:
+                se += float(row[ie])
+                st += sum(float(row[i]) for i in idist)
+    return se / st if st else None
 
 
-def survived(rows):
-    return [r for r in rows if r["outcome"] == "completed"]
+def settling(row):
+    # Settling is measured after the disturbance ends; a push run ends 1.5 s after
+    # its push, so only the impact runs have one to report.
+    if row.get("outcome") != "completed":
+        return row.get("outcome", "n/a")
+    return fmt(num(row.get("settling_time")), "{:.2f}")
 
 
-def largest_survived(rows):
-    # The largest amplitude below which every run survived (a later survival after a fall is
-    # reported separately: the threshold is not always monotonic).
-    best = None
-    for r in rows:
-        if r["outcome"] != "completed":
-            break
-        best = r["amp"]
-    return best
-
-
-def at(rows, amp):
-    for r in rows:
-        if r["amp"] is not None and amp is not None and abs(r["amp"] - amp) < 1e-9:
-            return r
-    return None
+def cell_threshold(t):
+    if t is None:
+        return "n/a"
+    s, fell, nonmono, _ = t
+    txt = f"{s:g}" + (" (>= max)" if math.isinf(fell) else "")
+    return txt + (" **not monotonic**" if nonmono else "")
 
 
 def main():
+    if sys.argv[1] == "--survived":
+        t = threshold(sys.argv[2], sys.argv[3])
+        print(f"{t[0]:g}" if t else "0")
+        return
     runs, out_md = sys.argv[1], sys.argv[2]
-    fig_dir = os.path.join(os.path.dirname(out_md), "figures")
-    os.makedirs(fig_dir, exist_ok=True)
     L = []
-    L.append("# Results: fixed vs adaptive WBLC on Draco2\n")
-    L.append("Regenerated by `scripts/results` (runs in `runs/results/`); do not edit by hand. "
-             "Every number below comes from `pushbench sweep` / `pushbench compare` runs of the scenarios in "
-             "`scenarios/` on this project's Draco2 model (docs/robots.md), 1 kHz control and physics, "
-             "harness released at 6 s, disturbance on the Torso origin along world −y, window [10, 15] s. "
-             "Three configurations: `wblc_fixed`; `wblc_adaptive` with the z terms forced to zero "
-             "(only the ζ^d re-tuning that eq. (35) performs even without adaptation); `wblc_adaptive`. "
-             "Paper figures: Lee et al. 2021, Table 1 and Section 4.1.\n")
+    w = L.append
+    w("# Results: the paper's Draco experiments on this project's Draco2\n")
+    w("Generated by `scripts/results` (do not edit by hand; the reading at the end is "
+      "`docs/results_reading.md`). Controllers `wblc_fixed` and `wblc_adaptive` in the two "
+      "configurations of docs/wblc.md: **paper** (eq. 4 as printed, the reference's Draco QP weights, "
+      "xi 200, the paper's clamps) and **stiff** (task-space PD, the reference's default QP weights). "
+      "Shortened timeline: harness release 2.5 s, stand-up over [2.5, 4.5] s, disturbance from 5.5 s "
+      "(pushes 5 s long, impacts 0.01 s), IAE (eq. 36) over [5.5, 10.5] s. Thresholds by bisection "
+      "(`pushbench threshold`), to 0.5 N for pushes and 25 N for impacts: the largest amplitude "
+      "survived. The push-while-swinging runs of the paper configuration add the named options "
+      "`qp.force_reference: com_feedforward` and `qp.floating_base_feedforward: true` (a deviation, "
+      "docs/wblc.md: without them the paper regime does not track the sinusoid).\n")
 
-    L.append("## Table 1: largest disturbance survived (amplitude grid of the sweep)\n")
-    L.append("| experiment | " + " | ".join(name for _, name in CONFIGS) +
-             " | ratio adaptive/fixed | paper fixed → adaptive (ratio) |")
-    L.append("|---|" + "---|" * (len(CONFIGS) + 2))
-    thresholds = {}
-    for exp, title, sec in EXPERIMENTS:
-        cells = []
-        for cfg, _ in CONFIGS:
-            rows = load_sweep(runs, exp, cfg)
-            thr = largest_survived(rows)
-            thresholds[(exp, cfg)] = thr
-            later = [r["amp"] for r in survived(rows) if thr is not None and r["amp"] > thr]
-            cell = fmt(thr, "{:.0f} N") if rows else "not run"
-            if later:
-                cell += " (also survived " + ", ".join(f"{a:.0f}" for a in later) + " N)"
-            cells.append(cell)
-        f, a = thresholds[(exp, "fixed")], thresholds[(exp, "adaptive")]
-        ratio = fmt(100 * a / f, "{:.1f} %") if f and a else "n/a"
-        p = PAPER[exp]
-        L.append(f"| {title} ({sec}) | " + " | ".join(cells) + f" | {ratio} | "
-                 f"{p['fixed']} → {p['adaptive']} N ({100 * p['adaptive'] / p['fixed']:.1f} %) |")
-    L.append("")
-
-    L.append("## IAE (eq. 36) and settling time at the fixed controller's largest survived amplitude\n")
-    L.append("| experiment | amplitude | IAE fixed [m s] | IAE z off | IAE adaptive | adaptive/fixed | paper | "
-             "settling fixed [s] | settling adaptive [s] |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
-    for exp, title, sec in EXPERIMENTS:
-        amp = thresholds.get((exp, "fixed"))
-        rs = {cfg: at(load_sweep(runs, exp, cfg), amp) for cfg, _ in CONFIGS}
-        iae = {cfg: (num(r["iae"]) if r and r["outcome"] == "completed" else None) for cfg, r in rs.items()}
-        st = {cfg: (num(r["settling_time"]) if r and r["outcome"] == "completed" else None) for cfg, r in rs.items()}
-        ratio = fmt(100 * iae["adaptive"] / iae["fixed"], "{:.1f} %") if iae["fixed"] and iae["adaptive"] else "n/a"
-        p = PAPER[exp]
-        paper = f"{p['iae'][0]} → {p['iae'][1]} ({100 * p['iae'][1] / p['iae'][0]:.1f} %)"
-        if "settling" in p:
-            paper += f"; settling {p['settling'][0]} → {p['settling'][1]} s"
-        L.append(f"| {title} | {fmt(amp, '{:.0f} N')} | {fmt(iae['fixed'])} | {fmt(iae['z_off'])} | "
-                 f"{fmt(iae['adaptive'])} | {ratio} | {paper} | {fmt(st['fixed'])} | {fmt(st['adaptive'])} |")
-    L.append("")
-
-    L.append("## The nominal experiments side by side (`pushbench compare`)\n")
-    for exp, title, sec in EXPERIMENTS:
-        path = os.path.join(runs, f"compare-{exp}", "compare.csv")  # (no compare for the extra weight set)
-        if not os.path.exists(path):
-            continue
-        L.append(f"### {title} (paper {sec}, `scenarios/draco2_{exp}.yaml`)\n")
-        L.append("| controller | outcome | IAE [m s] | d_max CoM [m] | peak dev [m] | settling [s] | "
-                 "tick median [µs] | tick p99 [µs] | F̂_t mean y [N] (true) |")
-        L.append("|---|---|---|---|---|---|---|---|---|")
-        with open(path) as f:
-            for r in csv.DictReader(f):
-                est = "-"
-                summ = os.path.join(runs, f"compare-{exp}", r["controller"], "summary.json")
-                if os.path.exists(summ):
-                    fe = json.load(open(summ)).get("metrics", {}).get("force_estimate", {})
-                    if fe.get("available"):
-                        est = f"{fmt(num(fe['est_mean'][1]))} ({fmt(num(fe['true_mean'][1]))})"
-                L.append(f"| {r['controller']} | {r['outcome']} | {fmt(num(r['iae']))} | {fmt(num(r['d_max_com']))} | "
-                         f"{fmt(num(r['peak_com_deviation']))} | {fmt(num(r['settling_time']))} | "
-                         f"{fmt(num(r['tick_median_us']), '{:.1f}')} | {fmt(num(r['tick_p99_us']), '{:.0f}')} | {est} |")
-        L.append("")
-        for svg in ("com_y.svg", "force_estimate.svg", "gains_wblc_adaptive.svg"):
-            src = os.path.join(runs, f"compare-{exp}", svg)
-            if os.path.exists(src):
-                dst = f"{exp}_{svg}"
-                shutil.copyfile(src, os.path.join(fig_dir, dst))
-                L.append(f"![{exp} {svg}](figures/{dst})")
-        L.append("")
-
-    L.append("## All sweep runs\n")
-    for exp, title, sec in EXPERIMENTS:
-        for cfg, name in CONFIGS:
-            rows = load_sweep(runs, exp, cfg)
-            if not rows:
+    for cfg in ("paper", "stiff"):
+        w(f"## Table 1, {cfg} configuration\n")
+        w("| experiment | side | fixed [N] | adaptive [N] | ratio | paper fixed / adaptive / ratio |")
+        w("|---|---|---|---|---|---|")
+        for exp, key in (("push, stand", "stand"), ("push, swing", "swing"), ("impact, stand", "impact")):
+            for side, tag in (("-y", "neg"), ("+y", "pos")):
+                path = os.path.join(runs, f"threshold-{cfg}-{key}-{tag}", "threshold.csv")
+                tf, ta = threshold(path, "wblc_fixed"), threshold(path, "wblc_adaptive")
+                if tf is None and ta is None:
+                    continue
+                ratio = pct(ta[0] if ta else None, tf[0] if tf else None)
+                p = PAPER[key]
+                paper = f"{p['fixed']} / {p['adaptive']} / {p['ratio']} %" if tag == "neg" else "(not reported)"
+                w(f"| {exp} | {side} | {cell_threshold(tf)} | {cell_threshold(ta)} | {fmt(ratio, '{:.1f} %')} | {paper} |")
+        w("")
+        w("IAE (eq. 36) [m s], fixed -> adaptive (ratio), at the paper's amplitudes and at this "
+          "project's fixed-controller threshold; settling time [s] after the impact (band of docs/cli.md).\n")
+        w("| run | fixed IAE | adaptive IAE | ratio | fixed d_max [m] | adaptive d_max [m] | settling fixed -> adaptive [s] | outcome fixed / adaptive | paper |")
+        w("|---|---|---|---|---|---|---|---|---|")
+        rows = [("stand-12", "push, stand, -12 N (4.1.1)", f"d_max {PAPER_DMAX_12[0]} -> {PAPER_DMAX_12[1]} m"),
+                ("stand-p12", "push, stand, +12 N", ""),
+                ("stand-13", "push, stand, -13 N (paper's fixed threshold)", "IAE 1.389 -> 1.208 (86.9 %)"),
+                ("stand-thr", "push, stand, at this fixed threshold", ""),
+                ("swing-11", "push, swing, -11 N (paper's fixed threshold)", "IAE 1.479 -> 1.153 (77.9 %)"),
+                ("swing-thr", "push, swing, at this fixed threshold", ""),
+                ("impact-1300", "impact, -1300 N", "IAE 0.954 -> 0.712 (74.6 %); settling 9.61 -> 5.90 s"),
+                ("impact-thr", "impact, at this fixed threshold", "")]
+        for name, title, paper in rows:
+            c = compare(runs, f"{cfg}-{name}")
+            if not c:
                 continue
-            L.append(f"- {title}, {name}: " + "; ".join(
-                f"{r['amp']:.0f} N {r['outcome']}" + (f" at {num(r['end_time']):.2f} s" if r["outcome"] != "completed" else
-                                                     f" (IAE {fmt(num(r['iae']))})") for r in rows))
-    L.append("")
-    reading = os.path.join(os.path.dirname(out_md), "results_reading.md")  # hand-written interpretation
+            f, a = c.get("wblc_fixed", {}), c.get("wblc_adaptive", {})
+            fi, ai = num(f.get("iae")), num(a.get("iae"))
+            w(f"| {title} | {fmt(fi)} | {fmt(ai)} | {fmt(pct(ai, fi), '{:.1f} %')} | {fmt(num(f.get('d_max_com')))} | "
+              f"{fmt(num(a.get('d_max_com')))} | {settling(f)} -> {settling(a)} | "
+              f"{f.get('outcome', 'n/a')} / {a.get('outcome', 'n/a')} | {paper} |")
+        w("")
+        ef = estimate_ratio(runs, f"{cfg}-stand-12", "wblc_fixed", 6.5, 10.5)
+        ea = estimate_ratio(runs, f"{cfg}-stand-12", "wblc_adaptive", 6.5, 10.5)
+        w(f"Disturbance estimate F^_y (eqs. 15-17, 30 ms display filter) over [6.5, 10.5] s of the "
+          f"-12 N standing push, as a fraction of the true push: {fmt(pct(ea, 1.0), '{:.0f} %')} under "
+          f"wblc_adaptive (the fixed controller logs no estimate{'' if ef is None else ': ' + fmt(pct(ef, 1.0), '{:.0f} %')}); "
+          f"the paper reports about 72 %.\n")
+
+    w("## Ablation: z terms off (paper configuration)\n")
+    w("`wblc_adaptive` with `adaptation.z_terms: off`: only (35)'s re-tuning of the nominal gains "
+      "to zeta^d remains (k_d^h 10 -> 27.4 on every non-ankle joint).\n")
+    tz = threshold(os.path.join(runs, "threshold-paper-zoff-stand-neg", "threshold.csv"), "wblc_adaptive")
+    tf = threshold(os.path.join(runs, "threshold-paper-stand-neg", "threshold.csv"), "wblc_fixed")
+    ta = threshold(os.path.join(runs, "threshold-paper-stand-neg", "threshold.csv"), "wblc_adaptive")
+    w("| | fixed | z off | adaptive |\n|---|---|---|---|")
+    w(f"| push, stand, -y threshold [N] | {cell_threshold(tf)} | {cell_threshold(tz)} | {cell_threshold(ta)} |")
+    cz, cp = compare(runs, "paper-zoff-stand-12"), compare(runs, "paper-stand-12")
+    iz, ip = compare(runs, "paper-zoff-impact-1300"), compare(runs, "paper-impact-1300")
+    g = lambda c, l, k: num(c.get(l, {}).get(k))
+    w(f"| -12 N stand: IAE [m s] | {fmt(g(cp, 'wblc_fixed', 'iae'))} | {fmt(g(cz, 'wblc_adaptive', 'iae'))} | {fmt(g(cp, 'wblc_adaptive', 'iae'))} |")
+    w(f"| -12 N stand: d_max [m] | {fmt(g(cp, 'wblc_fixed', 'd_max_com'))} | {fmt(g(cz, 'wblc_adaptive', 'd_max_com'))} | {fmt(g(cp, 'wblc_adaptive', 'd_max_com'))} |")
+    def settle(c, l):
+        o = c.get(l, {}).get("outcome", "n/a")
+        return fmt(g(c, l, "settling_time"), "{:.2f}") if o == "completed" else o
+    w(f"| -1300 N impact: settling [s] | {settle(ip, 'wblc_fixed')} | {settle(iz, 'wblc_adaptive')} | {settle(ip, 'wblc_adaptive')} |")
+    w("")
+    w("Every run is kept under the output folder of `scripts/results` (threshold runs without their "
+      "`log.csv`): `threshold-*/threshold.md` lists each bisection run, `compare-*/compare.md` each "
+      "fixed-amplitude comparison.\n")
+
+    reading = os.path.join(os.path.dirname(out_md), "results_reading.md")
     if os.path.exists(reading):
-        with open(reading) as f:
-            L.append(f.read())
+        L.append(open(reading).read())
     with open(out_md, "w") as f:
-        f.write("\n".join(L) + "\n")
+        f.write("\n".join(L).rstrip() + "\n")
 
 
 if __name__ == "__main__":
