@@ -19,7 +19,7 @@ import { pathToFileURL } from 'node:url';
 import { Browser, countPixels, decodePng } from './cdp.mjs';
 
 function findChromium() {
-  if (process.env.PB_CHROMIUM) return process.env.PB_CHROMIUM;
+  if (process.env.PB_CHROMIUM) return existsSync(process.env.PB_CHROMIUM) ? process.env.PB_CHROMIUM : null;
   for (const n of ['chromium', 'chromium-browser', 'google-chrome']) {
     const r = spawnSync('sh', ['-c', `command -v ${n}`], { encoding: 'utf8' });
     if (r.status === 0 && r.stdout.trim()) return r.stdout.trim();
