@@ -107,7 +107,13 @@ export class Browser {
       this.proc.kill();
       await Promise.race([gone, new Promise((r) => setTimeout(r, 5000))]);
     }
-    rmSync(this.profile, { recursive: true, force: true, maxRetries: 3 });
+    // Chromium's helper processes may still be writing to the profile for a moment: retry, and a
+    // leftover temporary profile is not a test failure.
+    try {
+      rmSync(this.profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
+    } catch (e) {
+      console.log(`note: could not remove ${this.profile}: ${e.message}`);
+    }
   }
 }
 
