@@ -8,8 +8,9 @@ import { join } from 'node:path';
 import { inflateSync } from 'node:zlib';
 
 export class Browser {
-  static async launch(exe, { width = 1280, height = 900 } = {}) {
-    const profile = mkdtempSync(join(tmpdir(), 'pb-chromium-'));
+  // `profiles`: the folder the temporary browser profile is made in (default the system's).
+  static async launch(exe, { width = 1280, height = 900, profiles = tmpdir() } = {}) {
+    const profile = mkdtempSync(join(profiles, 'pb-chromium-'));
     const proc = spawn(exe, [
       '--headless', '--no-sandbox', '--remote-debugging-pipe', `--user-data-dir=${profile}`,
       '--no-first-run', '--no-default-browser-check', '--disable-extensions', '--disable-dev-shm-usage',

@@ -61,7 +61,8 @@ before(async () => {
     '--out', cmp, '-j', '2']);
   sh(['view', join(cmp, 'wblc_fixed'), '--out', single, '--rate', String(RATE)]);
   sh(['view', cmp, '--out', both, '--rate', String(RATE)]);
-  browser = await Browser.launch(chromium, { width: 1280, height: 900 });
+  // The profile inside the build tree: test runs of different builds never share one.
+  browser = await Browser.launch(chromium, { width: 1280, height: 900, profiles: out });
 });
 after(async () => { if (browser) await browser.close(); });
 
