@@ -19,7 +19,7 @@ import { pathToFileURL } from 'node:url';
 import { Browser, countPixels, decodePng } from './cdp.mjs';
 
 function findChromium() {
-  if (process.env.PB_CHROMIUM) return process.env.PB_CHROMIUM;
+  if (process.env.PB_CHROMIUM) return existsSync(process.env.PB_CHROMIUM) ? process.env.PB_CHROMIUM : null;
   for (const n of ['chromium', 'chromium-browser', 'google-chrome']) {
     const r = spawnSync('sh', ['-c', `command -v ${n}`], { encoding: 'utf8' });
     if (r.status === 0 && r.stdout.trim()) return r.stdout.trim();
@@ -61,7 +61,8 @@ before(async () => {
     '--out', cmp, '-j', '2']);
   sh(['view', join(cmp, 'wblc_fixed'), '--out', single, '--rate', String(RATE)]);
   sh(['view', cmp, '--out', both, '--rate', String(RATE)]);
-  browser = await Browser.launch(chromium, { width: 1280, height: 900 });
+  // The profile inside the build tree: test runs of different builds never share one.
+  browser = await Browser.launch(chromium, { width: 1280, height: 900, profiles: out });
 });
 after(async () => { if (browser) await browser.close(); });
 
