@@ -1,4 +1,5 @@
 # Host side: the ODE world, scenarios, plugin loading, logging and the CLI.
-foreach(sub sim host cli)
+# The viewer page first: the CLI compiles in where it is built.
+foreach(sub viewer sim host cli)
   add_subdirectory(${sub})
 endforeach()

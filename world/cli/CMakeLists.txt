@@ -16,9 +16,22 @@ add_executable(pushbench
   cmd_compare.cpp
   cmd_sweep.cpp
   cmd_list.cpp
-  cmd_model.cpp)
+  cmd_model.cpp
+  cmd_threshold.cpp
+  cmd_view.cpp)
 target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect CLI11::CLI11)
 target_compile_definitions(pushbench PRIVATE PUSHBENCH_VERSION="${PROJECT_VERSION}")
+# `pushbench view` serves its page with cpp-httplib if present (else --static only).
+pkg_check_modules(CPPHTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+if(CPPHTTPLIB_FOUND)
+  target_link_libraries(pushbench PRIVATE PkgConfig::CPPHTTPLIB)
+  target_compile_definitions(pushbench PRIVATE PUSHBENCH_HAVE_HTTPLIB=1)
+else()
+  message(STATUS "pushbench view: libcpp-httplib-dev not found, no server (view --static only)")
+endif()
+if(PUSHBENCH_VIEWER_HTML)
+  target_compile_definitions(pushbench PRIVATE PUSHBENCH_VIEWER_HTML="${PUSHBENCH_VIEWER_HTML}")
+endif()
 set_target_properties(pushbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The plugins are what the host runs: build them with it.
 add_dependencies(pushbench joint_pd wblc_fixed wblc_adaptive)

@@ -55,7 +55,9 @@ void collect(ChildRun& run, int status) {
   }
 }
 
-void runAll(std::vector<ChildRun>& runs, const BatchOptions& o) {
+}  // namespace
+
+void runChildRuns(std::vector<ChildRun>& runs, const BatchOptions& o) {
   std::vector<ChildJob> jobs;
   for (const auto& r : runs) {
     fs::create_directories(r.dir);
@@ -71,16 +73,22 @@ void runAll(std::vector<ChildRun>& runs, const BatchOptions& o) {
   for (std::size_t i = 0; i < runs.size(); ++i) collect(runs[i], jobs[i].status);
 }
 
+std::string controllerLabel(const std::string& controller) {
+  std::string s = fs::path(controller).stem().string();
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
+  return s.empty() ? "controller" : s;
+}
+
+namespace {
+
 // Folder-safe label of a controller argument: "joint_pd", "/x/my.so" -> "my";
 // a repeated one gets "_2", "_3", ...
 std::vector<std::string> labels(const std::vector<std::string>& controllers) {
   std::vector<std::string> out;
   std::map<std::string, int> seen;
   for (const auto& c : controllers) {
-    std::string s = fs::path(c).stem().string();
-    for (char& ch : s)
-      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
-    if (s.empty()) s = "controller";
+    std::string s = controllerLabel(c);
     if (seen[s]++) s += "_" + std::to_string(seen[s]);
     out.push_back(s);
   }
@@ -206,7 +214,7 @@ CompareResult compare(const BatchOptions& o) {
   const auto names = labels(o.controllers);
   for (std::size_t i = 0; i < o.controllers.size(); ++i)
     c.runs.push_back({names[i], o.controllers[i], o.sets, (fs::path(c.out_dir) / names[i]).string(), {}});
-  runAll(c.runs, o);
+  runChildRuns(c.runs, o);
   return c;
 }
 
@@ -233,7 +241,7 @@ SweepResult sweep(const BatchOptions& o) {
       s.runs.push_back({names[c], o.controllers[c], pointSets(s, axes, s.grid[p]), dir, {}});
       s.point_of.push_back(p);
     }
-  runAll(s.runs, o);
+  runChildRuns(s.runs, o);
   rankBest(s);
   return s;
 }

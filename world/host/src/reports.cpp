@@ -53,6 +53,20 @@ std::string compareCsv(const CompareResult& c) {
   return csv;
 }
 
+// The disturbance windows, shaded behind every time plot.
+std::vector<Band> pushWindows(const CompareResult& c) {
+  std::vector<Band> pushes;
+  for (const auto& d : c.scenario.disturbances) pushes.push_back({d.start, d.start + d.duration});
+  return pushes;
+}
+
+// Writes one plot and returns its markdown line, or nothing if it would be empty.
+std::string plotFile(const CompareResult& c, const std::string& file, const std::string& alt, const std::string& svg) {
+  if (svg.empty()) return "";
+  writeText(fs::path(c.out_dir) / file, svg);
+  return "![" + alt + "](" + file + ")\n\n";
+}
+
 // CoM per axis, every controller (dashed: its com.des if published).
 std::string comPlots(const CompareResult& c, const std::vector<LogTable>& logs) {
   std::string md;
@@ -66,27 +80,25 @@ std::string comPlots(const CompareResult& c, const std::vector<LogTable>& logs) 
       const auto* d = logs[i].column(std::string("tm.") + des);
       if (t && d) ss.push_back({c.runs[i].label + " desired", *t, *d, true});
     }
-    const std::string file = std::string("com_") + axis + ".svg";
-    writeText(fs::path(c.out_dir) / file,
-              svgPlot("CoM " + std::string(axis) + " - " + c.scenario.name, "time [s]", std::string("CoM ") + axis + " [m]", ss));
-    md += "![CoM " + std::string(axis) + "](" + file + ")\n\n";
+    md += plotFile(c, std::string("com_") + axis + ".svg", "CoM " + std::string(axis),
+                   svgPlot("CoM " + std::string(axis) + " - " + c.scenario.name, "time [s]", std::string("CoM ") + axis + " [m]",
+                           ss, pushWindows(c)));
   }
   return md;
 }
 
-// The first ten gain channels of each controller that publishes any.
+// Every gain channel of each controller that publishes any.
 std::string gainPlots(const CompareResult& c, const std::vector<LogTable>& logs) {
   std::string md;
   const std::string prefix = std::string("tm.") + PB_TM_GAIN_PREFIX;
   for (std::size_t i = 0; i < c.runs.size(); ++i) {
     std::vector<Series> ss;
     const auto* t = logs[i].column("time");
-    for (std::size_t k = 0; t && k < logs[i].header.size() && ss.size() < 10; ++k)
+    for (std::size_t k = 0; t && k < logs[i].header.size(); ++k)
       if (logs[i].header[k].rfind(prefix, 0) == 0) ss.push_back({logs[i].header[k].substr(3), *t, logs[i].columns[k], false});
     if (ss.empty()) continue;
-    const std::string file = "gains_" + c.runs[i].label + ".svg";
-    writeText(fs::path(c.out_dir) / file, svgPlot("gains - " + c.runs[i].label, "time [s]", "gain", ss));
-    md += "![gains " + c.runs[i].label + "](" + file + ")\n\n";
+    md += plotFile(c, "gains_" + c.runs[i].label + ".svg", "gains " + c.runs[i].label,
+                   svgPlot("gains - " + c.runs[i].label, "time [s]", "gain", ss, pushWindows(c)));
   }
   return md;
 }
@@ -108,6 +120,7 @@ bool trueForce(const LogTable& log, const char* axis, std::vector<double>& sum) 
 // Estimated external force per controller against the true applied force (dashed).
 std::string forcePlot(const CompareResult& c, const std::vector<LogTable>& logs) {
   std::vector<Series> ss;
+  bool any_estimate = false;
   const std::pair<const char*, const char*> axes[] = {{"x", PB_TM_EST_FORCE_X}, {"y", PB_TM_EST_FORCE_Y}, {"z", PB_TM_EST_FORCE_Z}};
   for (const auto& [axis, est] : axes) {
     for (std::size_t i = 0; i < c.runs.size(); ++i) {
@@ -115,7 +128,10 @@ std::string forcePlot(const CompareResult& c, const std::vector<LogTable>& logs)
       if (!t) continue;
       std::vector<double> sum(t->size(), 0.0);
       const bool any = trueForce(logs[i], axis, sum);
-      if (const auto* e = logs[i].column(std::string("tm.") + est)) ss.push_back({c.runs[i].label + " est " + axis, *t, *e, false});
+      if (const auto* e = logs[i].column(std::string("tm.") + est)) {
+        ss.push_back({c.runs[i].label + " est " + axis, *t, *e, false});
+        any_estimate = true;
+      }
       if (any && i == 0) ss.push_back({std::string("true ") + axis, *t, sum, true});
     }
   }
@@ -129,9 +145,9 @@ std::string forcePlot(const CompareResult& c, const std::vector<LogTable>& logs)
     s.x.erase(s.x.begin(), s.x.begin() + static_cast<long>(k));
     s.y.erase(s.y.begin(), s.y.begin() + static_cast<long>(k));
   }
-  writeText(fs::path(c.out_dir) / "force_estimate.svg",
-            svgPlot("external force: estimated vs true - " + c.scenario.name, "time [s]", "force [N]", ss));
-  return "![force estimate](force_estimate.svg)\n";
+  if (!any_estimate) return "";  // no controller estimates the force: the true force alone says nothing new
+  return plotFile(c, "force_estimate.svg", "force estimate",
+                  svgPlot("external force: estimated vs true - " + c.scenario.name, "time [s]", "force [N]", ss, pushWindows(c)));
 }
 
 std::string sweepCsv(const SweepResult& s) {

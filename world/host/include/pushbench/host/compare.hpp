@@ -43,6 +43,14 @@ struct CompareResult {
   bool anyFailed() const;
 };
 
+// Runs each of `runs` (label, controller, sets and dir filled in) as a child
+// `pushbench run options.scenario ...`, at most options.parallel at once, and
+// reads back its record (threshold searches place their own points this way).
+void runChildRuns(std::vector<ChildRun>& runs, const BatchOptions& options);
+
+// Folder-safe label of one controller argument: "joint_pd", "/x/my.so" -> "my".
+std::string controllerLabel(const std::string& controller);
+
 // Throws ScenarioError / PluginError / HostError for bad input, checked once
 // before any child starts.
 CompareResult compare(const BatchOptions& options);
