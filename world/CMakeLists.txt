@@ -1,7 +1,5 @@
 # Host side: the ODE world, scenarios, plugin loading, logging and the CLI.
 # The viewer page first: the CLI compiles in where it is built.
 foreach(sub viewer sim host cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
+  add_subdirectory(${sub})
 endforeach()
