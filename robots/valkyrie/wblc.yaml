@@ -4,7 +4,11 @@
 joint_pd:
   form: plain
   kp: 100
-  kd: 20
+  # ForearmYaw: the forearm and hand have 0.0079 kg m^2 about that axis, so kd 20
+  # at 1 kHz gives kd dt / I = 2.5 > 2 and the explicit damping term diverges
+  # tick-to-tick until the 26 N m limit clamps it (docs/wblc.md, Valkyrie).
+  # kd 2: kd dt / I = 0.25, damping ratio 1.1 with kp 100.
+  kd: {default: 20, leftForearmYaw: 2, rightForearmYaw: 2}
 qp:
   solver: goldfarb_idnani
   kp_h: 150

@@ -1,5 +1,6 @@
-// Issue 4 "done when": the three Draco2 scenarios through the real host
-// (`pushbench run`, ODE world, wblc_fixed.so), judged on its summary.json.
+// Closed loop through the real host (`pushbench run`, ODE world): the Draco2
+// standing scenarios with wblc_fixed.so, and Valkyrie standing with both WBLC
+// plugins, each judged on its summary.json.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -29,10 +30,12 @@ struct Summary {
   }
 };
 
-Summary run(const std::string& scenario) {
-  const std::string out = std::string(PB_RUN_DIR) + "/" + scenario;
+// `extra`: further command-line options (e.g. --set ...); `tag` names the run folder.
+Summary run(const std::string& scenario, const std::string& controller = PB_WBLC_FIXED_SO,
+            const std::string& extra = "", const std::string& tag = "") {
+  const std::string out = std::string(PB_RUN_DIR) + "/" + scenario + tag;
   const std::string cmd = std::string("\"") + PB_PUSHBENCH_EXE + "\" run \"" + PB_SOURCE_DIR + "/scenarios/" + scenario +
-                          ".yaml\" --controller \"" + PB_WBLC_FIXED_SO + "\" --quiet --out \"" + out + "\"";
+                          ".yaml\" --controller \"" + controller + "\" --quiet --out \"" + out + "\" " + extra;
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << cmd;
   std::ifstream f(out + "/summary.json");
@@ -72,3 +75,25 @@ TEST(WblcClosedLoop, Draco2StandsThroughAFiveNewtonPush) {
   std::cout << "draco2_push5_stand: IAE " << s.number("iae") << " m s, peak CoM deviation "
             << s.number("peak_com_deviation") << " m\n";
 }
+
+// Valkyrie stands without any joint at its effort limit. 4 s are enough: the
+// ForearmYaw damping instability this guards against (docs/wblc.md) saturates
+// the joint within 10 ms, and by 3 s the harness is off and the CoM move done.
+void valkyrieStands(const std::string& controller, const std::string& tag) {
+  const Summary s = run("valkyrie_stand", controller,
+                        "--set duration=4 --set 'metrics.window=[2,4]' --set 'metrics.rms_window=[3,4]'", tag);
+  EXPECT_EQ(s.outcome(), "completed");
+  EXPECT_DOUBLE_EQ(s.number("end_time"), 4.0);
+  EXPECT_EQ(s.number("clamps_total"), 0.0);  // no command reached an effort limit, any tick
+  const double rms = s.number("com_error_rms");  // over [3, 4] s
+  EXPECT_GE(rms, 0.0);
+  EXPECT_LE(rms, 0.002);
+  std::cout << "valkyrie_stand (" << tag << "): CoM error RMS " << rms << " m, d_max " << s.number("d_max_com")
+            << " m, tick median " << s.number("controller_tick_median_us") << " us\n";
+}
+
+TEST(WblcClosedLoop, ValkyrieStandsFixed) { valkyrieStands(PB_WBLC_FIXED_SO, "-fixed"); }
+
+#ifdef PB_WBLC_ADAPTIVE_SO
+TEST(WblcClosedLoop, ValkyrieStandsAdaptive) { valkyrieStands(PB_WBLC_ADAPTIVE_SO, "-adaptive"); }
+#endif
