@@ -8,7 +8,13 @@ add_library(pb_wblc STATIC
   src/config.cpp
   src/contact_wrench_cone.cpp
   src/pseudo_inverse.cpp
+  src/trajectory.cpp
   src/reference.cpp
+  src/task.cpp
+  src/task_com.cpp
+  src/task_frame.cpp
+  src/task_joint_posture.cpp
+  src/task_angular_momentum.cpp
   src/kinematic_wbc.cpp
   src/dynamic_wbc.cpp
   src/wblc.cpp)

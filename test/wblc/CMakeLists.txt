@@ -9,6 +9,7 @@ add_executable(test_wblc
   test_pseudo_inverse.cpp
   test_config.cpp
   test_kinematic_wbc.cpp
+  test_tasks.cpp
   test_wblc_draco.cpp)
 target_link_libraries(test_wblc PRIVATE pb_wblc GTest::gtest_main)
 target_compile_definitions(test_wblc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

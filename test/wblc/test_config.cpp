@@ -34,8 +34,8 @@ std::string errorOf(const std::string& yaml) {
 TEST(WblcConfig, ShippedDraco2ConfigLoads) {
   const WblcConfig c = loadConfigFile(std::string(PB_SOURCE_DIR) + "/robots/draco2/wblc.yaml");
   ASSERT_EQ(c.tasks.size(), 3u);
-  EXPECT_EQ(c.tasks[0].type, TaskType::CenterOfMass);
-  EXPECT_EQ(c.tasks[1].type, TaskType::BaseOrientation);
+  EXPECT_EQ(c.tasks[0].type, "com");
+  EXPECT_EQ(c.tasks[1].type, "base_orientation");
   EXPECT_EQ(c.contacts.size(), 4u);
   EXPECT_EQ(c.contacts[0].frame, "lFootFront");
   EXPECT_DOUBLE_EQ(c.contacts[3].mu, 0.7);
@@ -48,8 +48,8 @@ TEST(WblcConfig, ShippedDraco2ConfigLoads) {
 
 TEST(WblcConfig, MinimalAndGains) {
   const WblcConfig c = parseConfig(kMinimal, "x.yaml");
-  EXPECT_EQ(c.tasks[0].kp, Eigen::Vector3d(10, 10, 10));
-  EXPECT_EQ(c.tasks[0].kd, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(Eigen::Vector3d(c.tasks[0].kp.head<3>()), Eigen::Vector3d(10, 10, 10));
+  EXPECT_EQ(Eigen::Vector3d(c.tasks[0].kd.head<3>()), Eigen::Vector3d(1, 2, 3));
   GainSpec g;
   g.default_value = 2.0;
   g.per_joint["b"] = 5.0;
@@ -67,7 +67,7 @@ TEST(WblcConfig, MinimalAndGains) {
 TEST(WblcConfig, Eq4HasNoTaskFeedbackByDefault) {
   const WblcConfig c = parseConfig("tasks: [{name: c, type: com}]\ncontacts: {list: [{frame: a}]}\n", "x.yaml");
   EXPECT_FALSE(c.task_feedback);
-  EXPECT_EQ(c.tasks[0].kp, Eigen::Vector3d::Zero());
+  EXPECT_EQ(c.tasks[0].kp, (Eigen::Matrix<double, 6, 1>::Zero()));
   // Gains without the switch would do nothing: refused, not ignored.
   EXPECT_EQ(errorOf("tasks: [{name: c, type: com, kp: 10}]\ncontacts: {list: [{frame: a}]}\n"),
             "x.yaml: tasks[0].kp: task gains act only with ik.task_feedback: true (eq. 4 has no task feedback)");
@@ -84,9 +84,19 @@ TEST(WblcConfig, ErrorsNameFileKeyAndProblem) {
   EXPECT_EQ(errorOf(std::string(kMinimal) + "reference: {contact_ramps: [{frames: [b]}]}\n"),
             "x.yaml: reference.contact_ramps[0].frames: 'b' is not a configured contact");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: foot}]\ncontacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0].type: 'foot' is not one of com | base_orientation | frame_position | frame_orientation | joint_posture");
+            "x.yaml: tasks[0].type: 'foot' is not one of com | base_orientation | frame_position | frame_orientation | frame_pose | "
+            "joint_posture | angular_momentum");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: frame_position}]\ncontacts: {list: [{frame: a}]}\n"),
             "x.yaml: tasks[0]: a frame_position task needs a 'frame'");
+  EXPECT_EQ(errorOf("tasks: [{name: c, type: com, frame: a}]\ncontacts: {list: [{frame: a}]}\n"),
+            "x.yaml: tasks[0].frame: only frame_* tasks take a frame");
+  EXPECT_EQ(errorOf("tasks: [{name: c, type: frame_pose, frame: a, kp: [1, 2]}]\ncontacts: {list: [{frame: a}]}\n"),
+            "x.yaml: tasks[0].kp: expected a number or a list of 3 or 6 numbers");
+  EXPECT_EQ(errorOf("tasks: [{name: c, type: frame_pose, frame: a, target: {position: [0, 0], orientation: [1, 0, 0, 0]}}]\n"
+                    "contacts: {list: [{frame: a}]}\n"),
+            "x.yaml: tasks[0].target.position: expected a position [x, y, z]");
+  EXPECT_EQ(errorOf("tasks: [{name: c, type: angular_momentum, target: 0}]\ncontacts: {list: [{frame: a}]}\n"),
+            "x.yaml: tasks[0].target: angular_momentum tasks take no target");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: com}]\ncontacts: {list: [{frame: a, type: surface}]}\n"),
             "x.yaml: contacts.list[0]: a surface contact needs half_length > 0 and half_width > 0");
   EXPECT_EQ(errorOf("tasks: [\n"), errorOf("tasks: [\n"));  // deterministic

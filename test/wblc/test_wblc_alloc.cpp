@@ -50,3 +50,49 @@ TEST(WblcAlloc, ValkyrieSurfaceContactsStepDoesNotAllocate) {
   EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
   EXPECT_TRUE(tau.allFinite());
 }
+
+TEST(WblcAlloc, MovingReferencesAndContactSettersDoNotAllocate) {
+  // What a walking layer does every tick: set trajectory references, caps and
+  // contact-acceleration weights, then step; with 6-D foot and momentum tasks.
+  const std::string cfg = R"(
+ik: {task_feedback: true}
+tasks:
+  - {name: com, type: com, kp: 100, kd: 20}
+  - {name: am, type: angular_momentum, kd: 1}
+  - {name: lfoot, type: frame_pose, frame: lFootCenter, kp: 100, kd: 20}
+  - {name: torso, type: base_orientation, kp: 100, kd: 20}
+contacts:
+  list: [{frame: lFootFront}, {frame: lFootBack}, {frame: rFootFront}, {frame: rFootBack}]
+)";
+  auto w = pb::wblc::makeWblc(cfg, "walk.yaml", draco_test::readFile(draco_test::urdfPath()), draco_test::urdfPath(),
+                              Eigen::Vector3d(0, 0, -9.81), 1e-3);
+  pb::wblc::RobotInput in = draco_test::standInput(*w);
+  w->reset(in);
+  pb::wblc::TrajectoryPointReference com;
+  pb::wblc::TrajectoryPoseReference foot, torso;
+  static_cast<pb::wblc::PointTask&>(w->task(0)).setSource(&com);
+  static_cast<pb::wblc::PoseTask&>(w->task(2)).setSource(&foot);
+  static_cast<pb::wblc::PoseTask&>(w->task(3)).setSource(&torso);
+  Eigen::VectorXd tau(w->model().nj);
+  const Eigen::Vector3d c0 = w->last().com;
+  w->step(in, tau.data());
+  pbtest::startCountingAllocations();
+  for (int k = 0; k < 50; ++k) {
+    const double s = 0.01 * k;
+    in.time = 1.0 + 1e-3 * k;
+    com.set(c0 + Eigen::Vector3d(0, s, 0), Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d::Zero());
+    foot.set(Eigen::Vector3d(0, 0.1, s), Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d::Zero(),
+             Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    torso.set(Eigen::Vector3d::Zero(), Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+              Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    w->setContactCap(0, 1000.0 * (1.0 - s));
+    w->setContactCap(1, 1000.0 * (1.0 - s));
+    w->setContactAccelerationWeight(0, 1000.0 - 10.0 * k);
+    w->setContactInKinematics(0, k % 2 == 0);
+    w->setContactInKinematics(1, k % 2 == 0);
+    in.v[8] = 0.01 * k;
+    w->step(in, tau.data());
+  }
+  EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
+  EXPECT_TRUE(tau.allFinite());
+}

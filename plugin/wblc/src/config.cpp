@@ -1,6 +1,8 @@
 // YAML -> WblcConfig with strict validation (every key known, every value checked).
 #include "pushbench/wblc/config.hpp"
 
+#include "pushbench/wblc/task.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -108,52 +110,90 @@ struct Node {
 
 constexpr double kBig = 1e9;
 
+Eigen::Vector3d positionTarget(const Node& tg) {
+  if (!tg.n.IsSequence() || tg.n.size() != 3) tg.fail("expected a position [x, y, z]");
+  Eigen::Vector3d p;
+  for (int i = 0; i < 3; ++i) p[i] = tg.item(i).number(-1e3, 1e3);
+  return p;
+}
+
+Eigen::Vector4d quaternionTarget(const Node& tg) {
+  if (!tg.n.IsSequence() || tg.n.size() != 4) tg.fail("expected a quaternion [w, x, y, z]");
+  Eigen::Vector4d qv;
+  for (int i = 0; i < 4; ++i) qv[i] = tg.item(i).number(-1, 1);
+  if (std::abs(qv.norm() - 1.0) > 1e-6) tg.fail("quaternion is not unit");
+  return qv;
+}
+
+// Per-axis gains: a number (every axis) or a list of 3 (a 6-D task: the same 3
+// for position and orientation) or, for a 6-D task, a list of 6.
+Eigen::Matrix<double, 6, 1> axisGains(const Node& g, int axes) {
+  Eigen::Matrix<double, 6, 1> r;
+  if (axes == 6 && g.n.IsSequence() && g.n.size() == 6) {
+    for (int i = 0; i < 6; ++i) r[i] = g.item(static_cast<std::size_t>(i)).number(0, kBig);
+    return r;
+  }
+  if (axes == 6 && g.n.IsSequence() && g.n.size() != 3) g.fail("expected a number or a list of 3 or 6 numbers");
+  const Eigen::Vector3d v = g.vec3(0, kBig);
+  r << v, v;
+  return r;
+}
+
 TaskConfig parseTask(const Node& t) {
   t.allowKeys({"name", "type", "frame", "kp", "kd", "target"});
   TaskConfig c;
   if (!t.has("name")) t.fail("missing 'name'");
   if (!t.has("type")) t.fail("missing 'type'");
   c.name = t.child("name").text();
-  const std::string type =
-      t.child("type").oneOf({"com", "base_orientation", "frame_position", "frame_orientation", "joint_posture"});
-  if (type == "com") c.type = TaskType::CenterOfMass;
-  if (type == "base_orientation") c.type = TaskType::BaseOrientation;
-  if (type == "frame_position") c.type = TaskType::FramePosition;
-  if (type == "frame_orientation") c.type = TaskType::FrameOrientation;
-  if (type == "joint_posture") c.type = TaskType::JointPosture;
-  const bool framed = c.type == TaskType::FramePosition || c.type == TaskType::FrameOrientation;
-  if (framed && !t.has("frame")) t.fail("a " + type + " task needs a 'frame'");
-  if (!framed && t.has("frame")) t.child("frame").fail("only frame_position and frame_orientation tasks take a frame");
-  if (framed) c.frame = t.child("frame").text();
-  if (c.type == TaskType::JointPosture) {
+  c.type = t.child("type").text();
+  const TaskKind* kind = findTaskKind(c.type);
+  if (!kind) {
+    std::string all;
+    for (const TaskKind& k : taskKinds()) all += (all.empty() ? "" : " | ") + std::string(k.name);
+    t.child("type").fail("'" + c.type + "' is not one of " + all);
+  }
+  if (kind->needs_frame && !t.has("frame")) t.fail("a " + c.type + " task needs a 'frame'");
+  if (!kind->needs_frame && t.has("frame")) t.child("frame").fail("only frame_* tasks take a frame");
+  if (kind->needs_frame) c.frame = t.child("frame").text();
+  if (kind->gain_axes == 0) {
     if (t.has("kp")) c.posture_kp = t.child("kp").gains(0, kBig);
     if (t.has("kd")) c.posture_kd = t.child("kd").gains(0, kBig);
-    if (t.has("target")) {
-      const Node tg = t.child("target");
+  } else {
+    if (t.has("kp")) c.kp = axisGains(t.child("kp"), kind->gain_axes);
+    if (t.has("kd")) c.kd = axisGains(t.child("kd"), kind->gain_axes);
+  }
+  if (!t.has("target")) return c;
+  const Node tg = t.child("target");
+  switch (kind->target) {
+    case TaskTarget::None:
+      if (c.type == "com") tg.fail("the com task's target is set under reference.com");
+      tg.fail(c.type + " tasks take no target");
+    case TaskTarget::Position:
+      c.position_target = positionTarget(tg);
+      c.position_from_reset = false;
+      break;
+    case TaskTarget::Orientation:
+      c.orientation_target = quaternionTarget(tg);
+      c.orientation_from_reset = false;
+      break;
+    case TaskTarget::Pose:
+      tg.allowKeys({"position", "orientation"});
+      if (tg.has("position")) {
+        c.position_target = positionTarget(tg.child("position"));
+        c.position_from_reset = false;
+      }
+      if (tg.has("orientation")) {
+        c.orientation_target = quaternionTarget(tg.child("orientation"));
+        c.orientation_from_reset = false;
+      }
+      break;
+    case TaskTarget::Joints:
       tg.requireMap();
       for (const auto& kv : tg.n) {
         const std::string j = kv.first.as<std::string>();
         c.posture_target[j] = tg.child(j).number(-100, 100);
       }
-    }
-  } else {
-    if (t.has("kp")) c.kp = t.child("kp").vec3(0, kBig);
-    if (t.has("kd")) c.kd = t.child("kd").vec3(0, kBig);
-    if (t.has("target") && c.type == TaskType::FramePosition) {
-      const Node tg = t.child("target");
-      if (!tg.n.IsSequence() || tg.n.size() != 3) tg.fail("expected a position [x, y, z]");
-      for (int i = 0; i < 3; ++i) c.position_target[i] = tg.item(i).number(-1e3, 1e3);
-      c.position_from_reset = false;
-    } else if (t.has("target")) {
-      if (c.type == TaskType::CenterOfMass) t.child("target").fail("the com task's target is set under reference.com");
-      const Node tg = t.child("target");
-      if (!tg.n.IsSequence() || tg.n.size() != 4) tg.fail("expected a quaternion [w, x, y, z]");
-      Eigen::Vector4d qv;
-      for (int i = 0; i < 4; ++i) qv[i] = tg.item(i).number(-1, 1);
-      if (std::abs(qv.norm() - 1.0) > 1e-6) tg.fail("quaternion is not unit");
-      c.orientation_from_reset = false;
-      c.orientation_target = qv;
-    }
+      break;
   }
   return c;
 }

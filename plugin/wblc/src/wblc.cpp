@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace pb::wblc {
@@ -48,48 +49,23 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
   }
 
   // Tasks.
-  base_frame_ = model_.frameId(model_.body_names[0]);
   std::vector<int> dims;
   for (std::size_t k = 0; k < cfg_.tasks.size(); ++k) {
-    const TaskConfig& tc = cfg_.tasks[k];
-    TaskSlot ts;
-    ts.type = tc.type;
-    // Eq. (4) (task_feedback off): the reference acceleration alone, whatever gains a
-    // hand-built config carries.
-    const double fb = cfg_.task_feedback ? 1.0 : 0.0;
-    ts.kp = fb * tc.kp;
-    ts.kd = fb * tc.kd;
+    task_objs_.push_back(makeTask(cfg_.tasks[k], model_, src, static_cast<int>(k)));
+    Task& task = *task_objs_.back();
+    // Eq. (4) as printed (task_feedback off): the reference task acceleration alone.
+    task.feedback = cfg_.task_feedback;
     TaskState st;
-    if (tc.type == TaskType::JointPosture) {
-      const std::string key = "tasks[" + std::to_string(k) + "]";
-      ts.posture_kp = fb * resolveGains(tc.posture_kp, jn, src, key + ".kp");
-      ts.posture_kd = fb * resolveGains(tc.posture_kd, jn, src, key + ".kd");
-      ts.posture_target.setZero(nj_);
-      ts.posture_given.assign(static_cast<std::size_t>(nj_), 0);
-      for (const auto& [name, value] : tc.posture_target) {
-        const int j = model_.jointId(name);
-        if (j < 0) throw ConfigError(src + ": " + key + ".target." + name + ": not a joint of the model");
-        ts.posture_target[j] = value;
-        ts.posture_given[static_cast<std::size_t>(j)] = 1;
-      }
-      st.resize(nj_, nv_);
-      st.J.rightCols(nj_).setIdentity();
-    } else {
-      st.resize(3, nv_);
-      const Eigen::Vector4d& o = tc.orientation_target;
-      ts.orientation_target = Eigen::Quaterniond(o[0], o[1], o[2], o[3]);
-      ts.position_target = tc.position_target;
-      if (tc.type == TaskType::BaseOrientation) ts.frame_id = base_frame_;
-      if (tc.type == TaskType::FramePosition || tc.type == TaskType::FrameOrientation) {
-        ts.frame_id = model_.frameId(tc.frame);
-        if (ts.frame_id < 0)
-          throw ConfigError(src + ": tasks[" + std::to_string(k) + "].frame: '" + tc.frame + "' is not a frame of the model");
-      }
-    }
+    st.resize(task.dim(), nv_);
     dims.push_back(st.dim);
-    task_slots_.push_back(ts);
     tasks_.push_back(st);
+    if (auto* com = dynamic_cast<TaskCom*>(&task); com && com_task_ < 0) {
+      com_task_ = static_cast<int>(k);
+      com->setSource(&com_cfg_);
+    }
   }
+  cap_external_.assign(cfg_.contacts.size(), std::numeric_limits<double>::quiet_NaN());
+  kin_on_.assign(cfg_.contacts.size(), 1);
   com_ref_.configure(cfg_.com);
 
   kin_.resize(nv_, nc_, dims);
@@ -123,6 +99,7 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
   q_prev_ = q_;
   v_prev_ = v_;
   Jc_.setZero(nc_, nv_);
+  Jc_kin_.setZero(nc_, nv_);
   Jcdot_v_.setZero(nc_);
   J6_.setZero(6, nv_);
   tau_ff_good_.setZero(nj_);
@@ -202,17 +179,11 @@ void Wblc::reset(const RobotInput& in) {
   pm::forwardKinematics(model_, data_, q_, v_);
   pm::centerOfMass(model_, data_);
   com_ref_.reset(data_.com);
-  for (std::size_t k = 0; k < task_slots_.size(); ++k) {
-    TaskSlot& ts = task_slots_[k];
-    if (ts.frame_id >= 0) {
-      const Eigen::Isometry3d X = pm::framePlacement(model_, data_, ts.frame_id);
-      if (cfg_.tasks[k].orientation_from_reset) ts.orientation_target = Eigen::Quaterniond(X.rotation());
-      if (cfg_.tasks[k].position_from_reset) ts.position_target = X.translation();
-    }
-    if (ts.type == TaskType::JointPosture)
-      for (int j = 0; j < nj_; ++j)
-        if (!ts.posture_given[static_cast<std::size_t>(j)]) ts.posture_target[j] = q_[7 + j];
-  }
+  com_sample_.pos = data_.com;
+  com_sample_.vel.setZero();
+  com_sample_.acc.setZero();
+  com_cfg_.set(com_sample_);
+  for (auto& task : task_objs_) task->hold(model_, data_, q_);
   have_good_ = false;
   out_.q_des = q_;
   out_.qd_des.setZero();
@@ -222,60 +193,57 @@ void Wblc::reset(const RobotInput& in) {
 }
 
 void Wblc::evaluateTasks(double t) {
-  for (std::size_t k = 0; k < tasks_.size(); ++k) {
-    TaskState& st = tasks_[k];
-    const TaskSlot& ts = task_slots_[k];
-    switch (ts.type) {
-      case TaskType::CenterOfMass: {
-        Eigen::Vector3d x, xd, xdd;
-        Eigen::Vector3d center = Eigen::Vector3d::Zero();
-        for (const ContactOutput& c : out_.contacts) center += c.point;
-        if (!out_.contacts.empty()) center /= static_cast<double>(out_.contacts.size());
-        com_ref_.evaluate(t, data_.com, center, x, xd, xdd);
-        st.J = data_.J_com;
-        st.Jdot_v = data_.dJcom_v;
-        st.error = x - data_.com;
-        st.xd_ref = xd;
-        st.xdd_cmd = xdd + ts.kp.cwiseProduct(x - data_.com) + ts.kd.cwiseProduct(xd - data_.vcom);
-        out_.com_des = x;
-        out_.vcom_des = xd;
-        break;
-      }
-      case TaskType::FramePosition: {
-        pm::frameJacobian(model_, data_, ts.frame_id, J6_);
-        st.J = J6_.topRows(3);
-        st.Jdot_v = pm::frameJdotV(model_, data_, ts.frame_id).head<3>();
-        const Eigen::Vector3d e = ts.position_target - pm::framePlacement(model_, data_, ts.frame_id).translation();
-        const Eigen::Vector3d pd = st.J * v_;
-        st.error = e;
-        st.xd_ref.setZero();
-        st.xdd_cmd = ts.kp.cwiseProduct(e) - ts.kd.cwiseProduct(pd);
-        break;
-      }
-      case TaskType::BaseOrientation:
-      case TaskType::FrameOrientation: {
-        pm::frameJacobian(model_, data_, ts.frame_id, J6_);
-        st.J = J6_.bottomRows(3);
-        st.Jdot_v = pm::frameJdotV(model_, data_, ts.frame_id).tail<3>();
-        const Eigen::Quaterniond q(pm::framePlacement(model_, data_, ts.frame_id).rotation());
-        Eigen::Quaterniond qe = ts.orientation_target * q.conjugate();
-        if (qe.w() < 0) qe.coeffs() *= -1.0;
-        const Eigen::AngleAxisd aa(qe);
-        const Eigen::Vector3d e = aa.angle() * aa.axis();  // rotation vector, world axes
-        const Eigen::Vector3d w = st.J * v_;
-        st.error = e;
-        st.xd_ref.setZero();
-        st.xdd_cmd = ts.kp.cwiseProduct(e) - ts.kd.cwiseProduct(w);
-        break;
-      }
-      case TaskType::JointPosture: {
-        st.error = ts.posture_target - q_.tail(nj_);
-        st.xd_ref.setZero();
-        st.xdd_cmd = ts.posture_kp.cwiseProduct(st.error) - ts.posture_kd.cwiseProduct(v_.tail(nj_));
-        break;
-      }
-    }
+  if (com_task_ >= 0) {
+    // The configured CoM reference; the CoM task follows it unless another source is attached.
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    for (const ContactOutput& c : out_.contacts) center += c.point;
+    if (!out_.contacts.empty()) center /= static_cast<double>(out_.contacts.size());
+    com_ref_.evaluate(t, data_.com, center, com_sample_);
+    com_cfg_.set(com_sample_);
   }
+  for (std::size_t k = 0; k < tasks_.size(); ++k) task_objs_[k]->update(t, model_, data_, q_, v_, tasks_[k]);
+  if (com_task_ >= 0) {
+    const PointSample& r = static_cast<const TaskCom&>(*task_objs_[static_cast<std::size_t>(com_task_)]).reference();
+    out_.com_des = r.pos;
+    out_.vcom_des = r.vel;
+  }
+}
+
+int Wblc::taskIndex(const std::string& name) const {
+  for (std::size_t k = 0; k < task_objs_.size(); ++k)
+    if (task_objs_[k]->name() == name) return static_cast<int>(k);
+  return -1;
+}
+
+int Wblc::contactIndex(const std::string& frame) const {
+  for (std::size_t i = 0; i < cfg_.contacts.size(); ++i)
+    if (cfg_.contacts[i].frame == frame) return static_cast<int>(i);
+  return -1;
+}
+
+void Wblc::setContactCap(int i, double cap) {
+  if (i < 0 || i >= contactCount()) throw std::invalid_argument("wblc: setContactCap: no contact " + std::to_string(i));
+  if (!(cap >= 0.0) || !std::isfinite(cap)) throw std::invalid_argument("wblc: setContactCap: cap must be finite and >= 0");
+  cap_external_[static_cast<std::size_t>(i)] = cap;
+}
+
+void Wblc::useConfiguredContactCap(int i) {
+  if (i < 0 || i >= contactCount()) throw std::invalid_argument("wblc: useConfiguredContactCap: no contact " + std::to_string(i));
+  cap_external_[static_cast<std::size_t>(i)] = std::numeric_limits<double>::quiet_NaN();
+}
+
+void Wblc::setContactInKinematics(int i, bool on) {
+  if (i < 0 || i >= contactCount()) throw std::invalid_argument("wblc: setContactInKinematics: no contact " + std::to_string(i));
+  int& flag = kin_on_[static_cast<std::size_t>(i)];
+  if (flag != static_cast<int>(on)) kin_off_count_ += on ? -1 : 1;
+  flag = on ? 1 : 0;
+}
+
+void Wblc::setContactAccelerationWeight(int i, double w) {
+  if (i < 0 || i >= contactCount()) throw std::invalid_argument("wblc: setContactAccelerationWeight: no contact " + std::to_string(i));
+  if (!(w > 0.0) || !std::isfinite(w)) throw std::invalid_argument("wblc: setContactAccelerationWeight: weight must be finite and > 0");
+  const ContactSlot& s = slots_[static_cast<std::size_t>(i)];
+  dyn_.w_xc.segment(s.offset, contactDim(s.type)).setConstant(w);
 }
 
 bool Wblc::step(const RobotInput& in, double* tau_out) {
@@ -305,7 +273,8 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
     Jcdot_v_.segment(s.offset, d) = a.head(d);
     ContactOutput& co = out_.contacts[i];
     co.point = X.translation();
-    co.cap = c.f_max * contactCapScale(cfg_, static_cast<int>(i), t);
+    const double ext = cap_external_[i];
+    co.cap = std::isnan(ext) ? c.f_max * contactCapScale(cfg_, static_cast<int>(i), t) : ext;
     const double fmin = std::min(c.f_min, co.cap);  // a ramped-down cap wins over f_min
     const int r = contactRows(s.type);
     if (s.type == ContactType::Point)
@@ -318,7 +287,15 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
 
   // 2.-3. tasks and the kinematic level (3)-(4).
   evaluateTasks(t);
-  kin_.solve(Jc_, tasks_, cfg_.pinv_threshold);
+  if (kin_off_count_ == 0) {
+    kin_.solve(Jc_, tasks_, cfg_.pinv_threshold);
+  } else {
+    // Zero rows add nothing to J_c^+ J_c: those contacts leave N_0.
+    Jc_kin_ = Jc_;
+    for (std::size_t i = 0; i < slots_.size(); ++i)
+      if (!kin_on_[i]) Jc_kin_.middleRows(slots_[i].offset, contactDim(slots_[i].type)).setZero();
+    kin_.solve(Jc_kin_, tasks_, cfg_.pinv_threshold);
+  }
   out_.q_des = q_;
   pm::integrateInPlace(model_, out_.q_des, kin_.dq, 1.0);
   out_.qd_des = kin_.qd_des;

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "pushbench/wblc/trajectory.hpp"
+
 namespace pb::wblc {
 
 class ConfigError : public std::runtime_error {
@@ -27,25 +29,24 @@ struct GainSpec {
   std::map<std::string, double> per_joint;  // joint name -> value
 };
 
-// com: CoM position (3); base_orientation: root-link orientation (3);
-// frame_position / frame_orientation: a model frame (e.g. a swing foot) (3 each);
-// joint_posture: all joints (nj).
-enum class TaskType { CenterOfMass, BaseOrientation, FramePosition, FrameOrientation, JointPosture };
-
+// One entry of `tasks:`. The kinds and what each takes are listed once in
+// taskKinds() (task.hpp): com, base_orientation, frame_position,
+// frame_orientation, frame_pose, joint_posture, angular_momentum.
 struct TaskConfig {
   std::string name;
-  TaskType type = TaskType::CenterOfMass;
+  std::string type;
   // Task-space feedback on top of the reference acceleration, used only when
   // WblcConfig::task_feedback is on (a departure from eq. 4, docs/wblc.md):
-  // xdd_cmd = xdd_ref + kp (x_ref - x) + kd (xd_ref - xd). 3 axes for CoM and
-  // orientation; one per joint for the posture task (GainSpec then). Zero otherwise.
-  Eigen::Vector3d kp = Eigen::Vector3d::Zero(), kd = Eigen::Vector3d::Zero();
+  // xdd_cmd = xdd_ref + kp (x_ref - x) + kd (xd_ref - xd), per axis: 3-D tasks
+  // use the first 3, frame_pose all 6 ([position; orientation]). The posture
+  // task has one gain per joint (GainSpec then).
+  Eigen::Matrix<double, 6, 1> kp = Eigen::Matrix<double, 6, 1>::Zero(), kd = Eigen::Matrix<double, 6, 1>::Zero();
   GainSpec posture_kp, posture_kd;
   // Posture target by joint name; joints not listed hold their value at reset().
   std::map<std::string, double> posture_target;
-  // frame_position / frame_orientation: the model frame.
+  // frame_* tasks: the model frame.
   std::string frame;
-  // frame_position target (world); unset = the frame position at reset().
+  // Position target (world); unset = the frame position at reset().
   bool position_from_reset = true;
   Eigen::Vector3d position_target = Eigen::Vector3d::Zero();
   // Orientation target (w, x, y, z) of the base / frame; unset = the orientation at reset().
@@ -75,7 +76,6 @@ struct ContactRamp {
   double start = 0.0, duration = 0.0, from = 0.0, to = 1.0;
 };
 
-enum class MoveShape { MinJerk, Cosine };
 enum class JointPdForm { Plain, MassWeighted };
 
 struct ComReferenceConfig {

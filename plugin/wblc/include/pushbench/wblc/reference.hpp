@@ -1,35 +1,35 @@
-// Task references from the configuration (reference.com, reference.contact_ramps).
+// The configured standing references (reference.com, reference.contact_ramps),
+// built from the reference objects of trajectory.hpp.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "pushbench/wblc/config.hpp"
+#include "pushbench/wblc/trajectory.hpp"
 
 namespace pb::wblc {
 
-// Smooth 0 -> 1 profile over [0, 1] and its first two derivatives w.r.t. the
-// normalized time (min-jerk: 10s^3 - 15s^4 + 6s^5; cosine: (1 - cos pi s) / 2).
-void smoothStep(MoveShape shape, double s, double& p, double& dp, double& ddp);
-
-// CoM reference: hold the CoM measured at reset() until move_start, then move
-// smoothly (move_duration) from the CoM measured at move_start to the standing
-// target (xy: contact centre or fixed; z: height above the mean contact height,
-// both taken at move_start), then hold it; a sinusoid is added from sin_start.
+// CoM reference of reference.com: hold the CoM measured at reset() until
+// move_start, then a MinJerkReference (move_duration) from the CoM measured at
+// move_start to the standing target (xy: contact centre or fixed; z: height
+// above the mean contact height, both taken at move_start), then hold it; a
+// SinusoidReference is added from sin_start.
 class ComReference {
  public:
-  void configure(const ComReferenceConfig& c) { c_ = c; }
+  void configure(const ComReferenceConfig& c);
   void reset(const Eigen::Vector3d& com_now) {
-    hold_ = com_now;
+    hold_.pos = com_now;
     started_ = false;
   }
   // contact_center: mean of the contact points (world) at this tick.
-  void evaluate(double t, const Eigen::Vector3d& com_now, const Eigen::Vector3d& contact_center, Eigen::Vector3d& x,
-                Eigen::Vector3d& xd, Eigen::Vector3d& xdd);
-  const Eigen::Vector3d& target() const { return target_; }
+  void evaluate(double t, const Eigen::Vector3d& com_now, const Eigen::Vector3d& contact_center, PointSample& out);
+  const Eigen::Vector3d& target() const { return move_.to; }
 
  private:
   ComReferenceConfig c_;
-  Eigen::Vector3d hold_ = Eigen::Vector3d::Zero(), from_ = Eigen::Vector3d::Zero(), target_ = Eigen::Vector3d::Zero();
+  HoldReference hold_;
+  MinJerkReference move_;
+  SinusoidReference sinusoid_;
   bool started_ = false;
 };
 

@@ -5,8 +5,9 @@
 // One tick (step):
 //   1. model quantities at (q, v): FK, CoM, M (CRBA), b (RNEA), contact
 //      Jacobians J_c and Jdot_c v;
-//   2. task references (CoM move / sinusoid, base orientation, posture) and
-//      task-space commands;
+//   2. tasks (task.hpp): each samples its reference (the configured CoM
+//      reference, a hold, or an attached reference object) and returns J,
+//      Jdot v and its task-space command;
 //   3. kinematic level, eqs. (3)-(4): q^d, qd^d, qdd^d (KinematicWbc);
 //   4. QP input qdd: actuated rows qdd^d + K_p^h e + K_d^h edot with
 //      e = q^d - q (= dq) and edot = qd^d - qd; floating rows 0;
@@ -30,6 +31,14 @@
 //   previousQ()/previousV() -- (q^P, qd^P): the state of the tick before the last
 //   model(), data()         -- the controller model and its workspace, holding
 //                              the quantities of the last step at (q, v)
+// Per-tick inputs for a walking layer (all allocation-free, used from the next step):
+//   task(k) / taskIndex(name) -- the tasks; PointTask / PoseTask::setSource()
+//                              attaches a reference object (e.g. a
+//                              TrajectoryPointReference set every tick)
+//   setContactCap(i, N)      -- contact i's normal-force cap instead of the
+//                              configured ramps (useConfiguredContactCap(i) undoes it)
+//   setContactAccelerationWeight(i, w) -- W_xc of contact i (eq. 39 interpolation)
+//   setContactInKinematics(i, on) -- contact i in the IK's contact null space or not
 #pragma once
 
 #include <Eigen/Core>
@@ -44,6 +53,7 @@
 #include "pushbench/wblc/dynamic_wbc.hpp"
 #include "pushbench/wblc/kinematic_wbc.hpp"
 #include "pushbench/wblc/reference.hpp"
+#include "pushbench/wblc/task.hpp"
 
 namespace pb::wblc {
 
@@ -123,6 +133,30 @@ class Wblc {
   const WblcConfig& config() const { return cfg_; }
   double controlPeriod() const { return dt_; }
   const DynamicWbc& dynamicWbc() const { return dyn_; }
+
+  // Tasks in hierarchy order (config order).
+  int taskCount() const { return static_cast<int>(task_objs_.size()); }
+  Task& task(int k) { return *task_objs_[static_cast<std::size_t>(k)]; }
+  const Task& task(int k) const { return *task_objs_[static_cast<std::size_t>(k)]; }
+  int taskIndex(const std::string& name) const;  // -1 if none
+  const std::vector<TaskState>& taskStates() const { return tasks_; }
+  // The CoM task's configured reference (reference.com); a CoM task without an
+  // attached source follows it.
+  const TrajectoryPointReference& configuredComReference() const { return com_cfg_; }
+
+  // Contacts in config order.
+  int contactCount() const { return static_cast<int>(slots_.size()); }
+  int contactIndex(const std::string& frame) const;  // -1 if none
+  // Normal-force cap [N] of contact i from the next step on (cap >= 0, finite),
+  // replacing f_max times the configured ramps; f_min is lowered to it if needed.
+  void setContactCap(int i, double cap);
+  void useConfiguredContactCap(int i);
+  // W_xc of contact i (every row of its acceleration), > 0, from the next step on.
+  void setContactAccelerationWeight(int i, double w);
+  // Whether contact i constrains the kinematic level (its rows of J_c in eq. 3's
+  // N_0; default true). A swing foot leaves it; it stays in the QP with cap 0.
+  void setContactInKinematics(int i, bool on);
+  bool contactInKinematics(int i) const { return kin_on_[static_cast<std::size_t>(i)] != 0; }
   const KinematicWbc& kinematicWbc() const { return kin_; }
 
   // Channels: tick_us, qp.status, qp.iterations, qp.fail, qp.solve_us,
@@ -148,18 +182,13 @@ class Wblc {
     Eigen::Matrix<double, kSurfaceCwcRows, 6> cwc_local;
   };
   std::vector<ContactSlot> slots_;
-  struct TaskSlot {
-    TaskType type;
-    Eigen::Vector3d kp, kd;
-    Eigen::VectorXd posture_kp, posture_kd, posture_target;
-    std::vector<int> posture_given;  // 1 if the config set the target for that joint
-    Eigen::Quaterniond orientation_target;
-    Eigen::Vector3d position_target = Eigen::Vector3d::Zero();
-    int frame_id = -1;  // base_orientation: the root link's frame
-  };
-  std::vector<TaskSlot> task_slots_;
+  std::vector<std::unique_ptr<Task>> task_objs_;
+  int com_task_ = -1;  // index of the first CoM task, -1 if none
+  std::vector<double> cap_external_;  // NaN: the configured ramps
+  std::vector<int> kin_on_;           // 1: contact in the kinematic level
+  int kin_off_count_ = 0;
+  Eigen::MatrixXd Jc_kin_;            // J_c with the rows of contacts out of the kinematic level zeroed
   std::vector<TaskState> tasks_;
-  int base_frame_ = -1;
 
   Eigen::VectorXd kp_, kd_, kp_h_, kd_h_, kp_h_nominal_, kd_h_nominal_;
   Eigen::VectorXd q_, v_, q_prev_, v_prev_;
@@ -167,6 +196,8 @@ class Wblc {
   Eigen::VectorXd Jcdot_v_;
   pb::model::Matrix6Xd J6_;
   ComReference com_ref_;
+  TrajectoryPointReference com_cfg_;
+  PointSample com_sample_;
   KinematicWbc kin_;
   DynamicWbc dyn_;
   Eigen::VectorXd tau_ff_good_, pd_, pd_full_, mpd_;
