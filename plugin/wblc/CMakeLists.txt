@@ -1,6 +1,6 @@
 # pb_wblc: the WBLC core (config, tasks, kinematic + dynamic WBC, plugin glue).
-if(NOT TARGET pb_model OR NOT TARGET pb_qp)
-  message(STATUS "pb_wblc: skipped until pb_model and pb_qp exist")
+if(NOT TARGET pb_model OR NOT TARGET pb_qp OR NOT TARGET pb_locomotion)
+  message(STATUS "pb_wblc: skipped until pb_model, pb_qp and pb_locomotion exist")
   return()
 endif()
 
@@ -21,6 +21,6 @@ add_library(pb_wblc STATIC
 target_include_directories(pb_wblc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pb_wblc PUBLIC pb_model pb_qp pushbench_abi Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(pb_wblc PUBLIC pb_model pb_qp pb_locomotion pushbench_abi Eigen3::Eigen PRIVATE yaml-cpp)
 
 # The wblc_fixed plugin is built by plugin/controllers/wblc_fixed (added after this folder).

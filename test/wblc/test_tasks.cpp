@@ -280,3 +280,70 @@ reference:
   EXPECT_NEAR((st.J * w->kinematicWbc().dq - st.error).norm(), stuck, 1e-12);
   EXPECT_THROW(w->setContactInKinematics(-1, true), std::invalid_argument);
 }
+
+// The walking generator drives the WBLC every tick: CoM, pelvis and foot task
+// sources, both feet's caps, W_xc and kinematic contact set follow its output.
+TEST(WblcWalking, GeneratorDrivesTasksAndContacts) {
+  const std::string up = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
+  const std::string cfg = R"(
+ik: {task_feedback: true}
+tasks:
+  - {name: lfoot, type: frame_pose, frame: leftCOP_Frame, kp: 400, kd: 40}
+  - {name: rfoot, type: frame_pose, frame: rightCOP_Frame, kp: 400, kd: 40}
+  - {name: com, type: com, kp: 100, kd: 20}
+  - {name: pelvis, type: base_orientation, kp: 100, kd: 20}
+  - {name: posture, type: joint_posture, kp: 100, kd: 20}
+contacts:
+  defaults: {type: surface, mu: 0.636, f_max: 1500.0, half_length: 0.135, half_width: 0.08}
+  list: [{frame: leftCOP_Frame}, {frame: rightCOP_Frame}]
+walking: {com_height: 0.9665, start_time: 0.5, stand_time: 0.4}
+walking_map: {contacts: [leftCOP_Frame, rightCOP_Frame], foot_tasks: [lfoot, rfoot], pelvis_task: pelvis}
+)";
+  auto w = makeWblc(cfg, "walk.yaml", draco_test::readFile(up), up, Eigen::Vector3d(0, 0, -9.81), 1e-3);
+  ASSERT_NE(w->walking(), nullptr);
+  RobotInput in = w->makeInput();
+  const auto& m = w->model();
+  for (const char* side : {"left", "right"}) {
+    in.q[7 + m.jointId(std::string(side) + "HipPitch")] = -0.6;
+    in.q[7 + m.jointId(std::string(side) + "KneePitch")] = 1.2;
+    in.q[7 + m.jointId(std::string(side) + "AnklePitch")] = -0.6;
+  }
+  in.q[2] = 1.0194;
+  w->reset(in);
+  Eigen::VectorXd tau(m.nj);
+  bool saw_swing = false;
+  for (int k = 0; k <= 1300; ++k) {  // to the first swing: 0.5 + 0.675 s of double support, then 0.1 s
+    in.time = 1e-3 * k;
+    ASSERT_TRUE(w->step(in, tau.data())) << in.time;
+    const pb::locomotion::WalkingReference& r = w->walking()->reference();
+    EXPECT_EQ(w->last().com_des, r.com.pos);
+    for (int s = 0; s < 2; ++s) {
+      const ContactOutput& c = w->last().contacts[static_cast<std::size_t>(s)];
+      EXPECT_DOUBLE_EQ(c.cap, r.foot[s].normal_force_cap);
+      EXPECT_EQ(w->dynamicWbc().w_xc[6 * s], r.foot[s].contact_weight);
+      EXPECT_EQ(w->contactInKinematics(s), r.foot[s].in_contact != 0);
+    }
+    if (r.phase == pb::locomotion::Phase::kSwing) {
+      saw_swing = true;
+      const int sw = r.swing_side;
+      EXPECT_LT(w->last().contacts[static_cast<std::size_t>(sw)].force.norm(), 1e-9);
+      const auto& foot = dynamic_cast<const TaskFramePose&>(w->task(sw));
+      EXPECT_EQ(foot.reference().pos, r.foot[sw].pos);
+      EXPECT_EQ(foot.reference().lin_vel, r.foot[sw].lin_vel);
+    }
+  }
+  EXPECT_TRUE(saw_swing);
+  const std::string no_map = cfg.substr(0, cfg.find("walking_map:"));
+  try {
+    parseConfig(no_map, "walk.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "walk.yaml: (root): 'walking' and 'walking_map' go together");
+  }
+  try {
+    parseConfig(cfg.substr(0, cfg.find("pelvis_task")) + "pelvis_task: com}\n", "walk.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "walk.yaml: walking_map.pelvis_task: 'com' is not a base_orientation task");
+  }
+}

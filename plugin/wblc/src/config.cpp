@@ -309,7 +309,7 @@ WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) 
     throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg);
   }
   const Node r{root, "", &cfg.source};
-  r.allowKeys({"model", "joint_pd", "qp", "ik", "tasks", "contacts", "reference"});
+  r.allowKeys({"model", "joint_pd", "qp", "ik", "tasks", "contacts", "reference", "walking", "walking_map"});
 
   if (r.has("model")) {
     const Node m = r.child("model");
@@ -376,6 +376,44 @@ WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) 
     }
   }
   if (r.has("reference")) parseReference(r.child("reference"), cfg);
+  if (r.has("walking") != r.has("walking_map")) r.fail("'walking' and 'walking_map' go together");
+  if (r.has("walking")) {
+    cfg.walking = true;
+    try {
+      cfg.walk = pb::locomotion::parseWalkingConfig(r.child("walking").n, source);
+    } catch (const pb::locomotion::WalkingConfigError& e) {
+      throw ConfigError(e.what());
+    }
+    const Node m = r.child("walking_map");
+    m.allowKeys({"contacts", "foot_tasks", "pelvis_task"});
+    for (const char* k : {"contacts", "foot_tasks", "pelvis_task"})
+      if (!m.has(k)) m.fail(std::string("missing '") + k + "'");
+    for (const char* k : {"contacts", "foot_tasks"}) {
+      const Node l = m.child(k);
+      if (!l.n.IsSequence() || l.n.size() != 2) l.fail("expected [left, right]");
+    }
+    for (std::size_t s = 0; s < 2; ++s) {
+      const Node c = m.child("contacts").item(s), t = m.child("foot_tasks").item(s);
+      cfg.walk_contacts[s] = c.text();
+      cfg.walk_foot_tasks[s] = t.text();
+      bool found = false;
+      for (const auto& cc : cfg.contacts) found = found || cc.frame == cfg.walk_contacts[s];
+      if (!found) c.fail("'" + cfg.walk_contacts[s] + "' is not a configured contact");
+      const TaskConfig* tc = nullptr;
+      for (const auto& tt : cfg.tasks)
+        if (tt.name == cfg.walk_foot_tasks[s]) tc = &tt;
+      if (!tc || tc->type != "frame_pose") t.fail("'" + cfg.walk_foot_tasks[s] + "' is not a frame_pose task");
+    }
+    cfg.walk_pelvis_task = m.child("pelvis_task").text();
+    const TaskConfig* pc = nullptr;
+    for (const auto& tt : cfg.tasks)
+      if (tt.name == cfg.walk_pelvis_task) pc = &tt;
+    if (!pc || pc->type != "base_orientation")
+      m.child("pelvis_task").fail("'" + cfg.walk_pelvis_task + "' is not a base_orientation task");
+    bool com = false;
+    for (const auto& tt : cfg.tasks) com = com || tt.type == "com";
+    if (!com) r.child("tasks").fail("walking needs a com task");
+  }
   return cfg;
 }
 

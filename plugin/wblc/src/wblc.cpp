@@ -1,6 +1,7 @@
 // The fixed-gain WBLC tick (Section 2.1, eqs. 1-6).
 #include "pushbench/wblc/wblc.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -66,6 +67,19 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
   }
   cap_external_.assign(cfg_.contacts.size(), std::numeric_limits<double>::quiet_NaN());
   kin_on_.assign(cfg_.contacts.size(), 1);
+  if (cfg_.walking) {
+    try {
+      walk_ = std::make_unique<pb::locomotion::WalkingGenerator>(cfg_.walk, -model_.gravity.z());
+    } catch (const pb::locomotion::WalkingConfigError& e) {
+      throw ConfigError(e.what());
+    }
+    for (int s = 0; s < 2; ++s) {
+      walk_contact_[s] = contactIndex(cfg_.walk_contacts[s]);
+      static_cast<PoseTask&>(task(taskIndex(cfg_.walk_foot_tasks[s]))).setSource(&foot_walk_[s]);
+    }
+    static_cast<PoseTask&>(task(taskIndex(cfg_.walk_pelvis_task))).setSource(&pelvis_walk_);
+    static_cast<TaskCom&>(task(com_task_)).setSource(&com_walk_);
+  }
   com_ref_.configure(cfg_.com);
 
   kin_.resize(nv_, nc_, dims);
@@ -146,6 +160,12 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
   for (const auto& j : jn) tel_.add("gain.kd_h." + j);
   t_tauff_ = static_cast<int>(tel_.names().size());
   for (const auto& j : jn) tel_.add("tau_ff." + j);
+  if (walk_) {
+    t_walk_ = tel_.add("walk.phase");
+    for (const char* n : {"walk.step", "walk.dcm.x", "walk.dcm.y", "walk.cap.left", "walk.cap.right", "walk.w_xc.left",
+                          "walk.w_xc.right", "walk.in_contact.left", "walk.in_contact.right"})
+      tel_.add(n);
+  }
 }
 
 RobotInput Wblc::makeInput() const {
@@ -184,6 +204,7 @@ void Wblc::reset(const RobotInput& in) {
   com_sample_.acc.setZero();
   com_cfg_.set(com_sample_);
   for (auto& task : task_objs_) task->hold(model_, data_, q_);
+  if (walk_) walk_->reset();
   have_good_ = false;
   out_.q_des = q_;
   out_.qd_des.setZero();
@@ -207,6 +228,41 @@ void Wblc::evaluateTasks(double t) {
     out_.com_des = r.pos;
     out_.vcom_des = r.vel;
   }
+}
+
+void Wblc::updateWalking(double t) {
+  namespace pl = pb::locomotion;
+  walk_in_.time = t;
+  walk_in_.com_pos = data_.com;
+  walk_in_.com_vel = data_.vcom;
+  for (int s = 0; s < 2; ++s) {
+    const ContactSlot& slot = slots_[static_cast<std::size_t>(walk_contact_[s])];
+    const Eigen::Isometry3d X = pm::framePlacement(model_, data_, slot.frame_id);
+    const Eigen::Quaterniond qf(X.rotation());
+    walk_in_.foot_pos[s] = X.translation();
+    walk_in_.foot_quat[s] = Eigen::Vector4d(qf.w(), qf.x(), qf.y(), qf.z());
+  }
+  walk_in_.pelvis_quat = q_.segment<4>(3);
+  const pl::WalkingReference& r = walk_->update(walk_in_);
+  com_walk_.set(r.com.pos, r.com.vel, r.com.acc);
+  pelvis_walk_.set(Eigen::Vector3d::Zero(), r.pelvis_quat, Eigen::Vector3d::Zero(), r.pelvis_ang_vel,
+                   Eigen::Vector3d::Zero(), r.pelvis_ang_acc);
+  for (int s = 0; s < 2; ++s) {
+    const pl::FootReference& f = r.foot[s];
+    foot_walk_[s].set(f.pos, f.quat, f.lin_vel, f.ang_vel, f.lin_acc, f.ang_acc);
+    const int i = walk_contact_[s];
+    cap_external_[static_cast<std::size_t>(i)] = std::max(f.normal_force_cap, 0.0);
+    setContactAccelerationWeight(i, f.contact_weight);
+    setContactInKinematics(i, f.in_contact != 0);
+  }
+  int id = t_walk_;
+  tel_.set(id++, static_cast<double>(static_cast<int>(r.phase)));
+  tel_.set(id++, r.step);
+  tel_.set(id++, r.dcm.pos.x());
+  tel_.set(id++, r.dcm.pos.y());
+  for (int s = 0; s < 2; ++s) tel_.set(id++, r.foot[s].normal_force_cap);
+  for (int s = 0; s < 2; ++s) tel_.set(id++, r.foot[s].contact_weight);
+  for (int s = 0; s < 2; ++s) tel_.set(id++, r.foot[s].in_contact);
 }
 
 int Wblc::taskIndex(const std::string& name) const {
@@ -262,6 +318,7 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
   pm::centerOfMass(model_, data_);
   pm::crba(model_, data_, q_);
   pm::nonLinearEffects(model_, data_, q_, v_);
+  if (walk_) updateWalking(t);
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     const ContactSlot& s = slots_[i];
     const ContactConfig& c = cfg_.contacts[i];

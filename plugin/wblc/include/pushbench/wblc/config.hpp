@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "pushbench/locomotion/config.hpp"
 #include "pushbench/wblc/trajectory.hpp"
 
 namespace pb::wblc {
@@ -110,6 +111,14 @@ struct WblcConfig {
   // false (default): eq. (4) as printed, the kinematic level uses the reference task
   // acceleration only; true: TaskConfig::kp/kd add task-space PD to it.
   bool task_feedback = false;
+
+  // Walking (optional): the generator's `walking:` section (docs/locomotion.md)
+  // and which contacts and tasks it drives (`walking_map:`, docs/wblc.md).
+  bool walking = false;
+  pb::locomotion::WalkingConfig walk;
+  std::string walk_contacts[2];    // contact frames of the left and right foot
+  std::string walk_foot_tasks[2];  // their frame_pose tasks
+  std::string walk_pelvis_task;    // the base_orientation (pelvis) task
 
   std::vector<TaskConfig> tasks;     // hierarchy order, highest priority first
   std::vector<ContactConfig> contacts;

@@ -46,6 +46,7 @@
 #include <string>
 #include <vector>
 
+#include "pushbench/locomotion/walking_generator.hpp"
 #include "pushbench/model/model.hpp"
 #include "pushbench/qp/qp.hpp"
 #include "pushbench/wblc/config.hpp"
@@ -153,6 +154,11 @@ class Wblc {
   void useConfiguredContactCap(int i);
   // W_xc of contact i (every row of its acceleration), > 0, from the next step on.
   void setContactAccelerationWeight(int i, double w);
+  // The walking generator (config `walking:`), null without one. When present it
+  // drives, every tick before the tasks, the CoM, pelvis and foot task
+  // references, both feet's caps, W_xc and kinematic contact set.
+  const pb::locomotion::WalkingGenerator* walking() const { return walk_.get(); }
+
   // Whether contact i constrains the kinematic level (its rows of J_c in eq. 3's
   // N_0; default true). A swing foot leaves it; it stays in the QP with cap 0.
   void setContactInKinematics(int i, bool on);
@@ -168,6 +174,7 @@ class Wblc {
 
  private:
   void evaluateTasks(double t);
+  void updateWalking(double t);
   void publish();
 
   WblcConfig cfg_;
@@ -187,7 +194,13 @@ class Wblc {
   std::vector<double> cap_external_;  // NaN: the configured ramps
   std::vector<int> kin_on_;           // 1: contact in the kinematic level
   int kin_off_count_ = 0;
-  Eigen::MatrixXd Jc_kin_;            // J_c with the rows of contacts out of the kinematic level zeroed
+  Eigen::MatrixXd Jc_kin_;
+  std::unique_ptr<pb::locomotion::WalkingGenerator> walk_;
+  pb::locomotion::WalkingInput walk_in_;
+  int walk_contact_[2] = {-1, -1};
+  TrajectoryPointReference com_walk_;
+  TrajectoryPoseReference foot_walk_[2], pelvis_walk_;
+  int t_walk_ = -1;            // J_c with the rows of contacts out of the kinematic level zeroed
   std::vector<TaskState> tasks_;
 
   Eigen::VectorXd kp_, kd_, kp_h_, kd_h_, kp_h_nominal_, kd_h_nominal_;
