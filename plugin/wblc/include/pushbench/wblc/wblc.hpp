@@ -211,6 +211,7 @@ class Wblc {
   ComReference com_ref_;
   TrajectoryPointReference com_cfg_;
   PointSample com_sample_;
+  Eigen::Vector3d com_acc_ref_ = Eigen::Vector3d::Zero();  // reference CoM acceleration this tick
   KinematicWbc kin_;
   DynamicWbc dyn_;
   Eigen::VectorXd tau_ff_good_, pd_, pd_full_, mpd_;
