@@ -37,4 +37,37 @@ inline pb::wblc::RobotInput standInput(const pb::wblc::Wblc& w) {
   return in;
 }
 
+// Valkyrie (the tests' second robot): its URDF, the nominal leg pose (legs
+// -0.6 / 1.2 / -0.6, arms zero) with the pelvis at `base_z`, and a walking
+// config whose walk starts at `start` after a stand of `stand` seconds.
+inline std::string valkyrieUrdfPath() { return std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf"; }
+inline pb::wblc::RobotInput valkyrieStandInput(const pb::wblc::Wblc& w, double base_z) {
+  pb::wblc::RobotInput in = w.makeInput();
+  const auto& m = w.model();
+  for (const char* side : {"left", "right"}) {
+    in.q[7 + m.jointId(std::string(side) + "HipPitch")] = -0.6;
+    in.q[7 + m.jointId(std::string(side) + "KneePitch")] = 1.2;
+    in.q[7 + m.jointId(std::string(side) + "AnklePitch")] = -0.6;
+  }
+  in.q[2] = base_z;
+  return in;
+}
+inline std::string valkyrieWalkConfig(double start, double stand) {
+  return R"(
+ik: {task_feedback: true}
+tasks:
+  - {name: lfoot, type: frame_pose, frame: leftCOP_Frame, kp: 400, kd: 40}
+  - {name: rfoot, type: frame_pose, frame: rightCOP_Frame, kp: 400, kd: 40}
+  - {name: com, type: com, kp: 100, kd: 20}
+  - {name: pelvis, type: base_orientation, kp: 100, kd: 20}
+  - {name: posture, type: joint_posture, kp: 100, kd: 20}
+contacts:
+  defaults: {type: surface, mu: 0.636, f_max: 1500.0, half_length: 0.135, half_width: 0.08}
+  list: [{frame: leftCOP_Frame}, {frame: rightCOP_Frame}]
+walking: {com_height: 0.9665, start_time: )" +
+         std::to_string(start) + ", stand_time: " + std::to_string(stand) + R"(}
+walking_map: {contacts: [leftCOP_Frame, rightCOP_Frame], foot_tasks: [lfoot, rfoot], pelvis_task: pelvis}
+)";
+}
+
 }  // namespace draco_test

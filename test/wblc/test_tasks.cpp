@@ -284,31 +284,12 @@ reference:
 // The walking generator drives the WBLC every tick: CoM, pelvis and foot task
 // sources, both feet's caps, W_xc and kinematic contact set follow its output.
 TEST(WblcWalking, GeneratorDrivesTasksAndContacts) {
-  const std::string up = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
-  const std::string cfg = R"(
-ik: {task_feedback: true}
-tasks:
-  - {name: lfoot, type: frame_pose, frame: leftCOP_Frame, kp: 400, kd: 40}
-  - {name: rfoot, type: frame_pose, frame: rightCOP_Frame, kp: 400, kd: 40}
-  - {name: com, type: com, kp: 100, kd: 20}
-  - {name: pelvis, type: base_orientation, kp: 100, kd: 20}
-  - {name: posture, type: joint_posture, kp: 100, kd: 20}
-contacts:
-  defaults: {type: surface, mu: 0.636, f_max: 1500.0, half_length: 0.135, half_width: 0.08}
-  list: [{frame: leftCOP_Frame}, {frame: rightCOP_Frame}]
-walking: {com_height: 0.9665, start_time: 0.5, stand_time: 0.4}
-walking_map: {contacts: [leftCOP_Frame, rightCOP_Frame], foot_tasks: [lfoot, rfoot], pelvis_task: pelvis}
-)";
+  const std::string up = draco_test::valkyrieUrdfPath();
+  const std::string cfg = draco_test::valkyrieWalkConfig(0.5, 0.4);
   auto w = makeWblc(cfg, "walk.yaml", draco_test::readFile(up), up, Eigen::Vector3d(0, 0, -9.81), 1e-3);
   ASSERT_NE(w->walking(), nullptr);
-  RobotInput in = w->makeInput();
+  RobotInput in = draco_test::valkyrieStandInput(*w, 1.0194);
   const auto& m = w->model();
-  for (const char* side : {"left", "right"}) {
-    in.q[7 + m.jointId(std::string(side) + "HipPitch")] = -0.6;
-    in.q[7 + m.jointId(std::string(side) + "KneePitch")] = 1.2;
-    in.q[7 + m.jointId(std::string(side) + "AnklePitch")] = -0.6;
-  }
-  in.q[2] = 1.0194;
   w->reset(in);
   Eigen::VectorXd tau(m.nj);
   bool saw_swing = false;

@@ -30,14 +30,8 @@ TEST(WblcAlloc, ValkyrieSurfaceContactsStepDoesNotAllocate) {
   const std::string up = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
   const std::string cp = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/wblc.yaml";
   auto w = pb::wblc::makeWblc(draco_test::readFile(cp), cp, draco_test::readFile(up), up, Eigen::Vector3d(0, 0, -9.81), 1e-3);
-  pb::wblc::RobotInput in = w->makeInput();
+  pb::wblc::RobotInput in = draco_test::valkyrieStandInput(*w, 1.01);
   const auto& m = w->model();
-  for (const char* side : {"left", "right"}) {
-    in.q[7 + m.jointId(std::string(side) + "HipPitch")] = -0.6;
-    in.q[7 + m.jointId(std::string(side) + "KneePitch")] = 1.2;
-    in.q[7 + m.jointId(std::string(side) + "AnklePitch")] = -0.6;
-  }
-  in.q[2] = 1.01;
   w->reset(in);
   Eigen::VectorXd tau(m.nj);
   w->step(in, tau.data());
@@ -100,29 +94,11 @@ contacts:
 TEST(WblcAlloc, WalkingTicksDoNotAllocate) {
   // Valkyrie with the walking generator, through the walk start (a replan), the
   // lift-off ramp and into the first swing.
-  const std::string up = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
-  const std::string cfg = R"(
-ik: {task_feedback: true}
-tasks:
-  - {name: lfoot, type: frame_pose, frame: leftCOP_Frame, kp: 400, kd: 40}
-  - {name: rfoot, type: frame_pose, frame: rightCOP_Frame, kp: 400, kd: 40}
-  - {name: com, type: com, kp: 100, kd: 20}
-  - {name: pelvis, type: base_orientation, kp: 100, kd: 20}
-contacts:
-  defaults: {type: surface, mu: 0.636, f_max: 1500.0, half_length: 0.135, half_width: 0.08}
-  list: [{frame: leftCOP_Frame}, {frame: rightCOP_Frame}]
-walking: {com_height: 0.9665, start_time: 0.2, stand_time: 0.1}
-walking_map: {contacts: [leftCOP_Frame, rightCOP_Frame], foot_tasks: [lfoot, rfoot], pelvis_task: pelvis}
-)";
-  auto w = pb::wblc::makeWblc(cfg, "walk.yaml", draco_test::readFile(up), up, Eigen::Vector3d(0, 0, -9.81), 1e-3);
-  pb::wblc::RobotInput in = w->makeInput();
+  const std::string up = draco_test::valkyrieUrdfPath();
+  auto w = pb::wblc::makeWblc(draco_test::valkyrieWalkConfig(0.2, 0.1), "walk.yaml", draco_test::readFile(up), up,
+                              Eigen::Vector3d(0, 0, -9.81), 1e-3);
+  pb::wblc::RobotInput in = draco_test::valkyrieStandInput(*w, 1.0194);
   const auto& m = w->model();
-  for (const char* side : {"left", "right"}) {
-    in.q[7 + m.jointId(std::string(side) + "HipPitch")] = -0.6;
-    in.q[7 + m.jointId(std::string(side) + "KneePitch")] = 1.2;
-    in.q[7 + m.jointId(std::string(side) + "AnklePitch")] = -0.6;
-  }
-  in.q[2] = 1.0194;
   w->reset(in);
   Eigen::VectorXd tau(m.nj);
   w->step(in, tau.data());
