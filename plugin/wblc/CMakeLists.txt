@@ -4,13 +4,19 @@ add_library(pb_wblc STATIC
   src/config.cpp
   src/contact_wrench_cone.cpp
   src/pseudo_inverse.cpp
+  src/trajectory.cpp
   src/reference.cpp
+  src/task.cpp
+  src/task_com.cpp
+  src/task_frame.cpp
+  src/task_joint_posture.cpp
+  src/task_angular_momentum.cpp
   src/kinematic_wbc.cpp
   src/dynamic_wbc.cpp
   src/wblc.cpp)
 target_include_directories(pb_wblc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pb_wblc PUBLIC pb_model pb_qp pushbench_abi Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(pb_wblc PUBLIC pb_model pb_qp pb_locomotion pushbench_abi Eigen3::Eigen PRIVATE yaml-cpp)
 
 # The wblc_fixed plugin is built by plugin/controllers/wblc_fixed (added after this folder).

@@ -30,14 +30,8 @@ TEST(WblcAlloc, ValkyrieSurfaceContactsStepDoesNotAllocate) {
   const std::string up = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
   const std::string cp = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/wblc.yaml";
   auto w = pb::wblc::makeWblc(draco_test::readFile(cp), cp, draco_test::readFile(up), up, Eigen::Vector3d(0, 0, -9.81), 1e-3);
-  pb::wblc::RobotInput in = w->makeInput();
+  pb::wblc::RobotInput in = draco_test::valkyrieStandInput(*w, 1.01);
   const auto& m = w->model();
-  for (const char* side : {"left", "right"}) {
-    in.q[7 + m.jointId(std::string(side) + "HipPitch")] = -0.6;
-    in.q[7 + m.jointId(std::string(side) + "KneePitch")] = 1.2;
-    in.q[7 + m.jointId(std::string(side) + "AnklePitch")] = -0.6;
-  }
-  in.q[2] = 1.01;
   w->reset(in);
   Eigen::VectorXd tau(m.nj);
   w->step(in, tau.data());
@@ -48,5 +42,72 @@ TEST(WblcAlloc, ValkyrieSurfaceContactsStepDoesNotAllocate) {
     w->step(in, tau.data());
   }
   EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
+  EXPECT_TRUE(tau.allFinite());
+}
+
+TEST(WblcAlloc, MovingReferencesAndContactSettersDoNotAllocate) {
+  // What a walking layer does every tick: set trajectory references, caps and
+  // contact-acceleration weights, then step; with 6-D foot and momentum tasks.
+  const std::string cfg = R"(
+ik: {task_feedback: true}
+tasks:
+  - {name: com, type: com, kp: 100, kd: 20}
+  - {name: am, type: angular_momentum, kd: 1}
+  - {name: lfoot, type: frame_pose, frame: lFootCenter, kp: 100, kd: 20}
+  - {name: torso, type: base_orientation, kp: 100, kd: 20}
+contacts:
+  list: [{frame: lFootFront}, {frame: lFootBack}, {frame: rFootFront}, {frame: rFootBack}]
+)";
+  auto w = pb::wblc::makeWblc(cfg, "walk.yaml", draco_test::readFile(draco_test::urdfPath()), draco_test::urdfPath(),
+                              Eigen::Vector3d(0, 0, -9.81), 1e-3);
+  pb::wblc::RobotInput in = draco_test::standInput(*w);
+  w->reset(in);
+  pb::wblc::TrajectoryPointReference com;
+  pb::wblc::TrajectoryPoseReference foot, torso;
+  static_cast<pb::wblc::PointTask&>(w->task(0)).setSource(&com);
+  static_cast<pb::wblc::PoseTask&>(w->task(2)).setSource(&foot);
+  static_cast<pb::wblc::PoseTask&>(w->task(3)).setSource(&torso);
+  Eigen::VectorXd tau(w->model().nj);
+  const Eigen::Vector3d c0 = w->last().com;
+  w->step(in, tau.data());
+  pbtest::startCountingAllocations();
+  for (int k = 0; k < 50; ++k) {
+    const double s = 0.01 * k;
+    in.time = 1.0 + 1e-3 * k;
+    com.set(c0 + Eigen::Vector3d(0, s, 0), Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d::Zero());
+    foot.set(Eigen::Vector3d(0, 0.1, s), Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d::Zero(),
+             Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    torso.set(Eigen::Vector3d::Zero(), Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+              Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    w->setContactCap(0, 1000.0 * (1.0 - s));
+    w->setContactCap(1, 1000.0 * (1.0 - s));
+    w->setContactAccelerationWeight(0, 1000.0 - 10.0 * k);
+    w->setContactInKinematics(0, k % 2 == 0);
+    w->setContactInKinematics(1, k % 2 == 0);
+    in.v[8] = 0.01 * k;
+    w->step(in, tau.data());
+  }
+  EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
+  EXPECT_TRUE(tau.allFinite());
+}
+
+TEST(WblcAlloc, WalkingTicksDoNotAllocate) {
+  // Valkyrie with the walking generator, through the walk start (a replan), the
+  // lift-off ramp and into the first swing.
+  const std::string up = draco_test::valkyrieUrdfPath();
+  auto w = pb::wblc::makeWblc(draco_test::valkyrieWalkConfig(0.2, 0.1), "walk.yaml", draco_test::readFile(up), up,
+                              Eigen::Vector3d(0, 0, -9.81), 1e-3);
+  pb::wblc::RobotInput in = draco_test::valkyrieStandInput(*w, 1.0194);
+  const auto& m = w->model();
+  w->reset(in);
+  Eigen::VectorXd tau(m.nj);
+  w->step(in, tau.data());
+  pbtest::startCountingAllocations();
+  for (int k = 1; k <= 1000; ++k) {
+    in.time = 1e-3 * k;
+    w->step(in, tau.data());
+  }
+  EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
+  EXPECT_EQ(static_cast<int>(w->walking()->reference().phase), static_cast<int>(pb::locomotion::Phase::kSwing));
   EXPECT_TRUE(tau.allFinite());
 }

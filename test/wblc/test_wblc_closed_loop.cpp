@@ -1,5 +1,6 @@
-// The three fixed-gain Draco2 scenarios (stand, swing, push5_stand) through the real host
-// (`pushbench run`, ODE world, wblc_fixed.so), judged on its summary.json.
+// Closed loop through the real host (`pushbench run`, ODE world): the Draco2
+// standing scenarios with wblc_fixed.so, and Valkyrie standing with both WBLC
+// plugins, each judged on its summary.json.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -30,10 +31,11 @@ struct Summary {
 };
 
 // `args`: extra command-line arguments (--set ...); `tag` names the run folder.
-Summary run(const std::string& scenario, const std::string& args = "", const std::string& tag = "") {
+Summary run(const std::string& scenario, const std::string& args = "", const std::string& tag = "",
+            const std::string& controller = PB_WBLC_FIXED_SO) {
   const std::string out = std::string(PB_RUN_DIR) + "/" + scenario + tag;
   const std::string cmd = std::string("\"") + PB_PUSHBENCH_EXE + "\" run \"" + PB_SOURCE_DIR + "/scenarios/" + scenario +
-                          ".yaml\" --controller \"" + PB_WBLC_FIXED_SO + "\" --quiet --out \"" + out + "\" " + args;
+                          ".yaml\" --controller \"" + controller + "\" --quiet --out \"" + out + "\" " + args;
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << cmd;
   std::ifstream f(out + "/summary.json");
@@ -93,3 +95,25 @@ TEST(WblcClosedLoop, Draco2PaperConfigYieldsLikeThePaperUnderTwelveNewtons) {
   std::cout << "-12 N static deflection: paper " << paper.number("d_max_com") << " m, stiff " << stiff.number("d_max_com")
             << " m\n";
 }
+
+// Valkyrie stands without any joint at its effort limit. 4 s are enough: the
+// ForearmYaw damping instability this guards against (docs/wblc.md) saturates
+// the joint within 10 ms, and by 3 s the harness is off and the CoM move done.
+void valkyrieStands(const std::string& controller, const std::string& tag) {
+  const Summary s = run("valkyrie_stand", "--set duration=4 --set 'metrics.window=[2,4]' --set 'metrics.rms_window=[3,4]'",
+                        tag, controller);
+  EXPECT_EQ(s.outcome(), "completed");
+  EXPECT_DOUBLE_EQ(s.number("end_time"), 4.0);
+  EXPECT_EQ(s.number("clamps_total"), 0.0);  // no command reached an effort limit, any tick
+  const double rms = s.number("com_error_rms");  // over [3, 4] s
+  EXPECT_GE(rms, 0.0);
+  EXPECT_LE(rms, 0.002);
+  std::cout << "valkyrie_stand (" << tag << "): CoM error RMS " << rms << " m, d_max " << s.number("d_max_com")
+            << " m, tick median " << s.number("controller_tick_median_us") << " us\n";
+}
+
+TEST(WblcClosedLoop, ValkyrieStandsFixed) { valkyrieStands(PB_WBLC_FIXED_SO, "-fixed"); }
+
+#ifdef PB_WBLC_ADAPTIVE_SO
+TEST(WblcClosedLoop, ValkyrieStandsAdaptive) { valkyrieStands(PB_WBLC_ADAPTIVE_SO, "-adaptive"); }
+#endif
