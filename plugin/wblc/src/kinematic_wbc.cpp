@@ -18,7 +18,6 @@ void KinematicWbc::resize(int nv, int contact_rows, const std::vector<int>& task
   qd_des.setZero(nv);
   qdd_des.setZero(nv);
   pinv_c_.resize(contact_rows, nv);
-  Jc_pinv_.setZero(nv, contact_rows);
   N_.setZero(nv, nv);
   pinv_.clear();
   JN_.clear();
@@ -34,11 +33,10 @@ void KinematicWbc::resize(int nv, int contact_rows, const std::vector<int>& task
 
 void KinematicWbc::solve(const Eigen::Ref<const Eigen::MatrixXd>& Jc, const std::vector<TaskState>& tasks, double threshold) {
   // N_0: contact null space.
-  N_.setIdentity();
-  if (Jc.rows() > 0) {
-    contact_rank = pinv_c_.compute(Jc, threshold, Jc_pinv_);
-    N_.noalias() -= Jc_pinv_ * Jc;
-  }
+  if (Jc.rows() > 0)
+    contact_rank = pinv_c_.nullSpaceProjector(Jc, threshold, N_);
+  else
+    N_.setIdentity();
   dq.setZero();
   qd_des.setZero();
   qdd_des.setZero();
@@ -48,7 +46,9 @@ void KinematicWbc::solve(const Eigen::Ref<const Eigen::MatrixXd>& Jc, const std:
     Eigen::MatrixXd& JNp = JN_pinv_[k];
     Eigen::VectorXd& rhs = rhs_[k];
     JN.noalias() = t.J * N_;
-    pinv_[k].compute(JN, threshold, JNp);
+    // Rank 0 (the task lies in the span of those above): J_{k|k-1}^+ = 0 exactly, the task
+    // changes nothing.
+    if (pinv_[k].compute(JN, threshold, JNp) == 0) continue;
     // (3): position increment
     rhs = t.error;
     rhs.noalias() -= t.J * dq;

@@ -1,5 +1,5 @@
 // Kinematic level of WBLC: hierarchical inverse kinematics, paper eqs. (3)-(4),
-// with the contact null space as the top priority (paper-notes 1):
+// with the contact null space as the top priority (docs/wblc.md):
 //
 //   N_0 = I - J_c^+ J_c
 //   J_{k|k-1} = J_k N_{k-1}
@@ -41,7 +41,7 @@ class KinematicWbc {
   int nv_ = 0;
   PseudoInverse pinv_c_;
   std::vector<PseudoInverse> pinv_;
-  Eigen::MatrixXd Jc_pinv_, N_;
+  Eigen::MatrixXd N_;
   std::vector<Eigen::MatrixXd> JN_, JN_pinv_;
   std::vector<Eigen::VectorXd> rhs_;
 };
