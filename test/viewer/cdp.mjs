@@ -8,8 +8,9 @@ import { join } from 'node:path';
 import { inflateSync } from 'node:zlib';
 
 export class Browser {
-  static async launch(exe, { width = 1280, height = 900 } = {}) {
-    const profile = mkdtempSync(join(tmpdir(), 'pb-chromium-'));
+  // `profiles`: the folder the temporary browser profile is made in (default the system's).
+  static async launch(exe, { width = 1280, height = 900, profiles = tmpdir() } = {}) {
+    const profile = mkdtempSync(join(profiles, 'pb-chromium-'));
     const proc = spawn(exe, [
       '--headless', '--no-sandbox', '--remote-debugging-pipe', `--user-data-dir=${profile}`,
       '--no-first-run', '--no-default-browser-check', '--disable-extensions', '--disable-dev-shm-usage',
@@ -107,7 +108,13 @@ export class Browser {
       this.proc.kill();
       await Promise.race([gone, new Promise((r) => setTimeout(r, 5000))]);
     }
-    rmSync(this.profile, { recursive: true, force: true, maxRetries: 3 });
+    // Chromium's helper processes may still be writing to the profile for a moment: retry, and a
+    // leftover temporary profile is not a test failure.
+    try {
+      rmSync(this.profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
+    } catch (e) {
+      console.log(`note: could not remove ${this.profile}: ${e.message}`);
+    }
   }
 }
 
