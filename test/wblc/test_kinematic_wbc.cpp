@@ -65,3 +65,36 @@ TEST(KinematicWbc, WithoutContactsAndFeasibleTasksEverythingIsExact) {
   k.solve(Eigen::MatrixXd::Zero(0, nv), tasks, 1e-3);
   for (const auto& t : tasks) EXPECT_LT((t.J * k.dq - t.error).norm(), 1e-9);
 }
+
+TEST(KinematicWbc, ATaskInTheSpanOfThoseAboveChangesNothing) {
+  // Contacts (8) + two 4-row tasks use all 16 DoF; a third task then has J N ~ rounding noise, rank 0,
+  // and must leave dq, qd^d, qdd^d exactly as they are without it, whatever its targets.
+  std::srand(13);
+  const int nv = 16;
+  const Eigen::MatrixXd Jc = Eigen::MatrixXd::Random(8, nv);
+  std::vector<TaskState> tasks(3);
+  tasks[0].resize(4, nv);
+  tasks[1].resize(4, nv);
+  tasks[2].resize(5, nv);
+  for (auto& t : tasks) {
+    t.J.setRandom();
+    t.Jdot_v.setRandom();
+    t.error.setRandom();
+    t.xd_ref.setRandom();
+    t.xdd_cmd.setRandom();
+  }
+  KinematicWbc two, three;
+  two.resize(nv, 8, {4, 4});
+  three.resize(nv, 8, {4, 4, 5});
+  const std::vector<TaskState> first_two(tasks.begin(), tasks.begin() + 2);
+  two.solve(Jc, first_two, 1e-3);
+  three.solve(Jc, tasks, 1e-3);
+  EXPECT_TRUE(three.dq == two.dq);
+  EXPECT_TRUE(three.qd_des == two.qd_des);
+  EXPECT_TRUE(three.qdd_des == two.qdd_des);
+  // Sanity: the same task placed first is not ignored.
+  KinematicWbc first;
+  first.resize(nv, 8, {5});
+  first.solve(Jc, std::vector<TaskState>(tasks.begin() + 2, tasks.end()), 1e-3);
+  EXPECT_LT((tasks[2].J * first.dq - tasks[2].error).norm(), 1e-9);
+}
