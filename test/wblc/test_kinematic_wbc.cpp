@@ -7,21 +7,29 @@
 
 using namespace pb::wblc;
 
-TEST(KinematicWbc, PrioritiesHold) {
-  std::srand(11);
-  const int nv = 16;
-  Eigen::MatrixXd Jc = Eigen::MatrixXd::Random(8, nv);
-  std::vector<TaskState> tasks(3);
-  tasks[0].resize(3, nv);
-  tasks[1].resize(3, nv);
-  tasks[2].resize(6, nv);  // over-constrained with the rest: only partly achievable
-  for (auto& t : tasks) {
+namespace {
+// Tasks of the given dimensions with random Jacobians and targets.
+std::vector<TaskState> randomTasks(const std::vector<int>& dims, int nv) {
+  std::vector<TaskState> tasks(dims.size());
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    TaskState& t = tasks[i];
+    t.resize(dims[i], nv);
     t.J.setRandom();
     t.Jdot_v.setRandom();
     t.error.setRandom();
     t.xd_ref.setRandom();
     t.xdd_cmd.setRandom();
   }
+  return tasks;
+}
+}  // namespace
+
+TEST(KinematicWbc, PrioritiesHold) {
+  std::srand(11);
+  const int nv = 16;
+  Eigen::MatrixXd Jc = Eigen::MatrixXd::Random(8, nv);
+  // The 6-row last task is over-constrained with the rest: only partly achievable.
+  const std::vector<TaskState> tasks = randomTasks({3, 3, 6}, nv);
   KinematicWbc k;
   k.resize(nv, 8, {3, 3, 6});
   k.solve(Jc, tasks, 1e-3);
@@ -51,15 +59,7 @@ TEST(KinematicWbc, PrioritiesHold) {
 TEST(KinematicWbc, WithoutContactsAndFeasibleTasksEverythingIsExact) {
   std::srand(5);
   const int nv = 10;
-  std::vector<TaskState> tasks(2);
-  tasks[0].resize(4, nv);
-  tasks[1].resize(5, nv);
-  for (auto& t : tasks) {
-    t.J.setRandom();
-    t.error.setRandom();
-    t.xd_ref.setRandom();
-    t.xdd_cmd.setRandom();
-  }
+  const std::vector<TaskState> tasks = randomTasks({4, 5}, nv);
   KinematicWbc k;
   k.resize(nv, 0, {4, 5});
   k.solve(Eigen::MatrixXd::Zero(0, nv), tasks, 1e-3);
@@ -72,17 +72,7 @@ TEST(KinematicWbc, ATaskInTheSpanOfThoseAboveChangesNothing) {
   std::srand(13);
   const int nv = 16;
   const Eigen::MatrixXd Jc = Eigen::MatrixXd::Random(8, nv);
-  std::vector<TaskState> tasks(3);
-  tasks[0].resize(4, nv);
-  tasks[1].resize(4, nv);
-  tasks[2].resize(5, nv);
-  for (auto& t : tasks) {
-    t.J.setRandom();
-    t.Jdot_v.setRandom();
-    t.error.setRandom();
-    t.xd_ref.setRandom();
-    t.xdd_cmd.setRandom();
-  }
+  const std::vector<TaskState> tasks = randomTasks({4, 4, 5}, nv);
   KinematicWbc two, three;
   two.resize(nv, 8, {4, 4});
   three.resize(nv, 8, {4, 4, 5});

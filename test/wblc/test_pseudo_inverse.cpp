@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <random>
 
 #include "pushbench/wblc/pseudo_inverse.hpp"
@@ -97,4 +98,8 @@ TEST(PseudoInverse, RankZeroBelowAndNearTheThreshold) {
   EXPECT_EQ(p.nullSpaceProjector(J, 1e-3, N), 1);
   EXPECT_NEAR(N(4, 4), 0.0, 1e-12);
   EXPECT_NEAR(N(0, 0), 1.0, 1e-12);
+  // A NaN in J is not mistaken for rank 0: it reaches the output.
+  J(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  p.compute(J, 1e-3, X);
+  EXPECT_TRUE(X.hasNaN());
 }

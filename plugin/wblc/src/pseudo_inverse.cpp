@@ -1,7 +1,6 @@
 #include "pushbench/wblc/pseudo_inverse.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace pb::wblc {
 
@@ -32,7 +31,8 @@ int PseudoInverse::decompose(const Eigen::Ref<const Eigen::MatrixXd>& J, double 
   // differ from the exact ones by O(eps * trace): below lam_min / 2 no eigenvalue can pass the
   // threshold, so the rank is 0 without a decomposition (a task wholly inside the span of the
   // tasks above it, e.g. the posture task once contacts, CoM and torso use all 16 DoF).
-  if (!(gram_.trace() > 0.5 * lam_min)) return 0;
+  // (A NaN trace fails the test and goes through the decomposition, so a NaN still propagates.)
+  if (gram_.trace() <= 0.5 * lam_min) return 0;
   // gram = Q T Q^T, T = U_T diag(lambda) U_T^T, so gram = (Q U_T) diag(lambda) (Q U_T)^T.
   tri_.compute(gram_);
   diag_ = tri_.diagonal();
