@@ -102,4 +102,6 @@ TEST(PseudoInverse, RankZeroBelowAndNearTheThreshold) {
   J(0, 0) = std::numeric_limits<double>::quiet_NaN();
   p.compute(J, 1e-3, X);
   EXPECT_TRUE(X.hasNaN());
+  p.nullSpaceProjector(J, 1e-3, N);
+  EXPECT_TRUE(N.hasNaN());
 }

@@ -1,6 +1,8 @@
 #include "pushbench/wblc/pseudo_inverse.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace pb::wblc {
 
@@ -31,8 +33,9 @@ int PseudoInverse::decompose(const Eigen::Ref<const Eigen::MatrixXd>& J, double 
   // differ from the exact ones by O(eps * trace): below lam_min / 2 no eigenvalue can pass the
   // threshold, so the rank is 0 without a decomposition (a task wholly inside the span of the
   // tasks above it, e.g. the posture task once contacts, CoM and torso use all 16 DoF).
-  // (A NaN trace fails the test and goes through the decomposition, so a NaN still propagates.)
-  if (gram_.trace() <= 0.5 * lam_min) return 0;
+  const double trace = gram_.trace();
+  if (!std::isfinite(trace)) return -1;  // a NaN/inf in J: the caller fills its output with NaN
+  if (trace <= 0.5 * lam_min) return 0;
   // gram = Q T Q^T, T = U_T diag(lambda) U_T^T, so gram = (Q U_T) diag(lambda) (Q U_T)^T.
   tri_.compute(gram_);
   diag_ = tri_.diagonal();
@@ -49,8 +52,9 @@ int PseudoInverse::decompose(const Eigen::Ref<const Eigen::MatrixXd>& J, double 
 
 int PseudoInverse::compute(const Eigen::Ref<const Eigen::MatrixXd>& J, double threshold, Eigen::Ref<Eigen::MatrixXd> out) {
   const int rank = decompose(J, threshold);
-  if (rank == 0) {
-    out.setZero();
+  if (rank <= 0) {
+    if (rank < 0) out.setConstant(std::numeric_limits<double>::quiet_NaN());
+    else out.setZero();
     return 0;
   }
   const auto& lambda = eig_.eigenvalues();
@@ -68,8 +72,9 @@ int PseudoInverse::compute(const Eigen::Ref<const Eigen::MatrixXd>& J, double th
 
 int PseudoInverse::nullSpaceProjector(const Eigen::Ref<const Eigen::MatrixXd>& J, double threshold, Eigen::Ref<Eigen::MatrixXd> N) {
   const int rank = decompose(J, threshold);
-  N.setIdentity();
-  if (rank == 0) return 0;
+  if (rank < 0) N.setConstant(std::numeric_limits<double>::quiet_NaN());
+  else N.setIdentity();
+  if (rank <= 0) return 0;
   const auto& lambda = eig_.eigenvalues();
   auto Ur = U_.rightCols(rank);
   auto Wt = Wt_.leftCols(rank);

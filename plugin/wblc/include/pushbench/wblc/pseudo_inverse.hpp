@@ -39,7 +39,8 @@ class PseudoInverse {
  private:
   bool wide() const { return rows_ <= cols_; }
   // Sizes on first use or on a change of J's shape, forms gram_ and (unless the rank is 0) its
-  // eigen-decomposition U_, eig_.eigenvalues(). Returns the rank.
+  // eigen-decomposition U_, eig_.eigenvalues(). Returns the rank, or -1 if J has a NaN or inf
+  // (its results are then NaN: a bad Jacobian must not pass for a rank-0 one).
   int decompose(const Eigen::Ref<const Eigen::MatrixXd>& J, double threshold);
 
   int rows_ = 0, cols_ = 0;
