@@ -22,6 +22,7 @@ PAPER_DMAX_12 = (0.0835, 0.0709)
 LABELS = {"wblc_fixed": "fixed", "wblc_adaptive": "adaptive"}
 
 
+
 def num(x):
     try:
         v = float(x)

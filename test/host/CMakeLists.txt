@@ -3,16 +3,13 @@ add_executable(test_threshold test_threshold.cpp)
 target_link_libraries(test_threshold PRIVATE pb_host_core GTest::gtest_main)
 gtest_discover_tests(test_threshold DISCOVERY_MODE PRE_TEST)
 
-# Runs of the Draco2 scenarios through the whole host: hang/fall outcomes,
-# determinism, fall detection reasons, controller failures and crashes.
 # The trajectory export of `pushbench view` and the SVG writer need only pb_host_core.
 add_executable(test_trajectory test_trajectory.cpp test_svg_plot.cpp)
 target_link_libraries(test_trajectory PRIVATE pb_host_core GTest::gtest_main)
 gtest_discover_tests(test_trajectory DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 60)
 
-if(NOT TARGET pb_host OR NOT TARGET pushbench)
-  return()
-endif()
+# Runs of the Draco2 scenarios through the whole host: hang/fall outcomes,
+# determinism, fall detection reasons, controller failures and crashes.
 add_executable(test_host test_host.cpp)
 target_link_libraries(test_host PRIVATE pb_host GTest::gtest_main)
 target_compile_definitions(test_host PRIVATE
@@ -24,3 +21,10 @@ if(TARGET pb_test_plugins)
   add_dependencies(test_host pb_test_plugins)
 endif()
 gtest_discover_tests(test_host DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# The examples shown by `--help` and docs/cli.md, run (short) through the executable.
+add_executable(test_cli_examples test_cli_examples.cpp)
+target_link_libraries(test_cli_examples PRIVATE GTest::gtest_main)
+target_compile_definitions(test_cli_examples PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_cli_examples pushbench)
+gtest_discover_tests(test_cli_examples DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)

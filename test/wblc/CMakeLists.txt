@@ -1,14 +1,12 @@
 # WBLC core tests (unit, Draco2 tick identities, no-allocation) and the
 # closed-loop scenario tests through the real host.
-if(NOT TARGET pb_wblc)
-  return()
-endif()
 
 add_executable(test_wblc
   test_contact_wrench_cone.cpp
   test_pseudo_inverse.cpp
   test_config.cpp
   test_kinematic_wbc.cpp
+  test_tasks.cpp
   test_wblc_draco.cpp)
 target_link_libraries(test_wblc PRIVATE pb_wblc GTest::gtest_main)
 target_compile_definitions(test_wblc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -32,5 +30,9 @@ if(TARGET pushbench AND TARGET wblc_fixed)
     PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PB_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
   add_dependencies(test_wblc_closed_loop pushbench wblc_fixed)
+  if(TARGET wblc_adaptive)
+    target_compile_definitions(test_wblc_closed_loop PRIVATE PB_WBLC_ADAPTIVE_SO="$<TARGET_FILE:wblc_adaptive>")
+    add_dependencies(test_wblc_closed_loop wblc_adaptive)
+  endif()
   gtest_discover_tests(test_wblc_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 170 LABELS closed_loop)
 endif()

@@ -240,6 +240,7 @@ RunForView describeRun(const fs::path& dir, const std::string& robot_override, c
     throw HostError(sc_file.string() + ": robot: URDF not found (tried " + tried + "); give it with --robot URDF");
   root["robot"] = robot;
   root.remove("controller_config");
+  root.remove("controller_configs");
   YAML::Emitter em;
   em << root;
   const Scenario sc = parseScenario(em.c_str(), sc_file.string(), dir.string());

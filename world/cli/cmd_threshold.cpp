@@ -1,7 +1,7 @@
 // `pushbench threshold` (docs/cli.md): the largest disturbance amplitude each
 // controller survives, by bisection (pushbench/host/threshold.hpp), every run a
 // child process like compare/sweep.
-#include "threshold_command.hpp"
+#include "commands.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -73,6 +73,8 @@ struct Search {
 };
 
 }  // namespace
+
+namespace {
 
 int thresholdCommand(int argc, char** argv) {
   std::string scenario, along, out;
@@ -176,29 +178,31 @@ int thresholdCommand(int argc, char** argv) {
         r.label = s->label;
         r.sets = sets;
         r.sets.push_back(setOf(amp));
-        r.dir = dir / s->label / ("a" + fmt(amp, "%.4f"));
+        r.dir = (dir / s->label / ("a" + fmt(amp, "%.4f"))).string();
         batch.push_back(r);
         owner.push_back({s, amp});
       }
     }
-    pb::host::runChildren(batch, scenario, parallel, false);
+    pb::host::BatchOptions batch_options;
+    batch_options.scenario = scenario;
+    batch_options.parallel = parallel;
+    pb::host::runChildRuns(batch, batch_options);
     for (std::size_t i = 0; i < batch.size(); ++i) {
       pb::host::ChildRun& r = batch[i];
-      pb::host::collectChild(r);
       if (drop_logs) {
         std::error_code ec;
-        fs::remove(r.dir / "log.csv", ec);
+        fs::remove(fs::path(r.dir) / "log.csv", ec);
       }
       Search* s = owner[i].first;
       const double amp = owner[i].second;
-      if (r.outcome == "failed" || r.outcome == "crashed") any_failed = true;
-      s->search.record(amp, r.outcome == "completed");
+      if (r.result.outcome == "failed" || r.result.outcome == "crashed") any_failed = true;
+      s->search.record(amp, r.result.outcome == "completed");
       s->runs.push_back(r);
       s->amplitudes.push_back(amp);
       const pb::host::ThresholdResult t = s->search.result();
       std::fprintf(stderr, "  %-14s %10s: %-9s%s%s  -> survived %s, fell %s\n", s->label.c_str(), fmt(amp).c_str(),
-                   r.outcome.c_str(), r.outcome == "completed" ? "" : (" at " + fmt(r.end_time, "%.3f") + " s").c_str(),
-                   r.reason.empty() || r.outcome == "completed" ? "" : (" (" + r.reason + ")").c_str(),
+                   r.result.outcome.c_str(), r.result.outcome == "completed" ? "" : (" at " + fmt(r.result.end_time, "%.3f") + " s").c_str(),
+                   r.result.reason.empty() || r.result.outcome == "completed" ? "" : (" (" + r.result.reason + ")").c_str(),
                    fmt(t.survived).c_str(), fmt(t.fell).c_str());
     }
   }
@@ -233,17 +237,23 @@ int thresholdCommand(int argc, char** argv) {
     for (std::size_t i : order) {
       const pb::host::ChildRun& r = s.runs[i];
       const std::string rel = fs::relative(r.dir, dir).string();
-      md += "| " + s.label + " | " + fmt(s.amplitudes[i]) + " | " + r.outcome + " | " + fmt(r.end_time, "%.3f") + " | " +
-            fmt(r.iae) + " | " + fmt(r.d_max) + " | " + rel + " |\n";
-      csv += s.label + "," + fmt(s.amplitudes[i], "%.17g") + "," + r.outcome + "," + fmt(r.end_time, "%.17g") + "," +
-             fmt(r.iae, "%.17g") + "," + fmt(r.d_max, "%.17g") + "," + fmt(r.settling, "%.17g") + "," + rel + ",\"" +
-             quoted(r.reason) + "\"\n";
+      md += "| " + s.label + " | " + fmt(s.amplitudes[i]) + " | " + r.result.outcome + " | " + fmt(r.result.end_time, "%.3f") + " | " +
+            fmt(r.result.metrics.iae) + " | " + fmt(r.result.metrics.d_max) + " | " + rel + " |\n";
+      csv += s.label + "," + fmt(s.amplitudes[i], "%.17g") + "," + r.result.outcome + "," + fmt(r.result.end_time, "%.17g") + "," +
+             fmt(r.result.metrics.iae, "%.17g") + "," + fmt(r.result.metrics.d_max, "%.17g") + "," + fmt(r.result.metrics.settling_time, "%.17g") + "," + rel + ",\"" +
+             quoted(r.result.reason) + "\"\n";
     }
   }
   std::ofstream(dir / "threshold.md") << md;
   std::ofstream(dir / "threshold.csv") << csv;
   std::printf("written: %s/{threshold.md, threshold.csv}\n", dir.string().c_str());
   return any_failed ? 1 : 0;
+}
+
+}  // namespace
+
+void registerThreshold(CLI::App& app, int& exit_code) {
+  registerForwardedCommand(app, exit_code, "threshold", "survival threshold per controller by bisection", thresholdCommand);
 }
 
 }  // namespace pb::cli

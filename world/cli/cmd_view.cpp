@@ -2,7 +2,7 @@
 // trajectories and URDFs inlined, served on 127.0.0.1 or written to a file.
 // The page is the same in both cases: one self-contained HTML document that
 // needs no network (the served page is the --static file sent over HTTP).
-#include "view.hpp"
+#include "commands.hpp"
 
 #include <unistd.h>
 
@@ -173,6 +173,8 @@ std::string buildPage(const std::vector<fs::path>& dirs, const std::string& robo
 
 }  // namespace
 
+namespace {
+
 int runView(int argc, char** argv) {
   std::vector<std::string> paths;
   std::string out, robot;
@@ -243,6 +245,12 @@ int runView(int argc, char** argv) {
 #else
   throw UsageError("view: this build has no HTTP server (libcpp-httplib-dev); use --static");
 #endif
+}
+
+}  // namespace
+
+void registerView(CLI::App& app, int& exit_code) {
+  registerForwardedCommand(app, exit_code, "view", "replay runs in the browser (3D robot, pushes, contact forces, plots)", runView);
 }
 
 }  // namespace pb::cli
