@@ -41,7 +41,7 @@ class KinematicWbc {
   int nv_ = 0;
   PseudoInverse pinv_c_;
   std::vector<PseudoInverse> pinv_;
-  Eigen::MatrixXd Jc_pinv_, N_;
+  Eigen::MatrixXd N_;
   std::vector<Eigen::MatrixXd> JN_, JN_pinv_;
   std::vector<Eigen::VectorXd> rhs_;
 };
