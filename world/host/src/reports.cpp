@@ -2,6 +2,7 @@
 
 #include <pushbench/telemetry_names.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -188,6 +189,38 @@ std::string sweepMarkdown(const SweepResult& s) {
   return md;
 }
 
+// Over the amplitude, per controller: the peak CoM deviation and the end time
+// (a fall ends the run early), one marker per run.
+std::string sweepPlots(const SweepResult& s) {
+  std::string md = "\n";
+  const std::pair<const char*, const char*> plots[] = {{"sweep_peak_deviation.svg", "peak CoM deviation [m]"},
+                                                       {"sweep_end_time.svg", "end time [s]"}};
+  for (const auto& [file, metric] : plots) {
+    const bool end_time = std::string(file) == "sweep_end_time.svg";
+    std::vector<Series> ss;
+    for (const auto& b : s.best) {
+      std::vector<std::pair<double, double>> pts;
+      for (std::size_t i = 0; i < s.runs.size(); ++i)
+        if (s.runs[i].label == b.label) {
+          const RunResult& r = s.runs[i].result;
+          pts.push_back({s.amplitude[s.point_of[i]], end_time ? r.end_time : r.metrics.peak_deviation});
+        }
+      std::sort(pts.begin(), pts.end());
+      Series series{b.label, {}, {}, false, true};
+      for (const auto& p : pts) {
+        series.x.push_back(p.first);
+        series.y.push_back(p.second);
+      }
+      ss.push_back(series);
+    }
+    const std::string svg = svgPlot(std::string(metric) + " - " + s.scenario.name, "amplitude |" + s.keys[0] + "|", metric, ss);
+    if (svg.empty()) continue;
+    writeText(fs::path(s.out_dir) / file, svg);
+    md += "![" + std::string(metric) + "](" + file + ")\n\n";
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string csvCell(const std::string& s) {
@@ -207,7 +240,7 @@ void writeCompareReport(const CompareResult& c) {
 
 void writeSweepReport(const SweepResult& s) {
   writeText(fs::path(s.out_dir) / "sweep.csv", sweepCsv(s));
-  writeText(fs::path(s.out_dir) / "sweep.md", sweepMarkdown(s));
+  writeText(fs::path(s.out_dir) / "sweep.md", sweepMarkdown(s) + sweepPlots(s));
 }
 
 }  // namespace pb::host
