@@ -333,6 +333,13 @@ TEST(Compare, SweepFindsTheLargestAmplitudeSurvived) {
   EXPECT_NE(md.find("| joint_pd | 20 | 2/3 |"), std::string::npos) << md;
   const std::string csv = slurp(out / "sweep.csv");
   EXPECT_NE(csv.find("joint_pd,run2,\"[0,0,-3000]\",3000,fell,"), std::string::npos) << csv;
+  // Plots over the amplitude: the end time (the fall at 3000 N ends that run
+  // early); joint_pd publishes no CoM reference, so there is no peak-deviation
+  // data and no (empty) plot of it.
+  EXPECT_TRUE(fs::exists(out / "sweep_end_time.svg"));
+  EXPECT_NE(md.find("(sweep_end_time.svg)"), std::string::npos) << md;
+  EXPECT_FALSE(fs::exists(out / "sweep_peak_deviation.svg"));
+  EXPECT_EQ(md.find("sweep_peak_deviation.svg"), std::string::npos) << md;
 }
 
 // Newton through the whole pipeline: a free robot (no gravity, no ground, no
