@@ -13,6 +13,7 @@
 
 #include "pushbench/host/compare.hpp"
 #include "pushbench/host/plugin.hpp"
+#include "pushbench/host/reports.hpp"
 #include "pushbench/host/scenario.hpp"
 #include "pushbench/host/threshold.hpp"
 
@@ -56,13 +57,6 @@ std::string fmt(double v, const char* f = "%.6g") {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
   return b;
-}
-
-// CSV: a double quote inside a quoted cell is doubled.
-std::string quoted(const std::string& s) {
-  std::string o;
-  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o;
 }
 
 struct Search {
@@ -240,8 +234,8 @@ int thresholdCommand(int argc, char** argv) {
       md += "| " + s.label + " | " + fmt(s.amplitudes[i]) + " | " + r.result.outcome + " | " + fmt(r.result.end_time, "%.3f") + " | " +
             fmt(r.result.metrics.iae) + " | " + fmt(r.result.metrics.d_max) + " | " + rel + " |\n";
       csv += s.label + "," + fmt(s.amplitudes[i], "%.17g") + "," + r.result.outcome + "," + fmt(r.result.end_time, "%.17g") + "," +
-             fmt(r.result.metrics.iae, "%.17g") + "," + fmt(r.result.metrics.d_max, "%.17g") + "," + fmt(r.result.metrics.settling_time, "%.17g") + "," + rel + ",\"" +
-             quoted(r.result.reason) + "\"\n";
+             fmt(r.result.metrics.iae, "%.17g") + "," + fmt(r.result.metrics.d_max, "%.17g") + "," + fmt(r.result.metrics.settling_time, "%.17g") + "," + rel + "," +
+             pb::host::csvCell(r.result.reason) + "\n";
     }
   }
   std::ofstream(dir / "threshold.md") << md;

@@ -24,6 +24,7 @@
 #include "pushbench/host/errors.hpp"
 #include "pushbench/host/json.hpp"
 #include "pushbench/host/log_reader.hpp"
+#include "pushbench/host/text_file.hpp"
 #include "pushbench/host/trajectory.hpp"
 
 namespace fs = std::filesystem;
@@ -50,14 +51,6 @@ const char* kViewHelp =
 
 // The name the page's data block is found by in the built viewer.html.
 const char* kDataMarker = "/*PUSHBENCH-DATA*/null";
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw HostError(p.string() + ": cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string base64(const std::string& in) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -135,13 +128,13 @@ std::map<std::string, std::string> meshesOf(const std::string& urdf_text, const 
     std::error_code ec;
     if (file.empty() || !fs::is_regular_file(file, ec))
       throw HostError(urdf.string() + ": mesh '" + name + "' not found" + (file.empty() ? "" : " (" + file.string() + ")"));
-    out[name] = readFile(file);
+    out[name] = pb::host::readTextFile(file.string());
   }
   return out;
 }
 
 std::string buildPage(const std::vector<fs::path>& dirs, const std::string& robot, const pb::host::TrajectoryOptions& opt) {
-  std::string page = readFile(findViewerPage());
+  std::string page = pb::host::readTextFile(findViewerPage().string());
   const std::size_t at = page.find(kDataMarker);
   if (at == std::string::npos) throw HostError("viewer.html: no data marker (rebuild the viewer)");
   // Runs are named by their folder, or parent/folder where folder names repeat (sweep runs).
@@ -155,7 +148,7 @@ std::string buildPage(const std::vector<fs::path>& dirs, const std::string& robo
     const pb::host::RunForView run = pb::host::describeRun(dirs[i], robot, labels[i]);
     const auto log = pb::host::openRunLog(dirs[i]);
     const std::string traj = pb::host::encodeTrajectory(*log, run.run_json, run.control_period, opt);
-    const std::string urdf = readFile(run.urdf_path);
+    const std::string urdf = pb::host::readTextFile(run.urdf_path);
     data += std::string(i ? "," : "") + "{\"label\":" + pb::host::JsonWriter::quote(run.label) +
             ",\"urdf\":\"" + base64(urdf) + "\",\"trajectory\":\"" + base64(traj) + "\",\"meshes\":{";
     bool first = true;

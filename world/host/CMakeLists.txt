@@ -13,6 +13,7 @@ add_library(pb_host_core STATIC
   src/log_table.cpp
   src/log_reader.cpp
   src/json.cpp
+  src/text_file.cpp
   src/trajectory.cpp
   src/svg_plot.cpp
   src/threshold.cpp)

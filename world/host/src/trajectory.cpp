@@ -12,6 +12,7 @@
 
 #include "pushbench/host/errors.hpp"
 #include "pushbench/host/json.hpp"
+#include "pushbench/host/text_file.hpp"
 #include "pushbench/host/scenario.hpp"
 
 namespace pb::host {
@@ -53,14 +54,6 @@ void putArray(std::string& o, const std::vector<T>& v) {
 
 std::string vec3(const Eigen::Vector3d& v) {
   return "[" + JsonWriter::number(v.x()) + "," + JsonWriter::number(v.y()) + "," + JsonWriter::number(v.z()) + "]";
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw HostError(p.string() + ": cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace
@@ -187,7 +180,7 @@ RunForView describeRun(const fs::path& dir, const std::string& robot_override, c
   if (r.label.empty()) r.label = fs::absolute(dir).lexically_normal().filename().string();
   if (r.label.empty()) r.label = fs::absolute(dir).lexically_normal().parent_path().filename().string();
   const fs::path sc_file = dir / "scenario.yaml", sum_file = dir / "summary.json";
-  const std::string sc_text = readText(sc_file);
+  const std::string sc_text = readTextFile(sc_file.string());
   YAML::Node sum;
   try {
     sum = YAML::LoadFile(sum_file.string());  // JSON is YAML
