@@ -63,25 +63,47 @@ def compare(runs, name):
     return {r["controller"]: r for r in csv.DictReader(open(path))}
 
 
-def estimate_ratio(runs, name, label, t0, t1):
-    """Mean filtered estimate F^_y over [t0, t1] divided by the mean true push."""
-    path = os.path.join(runs, "compare-" + name, label, "log.csv")
+def read_log(run_dir):
+    """A run's data log as {channel: list of values}: log.h5 (h5py), else log.csv; None if neither."""
+    h5 = os.path.join(run_dir, "log.h5")
+    if os.path.exists(h5):
+        import h5py  # Debian python3-h5py
+        out = {}
+        with h5py.File(h5, "r") as f:
+            for group in f.attrs["groups"]:
+                d = f[group]
+                data = d[:]
+                for i, name in enumerate(d.attrs["channels"]):
+                    out[name] = data[:, i].tolist()
+        return out
+    path = os.path.join(run_dir, "log.csv")
     if not os.path.exists(path):
         return None
     with open(path) as f:
         r = csv.reader(f)
         head = next(r)
-        it = head.index("time")
-        ie = head.index("tm.est.filt.force.y") if "tm.est.filt.force.y" in head else None
-        idist = [i for i, h in enumerate(head) if h.startswith("dist.") and h.endswith(".force.y")]
-        if ie is None or not idist:
-            return None
-        se = st = 0.0
+        cols = [[] for _ in head]
         for row in r:
-            t = float(row[it])
-            if t0 <= t <= t1:
-                se += float(row[ie])
-                st += sum(float(row[i]) for i in idist)
+            if len(row) != len(head):
+                break
+            for i, v in enumerate(row):
+                cols[i].append(float(v))
+    return dict(zip(head, cols))
+
+
+def estimate_ratio(runs, name, label, t0, t1):
+    """Mean filtered estimate F^_y over [t0, t1] divided by the mean true push."""
+    log = read_log(os.path.join(runs, "compare-" + name, label))
+    if log is None or "tm.est.filt.force.y" not in log:
+        return None
+    dist = [h for h in log if h.startswith("dist.") and h.endswith(".force.y")]
+    if not dist:
+        return None
+    se = st = 0.0
+    for k, t in enumerate(log["time"]):
+        if t0 <= t <= t1:
+            se += log["tm.est.filt.force.y"][k]
+            st += sum(log[h][k] for h in dist)
     return se / st if st else None
 
 
@@ -184,7 +206,7 @@ def main():
     w(f"| -1300 N impact: settling [s] | {settle(ip, 'wblc_fixed')} | {settle(iz, 'wblc_adaptive')} | {settle(ip, 'wblc_adaptive')} |")
     w("")
     w("Every run is kept under the output folder of `scripts/results` (threshold runs without their "
-      "`log.csv`): `threshold-*/threshold.md` lists each bisection run, `compare-*/compare.md` each "
+      "`log.h5`): `threshold-*/threshold.md` lists each bisection run, `compare-*/compare.md` each "
       "fixed-amplitude comparison.\n")
 
     reading = os.path.join(os.path.dirname(out_md), "results_reading.md")

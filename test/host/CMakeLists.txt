@@ -28,3 +28,12 @@ target_link_libraries(test_cli_examples PRIVATE GTest::gtest_main)
 target_compile_definitions(test_cli_examples PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
 add_dependencies(test_cli_examples pushbench)
 gtest_discover_tests(test_cli_examples DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+
+# The run log (formats, determinism with wall-clock channels apart, no allocation
+# per tick, write failures, export, rerunnable run folders).
+find_package(HDF5 REQUIRED COMPONENTS C)  # the test reads the attributes itself
+add_executable(test_log test_log.cpp)
+target_link_libraries(test_log PRIVATE pb_test_alloc_counter pb_host HDF5::HDF5 GTest::gtest_main)
+target_compile_definitions(test_log PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_log pushbench joint_pd wblc_fixed wblc_adaptive)
+gtest_discover_tests(test_log DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 180)

@@ -14,6 +14,7 @@
 
 #include "pushbench/host/compare.hpp"
 #include "pushbench/host/format.hpp"
+#include "pushbench/host/log_reader.hpp"
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/runner.hpp"
 #include "pushbench/world/world.hpp"
@@ -62,7 +63,7 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// log.csv as a header and rows of numbers.
+// A run's data log (any format) as a header and rows of numbers.
 struct Csv {
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
@@ -73,19 +74,13 @@ struct Csv {
   }
 };
 
-Csv readCsv(const fs::path& p) {
+Csv readLog(const fs::path& run_dir) {
   Csv c;
-  std::ifstream in(p);
-  std::string line, cell;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  while (std::getline(hs, cell, ',')) c.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::vector<double> row;
-    while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    c.rows.push_back(row);
-  }
+  const auto log = pb::host::openRunLog(run_dir);
+  c.header = log->channels();
+  c.rows.assign(log->rows(), std::vector<double>(c.header.size()));
+  for (std::size_t j = 0; j < c.header.size(); ++j)
+    for (std::size_t i = 0; i < log->rows(); ++i) c.rows[i][j] = log->column(j)[i];
   return c;
 }
 
@@ -100,7 +95,7 @@ TEST(Host, HangHoldsThePostureAndTheHarnessCarriesTheWeight) {
   ASSERT_EQ(r.outcome, "completed") << r.reason;
   EXPECT_NEAR(r.end_time, 5.0, 1e-9);
   EXPECT_EQ(r.ticks, 5000);
-  const Csv c = readCsv(fs::path(r.out_dir) / "log.csv");
+  const Csv c = readLog(fs::path(r.out_dir));
   ASSERT_EQ(c.rows.size(), 5000u);
   const auto& last = c.rows.back();
   const Scenario sc = pb::host::loadScenario(kHang);
@@ -133,7 +128,7 @@ TEST(Host, ZeroTorqueAfterReleaseFallsAndTheSummarySaysSo) {
   EXPECT_LT(r.fall_time, 4.0);
   EXPECT_NEAR(r.end_time, r.fall_time, 1e-12);
   EXPECT_NE(r.reason.find("at t="), std::string::npos) << r.reason;
-  const Csv c = readCsv(fs::path(r.out_dir) / "log.csv");
+  const Csv c = readLog(fs::path(r.out_dir));
   EXPECT_EQ(static_cast<long>(c.rows.size()), r.ticks);
   for (const auto& row : c.rows) ASSERT_EQ(row[c.col("tau.lKnee")], 0.0);
   // After the release the harness pulls no more.
@@ -148,9 +143,9 @@ TEST(Host, TwoRunsGiveIdenticalLogBytes) {
                                          "disturbances=[{link: Torso, force: [0, -40, 0], start: 0.2, duration: 0.2}]"};
   const RunResult a = run(kFall, "joint_pd", "det_a", sets);
   const RunResult b = run(kFall, "joint_pd", "det_b", sets);
-  const std::string la = slurp(fs::path(a.out_dir) / "log.csv"), lb = slurp(fs::path(b.out_dir) / "log.csv");
+  const std::string la = slurp(fs::path(a.out_dir) / "log.h5"), lb = slurp(fs::path(b.out_dir) / "log.h5");
   EXPECT_GT(la.size(), 100000u);
-  EXPECT_TRUE(la == lb) << "log.csv differs between two identical runs";
+  EXPECT_TRUE(la == lb) << "log.h5 differs between two identical runs";
 }
 
 TEST(Host, DisturbanceIsLoggedAsApplied) {
@@ -158,7 +153,7 @@ TEST(Host, DisturbanceIsLoggedAsApplied) {
                           {"duration=0.5", "disturbances=[{link: Torso, force: [0, -50, 0], torque: [0, 0, 2], "
                                            "start: 0.1, duration: 0.1}]"});
   ASSERT_EQ(r.outcome, "completed") << r.reason;
-  const Csv c = readCsv(fs::path(r.out_dir) / "log.csv");
+  const Csv c = readLog(fs::path(r.out_dir));
   int pushed = 0;
   for (const auto& row : c.rows) {
     const double t = row[c.col("time")];
@@ -195,7 +190,7 @@ TEST(Host, ControllerFailuresAreResults) {
   RunResult r = run(kHang, testPlugin("nan"), "nan", {"duration=0.1"});
   EXPECT_EQ(r.outcome, "failed");
   EXPECT_EQ(r.reason, "controller returned non-finite torque on joint lHipRoll at t=0.010");
-  EXPECT_EQ(readCsv(fs::path(r.out_dir) / "log.csv").rows.size(), 10u);  // ticks 0..9 logged
+  EXPECT_EQ(readLog(fs::path(r.out_dir)).rows.size(), 10u);  // ticks 0..9 logged
   EXPECT_NE(slurp(fs::path(r.out_dir) / "summary.json").find("\"outcome\": \"failed\""), std::string::npos);
 
   r = run(kHang, testPlugin("step_error"), "steperr", {"duration=0.1"});
@@ -285,7 +280,7 @@ TEST(Cli, SegfaultingPluginDiesWithAClearReasonAndKeepsTheLog) {
   EXPECT_EQ(WTERMSIG(status), SIGSEGV);
   EXPECT_EQ(slurp(err), "pushbench: run crashed with SIGSEGV at t=0.020 s; log kept in " + out.string() + "\n");
   // Flushed every tick: ticks 0..19 are on disk.
-  EXPECT_EQ(readCsv(out / "log.csv").rows.size(), 20u);
+  EXPECT_EQ(readLog(out).rows.size(), 20u);
   EXPECT_NE(slurp(out / "summary.json").find("did not finish"), std::string::npos);
 }
 
@@ -314,7 +309,7 @@ TEST(Compare, EachControllerInItsOwnProcess) {
   EXPECT_FALSE(fs::exists(out / "force_estimate.svg"));
   EXPECT_EQ(slurp(out / "compare.md").find("force_estimate.svg"), std::string::npos);
   EXPECT_NE(slurp(out / "compare.md").find("| joint_pd | completed |"), std::string::npos);
-  EXPECT_TRUE(fs::exists(out / "joint_pd" / "log.csv"));
+  EXPECT_TRUE(fs::exists(out / "joint_pd" / "log.h5"));
 }
 
 // The largest push survived: a hanging robot with a harness "survives" any
@@ -367,7 +362,7 @@ TEST(Host, PushOnAFreeRobotChangesMomentumByTheImpulse) {
       s_sum += (shape == "constant" ? 1.0 : std::sin(M_PI * (t - start) / T)) * dt;
     }
     const Eigen::Vector3d v_expected = F * s_sum / m;
-    const Csv c = readCsv(fs::path(r.out_dir) / "log.csv");
+    const Csv c = readLog(fs::path(r.out_dir));
     const std::size_t cx = c.col("com.x");
     for (std::size_t k = 200; k + 1 < c.rows.size(); k += 20) {
       const Eigen::Vector3d v((c.rows[k + 1][cx] - c.rows[k][cx]) / dt, (c.rows[k + 1][cx + 1] - c.rows[k][cx + 1]) / dt,

@@ -108,7 +108,8 @@ function expectedFrames(ticks, stride) {
 
 test('single run: robot drawn, frames and duration match the run, push arrow inside the window', async () => {
   const summary = JSON.parse(readFileSync(join(cmp, 'wblc_fixed', 'summary.json'), 'utf8'));
-  const log = readFileSync(join(cmp, 'wblc_fixed', 'log.csv'), 'utf8').trimEnd().split('\n');
+  sh(['export', join(cmp, 'wblc_fixed'), '--csv', '--out', join(cmp, 'wblc_fixed.csv')]);
+  const log = readFileSync(join(cmp, 'wblc_fixed.csv'), 'utf8').trimEnd().split('\n');
   const lastTime = Number(log[log.length - 1].split(',')[0]);
   const { st, img } = await show(single, 't=1.5', 'single_push.png');
   assert.equal(st.runs.length, 1);

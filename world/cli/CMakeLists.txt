@@ -18,6 +18,7 @@ add_executable(pushbench
   cmd_list.cpp
   cmd_model.cpp
   cmd_threshold.cpp
+  cmd_export.cpp
   cmd_view.cpp)
 target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect CLI11::CLI11)
 target_compile_definitions(pushbench PRIVATE PUSHBENCH_VERSION="${PROJECT_VERSION}")

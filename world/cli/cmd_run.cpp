@@ -6,6 +6,7 @@
 #include "crash_report.hpp"
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/plugin.hpp"
+#include "pushbench/host/run_log_files.hpp"
 #include "pushbench/host/runner.hpp"
 
 namespace pb::cli {
@@ -30,7 +31,8 @@ void printResult(const pb::host::RunResult& r) {
               formatOrNa(r.scenario.metrics.t0).c_str(), formatOrNa(r.scenario.metrics.t1).c_str(),
               m.window_complete ? "" : " (window not completed)", formatOrNa(m.iae).c_str(), formatOrNa(m.d_max).c_str(),
               formatOrNa(m.peak_deviation).c_str(), formatOrNa(m.settling_time).c_str(), r.clampsTotal());
-  std::printf("  log: %s/log.csv  summary: %s/summary.json\n", r.out_dir.c_str(), r.out_dir.c_str());
+  const std::string log = pb::host::runLogFile(r.out_dir).string();
+  std::printf("  log: %s  summary: %s/summary.json\n", log.empty() ? "none" : log.c_str(), r.out_dir.c_str());
 }
 
 int run(const RunArgs& a) {
@@ -63,7 +65,7 @@ void registerRun(CLI::App& app, int& exit_code) {
                "override a scenario key by dotted path; VALUE is YAML; `controller.` keys go into the controller "
                "configuration (repeatable)");
   cmd->add_option("--out", a->out,
-                  "output folder (default runs/<scenario>-<controller>/): log.csv, summary.json, scenario.yaml, "
+                  "output folder (default runs/<scenario>-<controller>/): log.h5 (or log.csv), timing.h5, summary.json, scenario.yaml, "
                   "controller.yaml")
       ->type_name("DIR");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors");

@@ -40,7 +40,7 @@ const char* kHelp =
     "  --tol T           bracket width to stop at (default 0.5)\n"
     "  -j N              runs at once (default 2): the controllers' searches share the slots,\n"
     "                    and one search with spare slots tries several points per round\n"
-    "  --drop-logs       delete each run's log.csv once read (keeps summary.json, run.log)\n"
+    "  --drop-logs       delete each run's log (log.h5/.csv, timing.*) once read (keeps summary.json, run.log)\n"
     "Writes DIR (default runs/threshold-<scenario>/): <controller>/a<amplitude>/ run folders,\n"
     "threshold.md, threshold.csv.\n";
 
@@ -185,7 +185,7 @@ int thresholdCommand(int argc, char** argv) {
       pb::host::ChildRun& r = batch[i];
       if (drop_logs) {
         std::error_code ec;
-        fs::remove(fs::path(r.dir) / "log.csv", ec);
+        for (const char* f : {"log.h5", "log.csv", "timing.h5", "timing.csv"}) fs::remove(fs::path(r.dir) / f, ec);
       }
       Search* s = owner[i].first;
       const double amp = owner[i].second;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "pushbench/host/run_log.hpp"
 #include "pushbench/host/runner.hpp"
 
 namespace pb::cli {
@@ -58,6 +59,10 @@ void crashHandler(int sig) {
   writeAll(" s; log kept in ");
   writeAll(g_crash_log);
   writeAll("\n");
+  // Not async-signal-safe (HDF5 allocates): bounded by an alarm, whose default
+  // action ends the process should the dying heap hang it.
+  alarm(5);
+  pb::host::saveRunLogAfterCrash();
   signal(sig, SIG_DFL);
   raise(sig);
 }

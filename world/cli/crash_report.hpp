@@ -1,5 +1,6 @@
 // A crash inside a run (usually the plugin) is reported with the signal and
-// the simulation time; the log is already on disk (flushed every tick).
+// the simulation time; the log is on disk up to the crash (a CSV log is
+// flushed every tick, an HDF5 log's buffered rows are written by the handler).
 #pragma once
 
 #include <string>

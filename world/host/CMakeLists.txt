@@ -2,13 +2,18 @@
 # logs and metrics, compare/sweep, the threshold search. pb_host_core is everything that does not
 # need the ODE world (the ABI and scenario tests link only that).
 find_package(nlohmann_json 3 REQUIRED)
+# The run log's default format (Debian libhdf5-dev; the C library only).
+find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(pb_host_core STATIC
   src/plugin.cpp
   src/scenario.cpp
   src/metrics.cpp
   src/format.cpp
   src/csv_log.cpp
+  src/hdf5_log.cpp
   src/run_log.cpp
+  src/run_log_files.cpp
+  src/scenario_log.cpp
   src/run_record.cpp
   src/log_table.cpp
   src/log_reader.cpp
@@ -22,6 +27,7 @@ target_include_directories(pb_host_core PUBLIC
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)
   ${PROJECT_SOURCE_DIR}/world/sim/include)
 target_link_libraries(pb_host_core PUBLIC pushbench_abi Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_link_libraries(pb_host_core PRIVATE HDF5::HDF5)
 target_compile_definitions(pb_host_core PRIVATE
   PUSHBENCH_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}"
   PUSHBENCH_INSTALL_PLUGIN_DIR="${PUSHBENCH_INSTALL_PLUGIN_DIR}")

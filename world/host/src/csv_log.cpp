@@ -11,37 +11,48 @@ namespace {
 constexpr std::size_t kMaxNumber = 32;  // "-1.2345678901234567e-308" is 24 characters
 }
 
-CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), columns_(columns.size()), row_(columns.size() * kMaxNumber + 2) {
+CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns, bool flush_every_row)
+    : path_(path), columns_(columns.size()), flush_every_row_(flush_every_row), row_(columns.size() * kMaxNumber + 2) {
   f_ = std::fopen(path.c_str(), "wb");
-  if (!f_) throw HostError(path + ": cannot write the log: " + std::strerror(errno));
+  if (!f_) fail("cannot create the log", errno);
   std::string header;
-  for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? ",\"" : "\"") + columns[i] + "\"";
   header += "\n";
-  std::fwrite(header.data(), 1, header.size(), f_);
-  std::fflush(f_);
+  if (std::fwrite(header.data(), 1, header.size(), f_) != header.size()) fail("cannot write the log", errno);
+  if (std::fflush(f_) != 0) fail("cannot write the log", errno);
 }
 
 CsvLog::~CsvLog() {
   if (f_) std::fclose(f_);
 }
 
-void CsvLog::add(double v) {
-  if (in_row_ >= columns_) return;  // endRow() reports the mismatch
-  if (in_row_ > 0) row_[used_++] = ',';
-  used_ += static_cast<std::size_t>(std::snprintf(row_.data() + used_, kMaxNumber, "%.17g", v));
-  ++in_row_;
+void CsvLog::fail(const char* what, int err) {
+  if (f_) std::fclose(f_);
+  f_ = nullptr;
+  throw LogWriteError(path_ + ": " + what + ": " + std::strerror(err ? err : EIO));
 }
 
-void CsvLog::endRow() {
-  if (in_row_ != columns_)
-    throw HostError(path_ + ": internal error: row has " + std::to_string(in_row_) + " values for " +
-                    std::to_string(columns_) + " columns");
-  row_[used_++] = '\n';
-  std::fwrite(row_.data(), 1, used_, f_);
-  std::fflush(f_);
-  used_ = 0;
-  in_row_ = 0;
+void CsvLog::writeRow(const double* values) {
+  if (!f_) throw HostError(path_ + ": internal error: row written after close");
+  std::size_t used = 0;
+  for (std::size_t i = 0; i < columns_; ++i) {
+    if (i > 0) row_[used++] = ',';
+    used += static_cast<std::size_t>(std::snprintf(row_.data() + used, kMaxNumber, "%.17g", values[i]));
+  }
+  row_[used++] = '\n';
+  errno = 0;
+  if (std::fwrite(row_.data(), 1, used, f_) != used) fail("cannot write the log", errno);
+  if (flush_every_row_ && std::fflush(f_) != 0) fail("cannot write the log", errno);
+}
+
+void CsvLog::close() {
+  if (!f_) return;
+  errno = 0;
+  const bool flushed = std::fflush(f_) == 0;
+  const int err = errno;
+  const bool closed = std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (!flushed || !closed) throw LogWriteError(path_ + ": cannot write the log: " + std::strerror(err ? err : errno ? errno : EIO));
 }
 
 }  // namespace pb::host

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/run_log_files.hpp"
 
 namespace pb::host {
 
@@ -43,7 +44,11 @@ std::unique_ptr<LogReader> readCsvLog(const fs::path& file) {
   {
     std::stringstream hs(line);
     std::string cell;
-    while (std::getline(hs, cell, ',')) log->names.push_back(cell);
+    while (std::getline(hs, cell, ',')) {
+      if (!cell.empty() && cell.back() == '\r') cell.pop_back();
+      if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') cell = cell.substr(1, cell.size() - 2);
+      log->names.push_back(cell);
+    }
   }
   if (log->names.empty() || log->names[0] != "time")
     throw HostError(file.string() + ": line 1: the first column must be 'time'");
@@ -77,10 +82,9 @@ std::unique_ptr<LogReader> readCsvLog(const fs::path& file) {
 }
 
 std::unique_ptr<LogReader> openRunLog(const fs::path& run_dir) {
-  const fs::path csv = run_dir / "log.csv";
-  std::error_code ec;
-  if (fs::is_regular_file(csv, ec)) return readCsvLog(csv);
-  throw HostError(run_dir.string() + ": no run log (log.csv) in this folder");
+  const fs::path file = runLogFile(run_dir);
+  if (file.empty()) throw HostError(run_dir.string() + ": no run log (log.h5 or log.csv) in this folder");
+  return file.extension() == ".h5" ? readHdf5Log(file) : readCsvLog(file);
 }
 
 }  // namespace pb::host

@@ -1,10 +1,9 @@
 #include "pushbench/host/log_table.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
+
+#include "pushbench/host/errors.hpp"
+#include "pushbench/host/log_reader.hpp"
 
 namespace pb::host {
 
@@ -13,24 +12,16 @@ const std::vector<double>* LogTable::column(const std::string& name) const {
   return it == header.end() ? nullptr : &columns[static_cast<std::size_t>(it - header.begin())];
 }
 
-LogTable readLogTable(const std::string& path) {
+LogTable readLogTable(const std::string& run_dir) {
   LogTable l;
-  std::ifstream in(path);
-  std::string line, cell;
-  if (!std::getline(in, line)) return l;
-  std::stringstream hs(line);
-  while (std::getline(hs, cell, ',')) l.header.push_back(cell);
-  l.columns.resize(l.header.size());
-  while (std::getline(in, line)) {
-    std::size_t i = 0;
-    const char* p = line.c_str();
-    while (*p && i < l.columns.size()) {
-      char* end = nullptr;
-      l.columns[i++].push_back(std::strtod(p, &end));
-      p = *end == ',' ? end + 1 : end;
-    }
-    for (; i < l.columns.size(); ++i) l.columns[i].push_back(NAN);
+  std::unique_ptr<LogReader> log;
+  try {
+    log = openRunLog(run_dir);
+  } catch (const HostError&) {
+    return l;  // no log, or one that cannot be read: no plot
   }
+  l.header = log->channels();
+  for (std::size_t c = 0; c < l.header.size(); ++c) l.columns.push_back(log->column(c));
   return l;
 }
 

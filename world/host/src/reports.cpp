@@ -232,7 +232,7 @@ std::string csvCell(const std::string& s) {
 
 void writeCompareReport(const CompareResult& c) {
   std::vector<LogTable> logs;
-  for (const auto& run : c.runs) logs.push_back(readLogTable((fs::path(run.dir) / "log.csv").string()));
+  for (const auto& run : c.runs) logs.push_back(readLogTable(run.dir));
   const std::string md = compareMarkdown(c) + comPlots(c, logs) + gainPlots(c, logs) + forcePlot(c, logs);
   writeText(fs::path(c.out_dir) / "compare.md", md);
   writeText(fs::path(c.out_dir) / "compare.csv", compareCsv(c));

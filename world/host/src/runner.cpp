@@ -6,14 +6,17 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/run_log.hpp"
+#include "pushbench/host/run_log_files.hpp"
 #include "pushbench/host/termination.hpp"
 #include "pushbench/world/world.hpp"
 
@@ -28,8 +31,10 @@ static_assert(std::atomic<double>::is_always_lock_free, "the crash handler reads
 
 void writeFile(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  if (!out) throw HostError(p.string() + ": cannot write");
+  if (!out) throw HostError(p.string() + ": cannot write: " + std::strerror(errno));
   out << text;
+  out.close();
+  if (!out) throw HostError(p.string() + ": cannot write: " + std::strerror(errno ? errno : EIO));
 }
 
 // Tick-time statistics in µs: nearest-rank percentiles.
@@ -175,33 +180,58 @@ struct TickData {
   }
 };
 
-// The log.csv channel table (docs/cli.md "log.csv columns"), in column order.
-void declareColumns(RunLog& log, TickData& d, const std::vector<std::string>& joints,
+// The run log's channel table (docs/cli.md "Run log channels"), in column order.
+// Wall-clock channels go to the timing log, so the data log repeats byte for byte.
+void declareColumns(RunLog& log, RunLog& timing, TickData& d, const std::vector<std::string>& joints,
                     const std::vector<std::string>& contact_bodies, const std::vector<std::string>& telemetry) {
-  log.add("time", &d.st.time);
-  log.addXyz("base.pos", d.st.base_position);
+  log.group("base", "time [s] and the floating base: link origin position, orientation (w,x,y,z), world velocities");
+  log.add("time", &d.st.time, "s");
+  log.addXyz("base.pos", d.st.base_position, "m");
   log.addWxyz("base.quat", d.st.base_orientation);
-  log.addXyz("base.vel", d.st.base_linear_velocity);
-  log.addXyz("base.angvel", d.st.base_angular_velocity);
-  const std::pair<const char*, std::vector<double>*> groups[] = {{"q", &d.q}, {"qd", &d.qd}, {"tau_cmd", &d.tau_cmd}, {"tau", &d.tau}};
-  for (const auto& [group, values] : groups)
-    for (std::size_t j = 0; j < joints.size(); ++j) log.add(std::string(group) + "." + joints[j], &(*values)[j]);
-  log.addXyz("com", d.com.data());
+  log.addXyz("base.vel", d.st.base_linear_velocity, "m/s");
+  log.addXyz("base.angvel", d.st.base_angular_velocity, "rad/s");
+  log.group("joints", "actuated joints (URDF order): position, velocity, commanded and applied (clamped) torque");
+  const std::tuple<const char*, std::vector<double>*, const char*> groups[] = {
+      {"q", &d.q, "rad"}, {"qd", &d.qd, "rad/s"}, {"tau_cmd", &d.tau_cmd, "N m"}, {"tau", &d.tau, "N m"}};
+  for (const auto& [group, values, unit] : groups)
+    for (std::size_t j = 0; j < joints.size(); ++j) log.add(std::string(group) + "." + joints[j], &(*values)[j], unit);
+  log.group("com", "centre of mass of the simulated bodies, world frame");
+  log.addXyz("com", d.com.data(), "m");
+  log.group("contacts", "contact bodies: link pose before the step, ground-truth wrench about the link origin over the step, active flag");
   for (std::size_t c = 0; c < contact_bodies.size(); ++c) {
     const std::string p = "contact." + contact_bodies[c];
-    log.addXyz(p + ".pos", d.contacts[c].pos);
+    log.addXyz(p + ".pos", d.contacts[c].pos, "m");
     log.addWxyz(p + ".quat", d.contacts[c].quat);
-    log.addXyz(p + ".force", d.contacts[c].force);
-    log.addXyz(p + ".torque", d.contacts[c].torque);
+    log.addXyz(p + ".force", d.contacts[c].force, "N");
+    log.addXyz(p + ".torque", d.contacts[c].torque, "N m");
     log.add(p + ".active", &d.contacts[c].active);
   }
+  log.group("disturbances", "scripted disturbance wrenches as applied over the step, world frame");
   for (std::size_t i = 0; i < d.wrenches.size(); ++i) {
-    log.addXyz("dist." + std::to_string(i) + ".force", d.wrenches[i].force_world.data());
-    log.addXyz("dist." + std::to_string(i) + ".torque", d.wrenches[i].torque_world.data());
+    log.addXyz("dist." + std::to_string(i) + ".force", d.wrenches[i].force_world.data(), "N");
+    log.addXyz("dist." + std::to_string(i) + ".torque", d.wrenches[i].torque_world.data(), "N m");
   }
-  log.addXyz("harness.force", d.harness.data());
-  log.addXyz("harness.torque", d.harness.data() + 3);
-  for (std::size_t i = 0; i < telemetry.size(); ++i) log.add("tm." + telemetry[i], &d.telemetry[i]);
+  log.group("harness", "harness wrench on the base over the step, world frame");
+  log.addXyz("harness.force", d.harness.data(), "N");
+  log.addXyz("harness.torque", d.harness.data() + 3, "N m");
+  log.group("telemetry", "the controller's telemetry channels (units as the plugin documents them)");
+  timing.group("timing", "wall-clock telemetry channels [us]: differ from run to run");
+  timing.add("time", &d.st.time, "s");
+  for (std::size_t i = 0; i < telemetry.size(); ++i) {
+    if (isTimingChannel(telemetry[i]))
+      timing.add("tm." + telemetry[i], &d.telemetry[i], "us");
+    else
+      log.add("tm." + telemetry[i], &d.telemetry[i]);
+  }
+}
+
+// What the run log carries about its run: enough to know what produced the data.
+std::vector<LogAttribute> logAttributes(const Scenario& sc, const RunResult& r) {
+  return {{"scenario", sc.name},
+          {"scenario_yaml", sc.effective_yaml},
+          {"controller", r.controller_name},
+          {"controller_version", r.controller_version},
+          {"controller_yaml", sc.configFor(r.controller_name).text}};
 }
 
 // One run in progress: the state the loop carries from tick to tick.
@@ -215,13 +245,23 @@ class RunLoop {
         detector_(sc, world, contact_bodies),
         com_des_(ctrl.telemetryNames(), PB_TM_COM_DES_X, PB_TM_COM_DES_Y, PB_TM_COM_DES_Z),
         est_force_(ctrl.telemetryNames(), PB_TM_EST_FORCE_X, PB_TM_EST_FORCE_Y, PB_TM_EST_FORCE_Z) {
-    declareColumns(log_, data_, world.jointNames(), contact_bodies, ctrl.telemetryNames());
-    log_.open((out / "log.csv").string());
+    declareColumns(log_, timing_, data_, world.jointNames(), contact_bodies, ctrl.telemetryNames());
+    for (const auto& b : contact_bodies) contact_links_.push_back(world.linkId(b));
     tick_us_.reserve(static_cast<std::size_t>(sc.ticks()));
     samples_.reserve(static_cast<std::size_t>(sc.ticks()));
   }
 
   RunResult run() {
+    try {
+      openRunLogs(sc_.log, out_, log_, timing_, logAttributes(sc_, r_));
+      return loop();
+    } catch (const LogWriteError& e) {
+      return finish(outcome::kFailed, e.what());
+    }
+  }
+
+ private:
+  RunResult loop() {
     pb::world::RobotState rs = world_.state();
     data_.readState(rs);
     g_run_time.store(rs.time);
@@ -250,13 +290,19 @@ class RunLoop {
     timings(tick_us_, r_);
     r_.outcome = outcome;
     r_.reason = reason;
+    try {
+      log_.close();
+      timing_.close();
+    } catch (const LogWriteError& e) {  // data lost at the end: the run cannot count as complete
+      r_.outcome = outcome::kFailed;
+      r_.reason = reason.empty() ? e.what() : reason + "; " + e.what();
+    }
     r_.end_time = world_.time();
     g_run_time.store(NAN);
     writeRunRecord((out_ / "summary.json").string(), r_);
     return r_;
   }
 
- private:
   // The controller's step and the checks on its command; "" or why the run failed.
   std::string controlTick() {
     const double t = data_.st.time;
@@ -302,7 +348,7 @@ class RunLoop {
     }
     data_.com = world_.centerOfMass();
     for (std::size_t c = 0; c < contact_bodies_.size(); ++c) {
-      const Eigen::Isometry3d pose = world_.linkPose(contact_bodies_[c]);
+      const Eigen::Isometry3d pose = world_.linkPose(contact_links_[c]);
       const Eigen::Quaterniond qc(pose.rotation());
       auto& row = data_.contacts[c];
       for (int i = 0; i < 3; ++i) row.pos[i] = pose.translation()[i];
@@ -310,17 +356,18 @@ class RunLoop {
       std::copy(wxyz, wxyz + 4, row.quat);
     }
     world_.step();
-    const auto contacts = world_.contacts(contact_bodies_);
     for (std::size_t c = 0; c < contact_bodies_.size(); ++c) {
+      world_.readContact(contact_links_[c], reading_);
       auto& row = data_.contacts[c];
       for (int i = 0; i < 3; ++i) {
-        row.force[i] = contacts[c].force_world[i];
-        row.torque[i] = contacts[c].torque_world[i];
+        row.force[i] = reading_.force_world[i];
+        row.torque[i] = reading_.torque_world[i];
       }
-      row.active = contacts[c].in_contact ? 1.0 : 0.0;
+      row.active = reading_.in_contact ? 1.0 : 0.0;
     }
     data_.harness = world_.harnessWrench();
     log_.writeRow();
+    timing_.writeRow();
     samples_.push(t, data_.com, com_des_.read(telemetry_), est_force_.read(telemetry_), true_force);
   }
 
@@ -330,13 +377,15 @@ class RunLoop {
   RunResult& r_;
   fs::path out_;
   const std::vector<std::string>& contact_bodies_;
+  std::vector<int> contact_links_;  // world link ids of contact_bodies_
+  pb::world::ContactReading reading_;
   double disturbance_end_;
   Eigen::VectorXd effort_;
   TickData data_;
   FallDetector detector_;
   Channel3 com_des_, est_force_;
   const double* telemetry_ = nullptr;
-  RunLog log_;
+  RunLog log_, timing_;
   std::vector<double> tick_us_;
   MetricSamples samples_;
 };

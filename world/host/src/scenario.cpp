@@ -570,7 +570,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
 
   checkKeys(c, root, "",
             {"description", "robot", "controller_config", "controller_configs", "controller", "duration", "initial",
-             "harness", "physics", "contacts", "disturbances", "termination", "metrics"});
+             "harness", "physics", "contacts", "disturbances", "termination", "metrics", "log"});
   s.description = text(c, root, "description", "", "");
   s.robot = resolve(base_dir, text(c, root, "robot", "", "", true));
   s.duration = number(c, root, "duration", "", 5.0, 0.0, 1e6, true);
@@ -588,7 +588,13 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
   parseDisturbances(c, root, s);
   parseTermination(c, root, s);
   parseMetrics(c, root, s);
+  s.log = parseLog(root["log"], [&c](const YAML::Node& n, const std::string& p) { return c.where(n, p); });
 
+  // The run folder's copy names every file absolutely, so it reruns from any folder.
+  root["robot"] = s.robot;
+  if (root["controller_config"].IsDefined()) root["controller_config"] = s.controller_configs.at("default").path;
+  if (const YAML::Node m = root["controller_configs"]; m.IsDefined())
+    for (auto kv : m) kv.second = s.controller_configs.at(kv.first.Scalar()).path;
   YAML::Emitter e;
   e << root;
   s.effective_yaml = std::string(e.c_str()) + "\n";

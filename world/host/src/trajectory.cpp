@@ -12,6 +12,7 @@
 
 #include "pushbench/host/errors.hpp"
 #include "pushbench/host/json.hpp"
+#include "pushbench/host/run_log_files.hpp"
 #include "pushbench/host/text_file.hpp"
 #include "pushbench/host/scenario.hpp"
 
@@ -291,23 +292,23 @@ RunForView describeRun(const fs::path& dir, const std::string& robot_override, c
 std::vector<fs::path> runFoldersOf(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_directory(path, ec)) throw HostError(path.string() + ": not a folder");
-  if (fs::is_regular_file(path / "log.csv", ec)) return {path};
+  if (!runLogFile(path).empty()) return {path};
   std::vector<fs::path> subs, out;
   for (const auto& e : fs::directory_iterator(path, ec))
     if (e.is_directory()) subs.push_back(e.path());
   std::sort(subs.begin(), subs.end());
   for (const auto& s : subs) {
-    if (fs::is_regular_file(s / "log.csv", ec)) {
+    if (!runLogFile(s).empty()) {
       out.push_back(s);
     } else {
       std::vector<fs::path> inner;
       for (const auto& d : fs::directory_iterator(s, ec))
-        if (d.is_directory() && fs::is_regular_file(d.path() / "log.csv", ec)) inner.push_back(d.path());
+        if (d.is_directory() && !runLogFile(d.path()).empty()) inner.push_back(d.path());
       std::sort(inner.begin(), inner.end());
       out.insert(out.end(), inner.begin(), inner.end());
     }
   }
-  if (out.empty()) throw HostError(path.string() + ": no run folder (with a log.csv) in it");
+  if (out.empty()) throw HostError(path.string() + ": no run folder (with a log.h5 or log.csv) in it");
   return out;
 }
 

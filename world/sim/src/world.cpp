@@ -593,29 +593,42 @@ Eigen::Isometry3d World::linkPose(const std::string& link) const {
   return impl_->linkPose(impl_->linkIndex(link, "linkPose"));
 }
 
-std::vector<ContactReading> World::contacts(const std::vector<std::string>& links) const {
+int World::linkId(const std::string& link) const { return impl_->linkIndex(link, "linkId"); }
+
+int World::bodyOfLink(int link_id) const { return impl_->model.links.at(static_cast<std::size_t>(link_id)).body; }
+
+Eigen::Isometry3d World::linkPose(int link_id) const { return impl_->linkPose(link_id); }
+
+void World::readContact(int link, ContactReading& r) const {
   const Impl& m = *impl_;
+  const int body = m.model.links[link].body;
+  r.num_points = 0;
+  r.force_world.setZero();
+  Eigen::Vector3d torque_com = Eigen::Vector3d::Zero();
+  for (int c = 0; c < m.num_contacts; ++c) {
+    if (m.records[c].body != body) continue;
+    ++r.num_points;
+    r.force_world += toEigen(m.feedback[c].f1);
+    torque_com += toEigen(m.feedback[c].t1);
+  }
+  r.in_contact = r.num_points > 0;
+  // ODE reports the torque about the body CoM; move it to the link origin.
+  const Eigen::Vector3d p_com = toEigen(dBodyGetPosition(m.bodies[body]));
+  r.torque_world = torque_com + (p_com - m.linkPose(link).translation()).cross(r.force_world);
+}
+
+std::vector<ContactReading> World::contacts(const std::vector<std::string>& links) const {
   std::vector<ContactReading> out;
   for (const auto& name : links) {
-    const int link = m.linkIndex(name, "contacts");
-    const int body = m.model.links[link].body;
     ContactReading r;
     r.link = name;
-    Eigen::Vector3d torque_com = Eigen::Vector3d::Zero();
-    for (int c = 0; c < m.num_contacts; ++c) {
-      if (m.records[c].body != body) continue;
-      ++r.num_points;
-      r.force_world += toEigen(m.feedback[c].f1);
-      torque_com += toEigen(m.feedback[c].t1);
-    }
-    r.in_contact = r.num_points > 0;
-    // ODE reports the torque about the body CoM; move it to the link origin.
-    const Eigen::Vector3d p_com = toEigen(dBodyGetPosition(m.bodies[body]));
-    r.torque_world = torque_com + (p_com - m.linkPose(link).translation()).cross(r.force_world);
+    readContact(impl_->linkIndex(name, "contacts"), r);
     out.push_back(r);
   }
   return out;
 }
+
+const std::vector<char>& World::bodiesTouchingGround() const { return impl_->touched; }
 
 std::vector<std::string> World::linksTouchingGround() const {
   const Impl& m = *impl_;

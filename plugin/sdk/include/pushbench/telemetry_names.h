@@ -4,7 +4,8 @@
  * A plugin may publish any channel; these names have a meaning to the host:
  * they feed the metrics and the compare plots. A plugin that publishes one of
  * them must give it this meaning and unit. Every other channel is only logged
- * (as `tm.<name>` in log.csv).
+ * (as `tm.<name>` in the run log; a name ending in `_us` or `.us` is a wall-clock
+ * time in microseconds and goes to the timing log, apart from the data).
  *
  * This header compiles as C99 and as C++.
  */

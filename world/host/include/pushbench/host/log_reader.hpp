@@ -1,7 +1,7 @@
 // Read access to a run's per-tick log, independent of how it is stored.
 //
 // A log is a table: one row per control tick, one named channel per column
-// (docs/cli.md "log.csv columns"). Consumers (the trajectory exporter, plots)
+// (docs/cli.md "Run log"). Consumers (the trajectory exporter, plots)
 // see only this interface, so the storage format of the log can change
 // without touching them: openRunLog() picks the reader for what the run
 // folder holds.
@@ -33,7 +33,11 @@ class LogReader {
 // mid-write, is dropped, not an error).
 std::unique_ptr<LogReader> openRunLog(const std::filesystem::path& run_dir);
 
-// A CSV log as written by CsvLog (header row, then one row of numbers per tick).
+// A CSV log as written by CsvLog (header row, quoted or not, then one row of numbers per tick).
 std::unique_ptr<LogReader> readCsvLog(const std::filesystem::path& file);
+
+// An HDF5 log as written by Hdf5Log: every channel group's dataset, in the
+// writer's group order, as one table.
+std::unique_ptr<LogReader> readHdf5Log(const std::filesystem::path& file);
 
 }  // namespace pb::host

@@ -1,4 +1,4 @@
-// log.csv read back into columns (for the compare plots).
+// A run's data log read back into columns (for the compare plots).
 #pragma once
 
 #include <string>
@@ -13,7 +13,8 @@ struct LogTable {
   const std::vector<double>* column(const std::string& name) const;
 };
 
-// A missing file gives an empty table; a truncated last row is padded with NaN.
-LogTable readLogTable(const std::string& path);
+// The data log of the run folder `run_dir` (any format openRunLog reads); a
+// folder without a readable log gives an empty table.
+LogTable readLogTable(const std::string& run_dir);
 
 }  // namespace pb::host

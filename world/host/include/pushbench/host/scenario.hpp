@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/scenario_log.hpp"
 #include "pushbench/world/world.hpp"
 
 namespace pb::host {
@@ -84,6 +85,7 @@ struct Scenario {
   std::vector<Disturbance> disturbances;
   Termination termination;
   MetricsSettings metrics;
+  LogSettings log;
   std::string effective_yaml;  // the scenario after --set overrides, for the run folder
 
   // Number of control ticks the run lasts.

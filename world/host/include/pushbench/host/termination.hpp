@@ -3,7 +3,6 @@
 // leaving contact while a must-stay-in-contact rule holds.
 #pragma once
 
-#include <set>
 #include <string>
 #include <vector>
 
@@ -21,6 +20,7 @@ class FallDetector {
   FallDetector(const Scenario& scenario, const pb::world::World& world, const std::vector<std::string>& contact_bodies);
 
   // "" while standing; otherwise the reason, e.g. "base height 0.498 m < 0.500 m at t=2.133".
+  // Checks on precomputed body and link ids; allocates only to format the reason of a fall.
   std::string check(const pb::world::World& world, const pb::world::RobotState& state) const;
 
  private:
@@ -33,8 +33,10 @@ class FallDetector {
   std::string checkRules(const pb::world::World& world, double t) const;
 
   Termination settings_;
-  std::set<std::string> allowed_;
+  std::vector<char> allowed_;             // per world body: may touch the ground
+  std::vector<std::string> body_names_;   // per world body: its owner link (for the reason)
   std::vector<std::string> rule_bodies_;
+  std::vector<int> rule_links_;           // world link id of each rule body
   std::vector<Rule> rules_;
 };
 

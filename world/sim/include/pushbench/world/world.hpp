@@ -141,6 +141,15 @@ class World {
   bool harnessActive() const;
   Eigen::Matrix<double, 6, 1> harnessWrench() const;    // [force; torque] applied to the base last step
 
+  // Per-tick queries by id (no string lookup, no allocation): ids from linkId(),
+  // body indices in the order of bodies().
+  int linkId(const std::string& link) const;            // throws WorldError for an unknown link
+  int bodyOfLink(int link_id) const;
+  Eigen::Isometry3d linkPose(int link_id) const;
+  void readContact(int link_id, ContactReading& out) const;  // all fields but `link`
+  // Per body: 1 if it touched the ground or terrain in the last step.
+  const std::vector<char>& bodiesTouchingGround() const;
+
   // state() into caller storage: no allocation once out.q/out.qd have the right size (per-tick use).
   void readState(RobotState& out) const;
   // [rad] URDF position limits per joint (continuous joints: -inf / +inf).
