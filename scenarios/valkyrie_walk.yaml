@@ -2,8 +2,10 @@
 # wblc_adaptive: the valkyrie_stand start (nominal pose, harness until 1.5 s), then
 # pb_locomotion's walking generator (docs/locomotion.md) drives the CoM, pelvis
 # and 6-D foot tasks, both feet's normal-force caps, W_xc (eq. 39) and the
-# kinematic contact set (docs/wblc.md "Walking"). Measured: both plugins fall in
-# the second step (not yet a completed walk).
+# kinematic contact set (docs/wblc.md "Walking"). Measured (docs/locomotion.md
+# "Closed loop"): both plugins complete the six swings; every foot lands within
+# 2 mm of its planned position, stance slip <= 2 mm, final CoM within 1 mm (xy)
+# and 4 mm (z) of the planned one, no torque clamp (test WblcWalking.*Walks*).
 description: Valkyrie - five steps forward from the nominal stand, walk starts at 2.5 s
 robot: ../robots/valkyrie/valkyrie.urdf
 controller_config: ../robots/valkyrie/wblc.yaml

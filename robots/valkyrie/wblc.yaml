@@ -14,10 +14,18 @@ qp:
   kp_h: 150
   kd_h: 10
   w_qddot: 100
+  # Tangential W_F scaled by mass: the QP trades W_F (m a)^2 against W_qdd a^2 for
+  # a CoM acceleration a, so Draco2's 0.1 at 36.2 kg becomes 0.1 (36.2/135.9)^2 =
+  # 0.0071 at 135.9 kg. With 0.1 on all rows the QP cancelled most of the CoM
+  # feedback and the walking CoM lagged 7 cm (docs/wblc.md "Walking"). The moment
+  # rows keep 0.1 (with 0.0071 there the harnessed stand clamps its ankles).
   w_force: 0.1
+  w_force_x: 0.0071
+  w_force_y: 0.0071
   w_force_normal: 0.001
   w_contact_acc: 1000
   torque_limits: true
+  floating_base_feedforward: true   # qdd^d on the floating rows too: a walking base accelerates (docs/wblc.md)
 ik:
   pinv_threshold: 1.0e-3
   task_feedback: true      # task-space PD on eq. (4), a departure (docs/wblc.md)
