@@ -36,3 +36,20 @@ if(TARGET pushbench AND TARGET wblc_fixed)
   endif()
   gtest_discover_tests(test_wblc_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 170 LABELS closed_loop)
 endif()
+
+# Valkyrie walks valkyrie_walk.yaml with both plugins (about 2 x 25 s on a loaded 2-core machine).
+if(TARGET pushbench AND TARGET wblc_fixed)
+  add_executable(test_walk_closed_loop test_walk_closed_loop.cpp)
+  target_link_libraries(test_walk_closed_loop PRIVATE pb_locomotion pb_model GTest::gtest_main)
+  target_compile_definitions(test_walk_closed_loop PRIVATE
+    PB_PUSHBENCH_EXE="$<TARGET_FILE:pushbench>"
+    PB_WBLC_FIXED_SO="$<TARGET_FILE:wblc_fixed>"
+    PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PB_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+  add_dependencies(test_walk_closed_loop pushbench wblc_fixed)
+  if(TARGET wblc_adaptive)
+    target_compile_definitions(test_walk_closed_loop PRIVATE PB_WBLC_ADAPTIVE_SO="$<TARGET_FILE:wblc_adaptive>")
+    add_dependencies(test_walk_closed_loop wblc_adaptive)
+  endif()
+  gtest_discover_tests(test_walk_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 170 LABELS closed_loop)
+endif()

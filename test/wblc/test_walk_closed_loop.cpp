@@ -1,0 +1,179 @@
+// Closed loop through the real host (`pushbench run`, ODE world): Valkyrie walks
+// scenarios/valkyrie_walk.yaml with wblc_fixed and wblc_adaptive, judged on the
+// logged states against the footstep plan (issue tolerances, docs/locomotion.md
+// "Closed loop"):
+//   - every foot lands within 2 cm (horizontal) of its planned footstep, and stays
+//     within it for the whole stance that follows;
+//   - stance slip <= 1 cm: a foot in contact moves at most that far (horizontal)
+//     from where its stance began;
+//   - the final CoM is within 3 cm of the planned one (mid-point of the last two
+//     footsteps, com_height above them).
+// The plan is rebuilt here with pb_locomotion's footstep planner from the contact
+// frames measured (by pb_model on the logged q) at the walk start, the same
+// inputs the controller's generator uses. The run stops at 11.2 s, 0.08 s after
+// the plan (with its settling) ends, so only the seconds the walk needs are simulated.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <pushbench/locomotion/config.hpp>
+#include <pushbench/locomotion/footstep_plan.hpp>
+#include <pushbench/model/model.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace pl = pb::locomotion;
+namespace pm = pb::model;
+
+struct Log {
+  std::map<std::string, std::size_t> col;
+  std::vector<std::vector<double>> rows;
+  double at(std::size_t r, const std::string& name) const {
+    const auto it = col.find(name);
+    if (it == col.end()) throw std::runtime_error("log has no column " + name);
+    return rows[r][it->second];
+  }
+};
+
+Log readLog(const std::string& path) {
+  Log log;
+  std::ifstream f(path);
+  std::string line;
+  if (!std::getline(f, line)) return log;
+  std::stringstream h(line);
+  std::string name;
+  for (std::size_t i = 0; std::getline(h, name, ','); ++i) log.col[name] = i;
+  while (std::getline(f, line)) {
+    std::vector<double> row;
+    row.reserve(log.col.size());
+    const char* p = line.c_str();
+    while (*p) {
+      char* end = nullptr;
+      row.push_back(std::strtod(p, &end));
+      p = end;
+      if (*p == ',') ++p;
+    }
+    log.rows.push_back(std::move(row));
+  }
+  return log;
+}
+
+// Contact-frame poses of the model at the logged state of row r.
+struct Feet {
+  pl::FootPose pose[2];
+};
+
+class FootKinematics {
+ public:
+  FootKinematics(const std::string& urdf, const Log& log) : model_(pm::buildModelFromUrdfFile(urdf)), data_(model_), log_(log) {
+    frame_[0] = model_.frameId("leftCOP_Frame");
+    frame_[1] = model_.frameId("rightCOP_Frame");
+    q_ = model_.neutral();
+    v_.setZero(model_.nv);
+  }
+  Feet at(std::size_t r) {
+    const char* ax[] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) q_[a] = log_.at(r, std::string("base.pos.") + ax[a]);
+    const char* qa[] = {"w", "x", "y", "z"};
+    for (int a = 0; a < 4; ++a) q_[3 + a] = log_.at(r, std::string("base.quat.") + qa[a]);
+    for (int j = 0; j < model_.nj; ++j) q_[7 + j] = log_.at(r, "q." + model_.joint_names[static_cast<std::size_t>(j)]);
+    pm::forwardKinematics(model_, data_, q_, v_);
+    Feet f;
+    for (int s = 0; s < 2; ++s) {
+      const Eigen::Isometry3d X = pm::framePlacement(model_, data_, frame_[s]);
+      f.pose[s].position = X.translation();
+      f.pose[s].orientation = Eigen::Quaterniond(X.rotation());
+    }
+    return f;
+  }
+
+ private:
+  pm::Model model_;
+  pm::Data data_;
+  const Log& log_;
+  int frame_[2] = {-1, -1};
+  Eigen::VectorXd q_, v_;
+};
+
+double horizontal(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).head<2>().norm(); }
+
+void walks(const std::string& controller, const std::string& tag) {
+  const std::string scenario = std::string(PB_SOURCE_DIR) + "/scenarios/valkyrie_walk.yaml";
+  const std::string out = std::string(PB_RUN_DIR) + "/valkyrie_walk" + tag;
+  const std::string cmd = std::string("\"") + PB_PUSHBENCH_EXE + "\" run \"" + scenario + "\" --controller \"" + controller +
+                          "\" --quiet --out \"" + out + "\" --set duration=11.2 --set 'metrics.window=[2.5,11.2]'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream sf(out + "/summary.json");
+  std::stringstream ss;
+  ss << sf.rdbuf();
+  EXPECT_NE(ss.str().find("\"outcome\": \"completed\""), std::string::npos) << "the walk did not complete: " << out;
+
+  const pl::WalkingConfig cfg = pl::parseWalkingConfig(YAML::LoadFile(scenario)["controller"]["walking"], scenario);
+  const Log log = readLog(out + "/log.csv");
+  ASSERT_GT(log.rows.size(), 100u);
+  FootKinematics kin(std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf", log);
+
+  // The walk starts on the first tick of the transfer phase (walk.phase 1).
+  std::size_t r0 = 0;
+  while (r0 < log.rows.size() && log.at(r0, "tm.walk.phase") != 1.0) ++r0;
+  ASSERT_LT(r0, log.rows.size()) << "the walk never started";
+  const Feet start = kin.at(r0);
+  std::vector<pl::Footstep> plan;
+  pl::buildFootstepPlan(cfg, start.pose[0], start.pose[1], plan);
+  ASSERT_EQ(plan.size(), 6u);
+
+  const char* contact[2] = {"tm.walk.in_contact.left", "tm.walk.in_contact.right"};
+  Eigen::Vector3d stance_origin[2] = {start.pose[0].position, start.pose[1].position};
+  int target[2] = {-1, -1};  // footstep the foot stands on (-1: its start pose)
+  double prev[2] = {1.0, 1.0};
+  std::size_t landed = 0;
+  double worst_place = 0.0, worst_slip = 0.0;
+  for (std::size_t r = r0; r < log.rows.size(); ++r) {
+    const Feet f = kin.at(r);
+    for (int s = 0; s < 2; ++s) {
+      const double c = log.at(r, contact[s]);
+      if (c == 1.0 && prev[s] == 0.0) {  // touchdown: the next footstep of this side
+        ASSERT_LT(landed, plan.size());
+        EXPECT_EQ(static_cast<int>(plan[landed].side), s) << "touchdown " << landed << " on the wrong side";
+        target[s] = static_cast<int>(landed++);
+        stance_origin[s] = f.pose[s].position;
+      }
+      if (c == 1.0) {
+        worst_slip = std::max(worst_slip, horizontal(f.pose[s].position, stance_origin[s]));
+        if (target[s] >= 0)
+          worst_place = std::max(worst_place, horizontal(f.pose[s].position, plan[static_cast<std::size_t>(target[s])].pose.position));
+      }
+      prev[s] = c;
+    }
+  }
+  EXPECT_EQ(landed, plan.size()) << "not every swing landed";
+  EXPECT_LE(worst_place, 0.02);
+  EXPECT_LE(worst_slip, 0.01);
+
+  const std::size_t last = log.rows.size() - 1;
+  const Eigen::Vector3d com(log.at(last, "com.x"), log.at(last, "com.y"), log.at(last, "com.z"));
+  const Eigen::Vector3d com_plan = 0.5 * (plan[plan.size() - 1].pose.position + plan[plan.size() - 2].pose.position) +
+                                   Eigen::Vector3d(0.0, 0.0, cfg.com_height);
+  const double com_err = (com - com_plan).norm();
+  EXPECT_LE(com_err, 0.03);
+  std::cout << "valkyrie_walk (" << tag << "): " << landed << " touchdowns, worst placement " << worst_place
+            << " m, worst stance slip " << worst_slip << " m, final CoM error " << com_err << " m (xy "
+            << horizontal(com, com_plan) << ", z " << com.z() - com_plan.z() << ")\n";
+}
+
+}  // namespace
+
+TEST(WblcWalking, ValkyrieWalksFiveStepsFixed) { walks(PB_WBLC_FIXED_SO, "-fixed"); }
+
+#ifdef PB_WBLC_ADAPTIVE_SO
+TEST(WblcWalking, ValkyrieWalksFiveStepsAdaptive) { walks(PB_WBLC_ADAPTIVE_SO, "-adaptive"); }
+#endif
