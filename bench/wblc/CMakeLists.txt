@@ -7,3 +7,8 @@ target_include_directories(bench_wblc PRIVATE ${PROJECT_SOURCE_DIR}/test/common)
 
 add_executable(wblc_record_qps record_qps.cpp)
 target_link_libraries(wblc_record_qps PRIVATE pb_wblc pb_host)
+
+# bench_walk: Valkyrie walking tick and real-time factor, both WBLC plugins (docs/benchmarks.md "Walking").
+add_executable(bench_walk bench_walk.cpp)
+target_link_libraries(bench_walk PRIVATE pb_wblc wblc_adaptive_core pb_host benchmark::benchmark)
+target_compile_definitions(bench_walk PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,9 @@
 // A closed loop without the host's run loop: a scenario's ODE world driven by
-// a WblcController through the plugin glue's state conversion. Used to record
-// realistic QPs (wblc_record_qps) and states for bench_wblc. Disturbances of the
-// scenario are not applied (stand-up runs only).
+// a WBLC controller class (WblcController, or wblc_adaptive's AdaptiveController)
+// through the plugin glue's state conversion. Used to record realistic QPs
+// (wblc_record_qps) and states for bench_wblc and bench_walk, and by the walking
+// no-allocation test. Disturbances of the scenario are not applied (runs without
+// pushes only); the harness is the world's.
 #pragma once
 
 #include <fstream>
@@ -22,10 +24,11 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-struct SimDriver {
+template <class Controller>
+struct BasicSimDriver {
   pb::host::Scenario sc;
   pb::world::World world;
-  pb::wblc::WblcController ctrl;
+  Controller ctrl;
   std::vector<int> host_to_model;
   std::vector<double> q, qd, tau;
   Eigen::VectorXd tau_model, tau_host;
@@ -45,7 +48,7 @@ struct SimDriver {
     return c;
   }
 
-  explicit SimDriver(const std::string& scenario_path)
+  explicit BasicSimDriver(const std::string& scenario_path)
       : sc(pb::host::loadScenario(scenario_path)),
         world(sc.robot, sc.physics, sc.harness),
         ctrl(context(sc, world)) {
@@ -93,11 +96,18 @@ struct SimDriver {
   // One control period: controller tick at the current state, then physics.
   void tick() {
     observe();
-    ctrl.step(in, tau_model.data());
+    control();
+    actuate();
+  }
+  // The parts of tick() after observe(), for callers that time or count the controller alone.
+  void control() { ctrl.step(in, tau_model.data()); }
+  void actuate() {
     for (std::size_t i = 0; i < host_to_model.size(); ++i) tau_host[static_cast<Eigen::Index>(i)] = tau_model[host_to_model[i]];
     world.setJointTorques(tau_host);
     world.step();
   }
 };
+
+using SimDriver = BasicSimDriver<pb::wblc::WblcController>;
 
 }  // namespace wblc_bench

@@ -15,7 +15,8 @@ gtest_discover_tests(test_wblc DISCOVERY_TIMEOUT 60)
 
 # Separate binary: it replaces the global operator new.
 add_executable(test_wblc_alloc test_wblc_alloc.cpp)
-target_link_libraries(test_wblc_alloc PRIVATE pb_test_alloc_counter pb_wblc GTest::gtest_main)
+target_link_libraries(test_wblc_alloc PRIVATE pb_test_alloc_counter pb_wblc wblc_adaptive_core pb_host GTest::gtest_main)
+target_include_directories(test_wblc_alloc PRIVATE ${PROJECT_SOURCE_DIR}/bench/wblc)
 set_target_properties(test_wblc_alloc PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(test_wblc_alloc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_wblc_alloc DISCOVERY_TIMEOUT 60)

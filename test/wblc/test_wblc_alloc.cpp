@@ -4,7 +4,10 @@
 #include <alloc_counter.hpp>
 #include <gtest/gtest.h>
 
+#include <adaptive_controller.hpp>
+
 #include "draco_fixture.hpp"
+#include "sim_driver.hpp"  // bench/wblc: a scenario's ODE world driven by a controller class
 
 TEST(WblcAlloc, StepDoesNotAllocate) {
   for (const char* solver : {"goldfarb_idnani"}) {  // (SLSQP is a reference backend, not for the loop)
@@ -110,4 +113,32 @@ TEST(WblcAlloc, WalkingTicksDoNotAllocate) {
   EXPECT_EQ(pbtest::stopCountingAllocations(), 0u);
   EXPECT_EQ(static_cast<int>(w->walking()->reference().phase), static_cast<int>(pb::locomotion::Phase::kSwing));
   EXPECT_TRUE(tau.allFinite());
+}
+
+// Valkyrie walking in closed loop (scenarios/valkyrie_walk.yaml in the ODE world, both
+// controller classes): no allocation in any controller tick from the start to just
+// after the second touchdown, i.e. through the stand, the walk start (replan), a
+// lift-off ramp, a swing and a touchdown replan of each foot. Only the controller's
+// step is counted; the world's stepping is outside the counted spans.
+template <class Controller>
+void walkWithoutAllocating() {
+  wblc_bench::BasicSimDriver<Controller> sim(std::string(PB_SOURCE_DIR) + "/scenarios/valkyrie_walk.yaml");
+  const int n = static_cast<int>(5.3 / sim.sc.physics.control_period);
+  std::size_t allocations = 0;
+  for (int k = 0; k < n; ++k) {
+    sim.observe();
+    pbtest::startCountingAllocations();
+    sim.control();
+    allocations += pbtest::stopCountingAllocations();
+    sim.actuate();
+  }
+  EXPECT_EQ(allocations, 0u);
+  const pb::locomotion::WalkingReference& r = sim.ctrl.wblc().walking()->reference();
+  EXPECT_EQ(r.step, 2);  // two swings landed: the third is next
+  EXPECT_GT(sim.world.state().base_position.z(), 0.9);  // still walking upright
+}
+
+TEST(WblcAlloc, ValkyrieWalkingFixedDoesNotAllocate) { walkWithoutAllocating<pb::wblc::WblcController>(); }
+TEST(WblcAlloc, ValkyrieWalkingAdaptiveDoesNotAllocate) {
+  walkWithoutAllocating<pb::wblc_adaptive::AdaptiveController>();
 }
