@@ -5,6 +5,14 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(pb_host_core STATIC
   src/plugin.cpp
   src/scenario.cpp
+  src/scenario_contacts.cpp
+  src/scenario_controller.cpp
+  src/scenario_disturbances.cpp
+  src/scenario_harness.cpp
+  src/scenario_initial.cpp
+  src/scenario_metrics.cpp
+  src/scenario_physics.cpp
+  src/scenario_termination.cpp
   src/metrics.cpp
   src/format.cpp
   src/csv_log.cpp

@@ -1,0 +1,376 @@
+// Strict YAML configuration reading, shared by the host (scenarios) and the
+// plugins (controller configurations): every key known, every value typed and
+// range-checked, and every error one line
+//   FILE:LINE: dotted.key: problem        (a value read from the file)
+//   FILE: --set dotted.key: problem       (a value a --set override replaced)
+// Also the one deep merge, the one `--set KEY=VALUE` applier and the one
+// relative-path resolver.
+//
+// Header only (it ships with the SDK); needs yaml-cpp.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <initializer_list>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pb::config {
+
+// Every problem found while reading a configuration; what() is one line.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Numbers in messages: shortest text that reads back to the same double.
+inline std::string formatValue(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+inline std::string joinKey(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
+
+// "a map", "a list", "null", "'text'": what a value is, for "got ..." messages.
+inline std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "null";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    default: return "nothing";
+  }
+}
+
+// The allowed interval of a number. The lower end may be open; infinities are
+// refused unless `infinite_ok` (e.g. a time meaning "until the end").
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool infinite_ok = false;
+
+  Range orInfinite() const {
+    Range r = *this;
+    r.infinite_ok = true;
+    return r;
+  }
+};
+inline Range any() { return {}; }
+inline Range atLeast(double lo) { return {lo}; }
+inline Range above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true}; }
+inline Range atMost(double hi) { return {-std::numeric_limits<double>::infinity(), hi}; }
+inline Range between(double lo, double hi) { return {lo, hi}; }
+inline Range aboveUpTo(double lo, double hi) { return {lo, hi, true}; }
+
+// Which document is read: the name used in messages, the dotted keys that
+// --set replaced (a value at or under one of them is reported as "--set KEY"),
+// and whether YAML line numbers mean anything (not for a composed document
+// that was re-emitted).
+class Source {
+ public:
+  explicit Source(std::string file, std::set<std::string> overridden = {}, bool lines = true)
+      : file_(std::move(file)), overridden_(std::move(overridden)), lines_(lines) {}
+
+  const std::string& file() const { return file_; }
+
+  bool fromOverride(const std::string& path) const {
+    for (const auto& o : overridden_)
+      if (path == o || path.rfind(o + ".", 0) == 0) return true;
+    return false;
+  }
+
+  std::string where(const YAML::Node& node, const std::string& path) const {
+    const std::string key = path.empty() ? std::string("(top level)") : path;
+    if (fromOverride(path)) return file_ + ": --set " + key;
+    if (lines_ && node.IsDefined() && !node.Mark().is_null())
+      return file_ + ":" + std::to_string(node.Mark().line + 1) + ": " + key;
+    return file_ + ": " + key;
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& problem) const {
+    throw ConfigError(where(node, path) + ": " + problem);
+  }
+  [[noreturn]] void failFile(const std::string& problem) const { throw ConfigError(file_ + ": " + problem); }
+
+ private:
+  std::string file_;
+  std::set<std::string> overridden_;
+  bool lines_;
+};
+
+// A YAML node with its dotted key path and its Source: every read names its key.
+// A missing key is an undefined Value (defined() false); reading it fails.
+class Value {
+ public:
+  Value(const YAML::Node& node, std::string path, const Source& source)
+      : node_(node), path_(std::move(path)), src_(&source) {}
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+  const Source& source() const { return *src_; }
+
+  bool defined() const { return node_.IsDefined(); }
+  bool isNull() const { return node_.IsNull(); }
+  bool isMap() const { return node_.IsMap(); }
+  bool isList() const { return node_.IsSequence(); }
+  bool isScalar() const { return node_.IsScalar(); }
+  std::size_t size() const { return node_.size(); }
+  // Present and not null.
+  bool has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull(); }
+
+  Value operator[](const std::string& key) const {
+    return Value(node_.IsMap() ? node_[key] : YAML::Node(YAML::NodeType::Undefined), joinKey(path_, key), *src_);
+  }
+  Value operator[](std::size_t i) const { return Value(node_[i], path_ + "." + std::to_string(i), *src_); }
+
+  [[noreturn]] void fail(const std::string& problem) const { src_->fail(node_, path_, problem); }
+
+  void requireMap() const {
+    if (!node_.IsMap()) fail("must be a map, got " + describe(node_));
+  }
+  void requireList() const {
+    if (!node_.IsSequence()) fail("must be a list, got " + describe(node_));
+  }
+  // A map whose keys are all in `allowed`: a typo must not fall back to a default.
+  void allowKeys(const std::set<std::string>& allowed) const {
+    requireMap();
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      if (allowed.count(key)) continue;
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      src_->fail(kv.first, joinKey(path_, key), "unknown key (allowed: " + list + ")");
+    }
+  }
+  // The entries of a map, in document order, with their key's own position.
+  std::vector<std::pair<std::string, Value>> entries() const {
+    requireMap();
+    std::vector<std::pair<std::string, Value>> out;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      out.emplace_back(key, Value(kv.second, joinKey(path_, key), *src_));
+    }
+    return out;
+  }
+  // The line of a map key (1-based), 0 when unknown.
+  int keyLine(const std::string& key) const {
+    for (const auto& kv : node_)
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
+    return 0;
+  }
+
+  double number(const Range& r = {}) const {
+    if (!node_.IsScalar()) fail("must be a number, got " + describe(node_));
+    double v = 0.0;
+    try {
+      v = node_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("must be a number, got " + describe(node_));
+    }
+    if (std::isnan(v)) fail("must be a number, got NaN");
+    if (std::isinf(v) && !r.infinite_ok) fail("must be finite, got " + formatValue(v));
+    if (r.lo_open ? !(v > r.lo) : !(v >= r.lo))
+      fail(std::string("must be ") + (r.lo_open ? "> " : ">= ") + formatValue(r.lo) + ", got " + formatValue(v));
+    if (!(v <= r.hi)) fail("must be <= " + formatValue(r.hi) + ", got " + formatValue(v));
+    return v;
+  }
+  long integer(long lo, long hi) const {
+    long v = 0;
+    try {
+      if (!node_.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+      v = node_.as<long>();
+    } catch (const YAML::Exception&) {
+      fail("must be an integer, got " + describe(node_));
+    }
+    if (v < lo || v > hi)
+      fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
+    return v;
+  }
+  bool boolean() const {
+    try {
+      if (!node_.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+      return node_.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail("must be true or false, got " + describe(node_));
+    }
+  }
+  std::string text() const {
+    if (!node_.IsScalar()) fail("must be a string, got " + describe(node_));
+    return node_.Scalar();
+  }
+  // A non-empty string.
+  std::string name() const {
+    if (!node_.IsScalar() || node_.Scalar().empty()) fail("must be a name, got " + describe(node_));
+    return node_.Scalar();
+  }
+  // One of `choices`: "must be a, b or c, got 'x'".
+  std::string oneOf(std::initializer_list<const char*> choices) const {
+    const std::string v = text();
+    std::string all;
+    std::size_t i = 0;
+    for (const char* c : choices) {
+      if (v == c) return v;
+      all += (i == 0 ? "" : (i + 1 == choices.size() ? " or " : ", ")) + std::string(c);
+      ++i;
+    }
+    fail("must be " + all + ", got '" + v + "'");
+  }
+  // A list of exactly `n` numbers, each in `r`.
+  std::vector<double> numbers(std::size_t n, const Range& r = {}) const {
+    if (!node_.IsSequence() || node_.size() != n)
+      fail("must be a list of " + std::to_string(n) + " numbers, got " + describe(node_) +
+           (node_.IsSequence() ? " of " + std::to_string(node_.size()) : ""));
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = (*this)[i].number(r);
+    return v;
+  }
+  // A list of names (possibly empty).
+  std::vector<std::string> names() const {
+    if (!node_.IsSequence()) fail("must be a list of names, got " + describe(node_));
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < node_.size(); ++i) out.push_back((*this)[i].name());
+    return out;
+  }
+
+  // Map members with a default for a missing key (a present null is an error).
+  double number(const std::string& key, double def, const Range& r = {}) const {
+    const Value v = (*this)[key];
+    return v.defined() ? v.number(r) : def;
+  }
+  long integer(const std::string& key, long def, long lo, long hi) const {
+    const Value v = (*this)[key];
+    return v.defined() ? v.integer(lo, hi) : def;
+  }
+  bool boolean(const std::string& key, bool def) const {
+    const Value v = (*this)[key];
+    return v.defined() ? v.boolean() : def;
+  }
+  std::string text(const std::string& key, const std::string& def) const {
+    const Value v = (*this)[key];
+    return v.defined() ? v.text() : def;
+  }
+  // A member that must be there.
+  Value required(const std::string& key) const {
+    const Value v = (*this)[key];
+    if (!v.defined()) src_->fail(node_, v.path(), "missing (required)");
+    return v;
+  }
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  const Source* src_;
+};
+
+// Parse YAML text; a syntax error reads "FILE:LINE: invalid YAML: ...". An
+// empty document is an empty map.
+inline YAML::Node parse(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  return root;
+}
+
+// The document as YAML text (what a plugin receives), ending in a newline.
+inline std::string emit(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << node;
+  return std::string(e.c_str()) + "\n";
+}
+
+// Deep merge: maps merge key by key, anything else in `over` replaces `base`.
+inline YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.Scalar();
+    if (out[key].IsDefined())
+      out[key] = merge(out[key], kv.second);
+    else
+      out[key] = YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+// Apply one "--set a.b.0.c=VALUE" (VALUE is YAML) to `root`; returns the key.
+// Missing maps on the way are created; list elements must exist.
+inline std::string applySet(YAML::Node& root, const std::string& spec, const Source& src) {
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0) src.failFile("--set " + spec + ": expected KEY=VALUE");
+  const std::string key = spec.substr(0, eq);
+  const std::string value_text = spec.substr(eq + 1);
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  for (const auto& part : parts)
+    if (part.empty()) src.failFile("--set " + key + ": empty component in the key path");
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::Exception& e) {
+    src.failFile("--set " + key + ": value is not valid YAML: " + e.msg);
+  }
+  if (value_text.empty()) src.failFile("--set " + key + ": empty value");
+
+  YAML::Node cur = root;
+  std::string walked;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    const bool last = i + 1 == parts.size();
+    YAML::Node next;
+    if (cur.IsSequence()) {
+      char* end = nullptr;
+      const long idx = std::strtol(part.c_str(), &end, 10);
+      if (*end != '\0' || idx < 0 || static_cast<std::size_t>(idx) >= cur.size())
+        src.failFile("--set " + key + ": '" + walked + "' is a list of " + std::to_string(cur.size()) +
+                     ", no element '" + part + "'");
+      if (last) {
+        cur[static_cast<std::size_t>(idx)] = value;
+        return key;
+      }
+      next.reset(cur[static_cast<std::size_t>(idx)]);
+    } else if (cur.IsMap() || cur.IsNull()) {
+      if (last) {
+        cur[part] = value;
+        return key;
+      }
+      if (!cur[part].IsDefined() || cur[part].IsNull()) cur[part] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[part]);
+    } else {
+      src.failFile("--set " + key + ": '" + walked + "' is " + describe(cur) + ", not a map or list");
+    }
+    walked = joinKey(walked, part);
+    cur.reset(next);
+  }
+  return key;
+}
+
+// A path written in a configuration, relative to the folder of the file that
+// names it; absolute and normalised.
+inline std::string resolvePath(const std::string& base_dir, const std::string& p) {
+  std::filesystem::path path(p);
+  if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+  return (ec ? path : abs).lexically_normal().string();
+}
+
+}  // namespace pb::config

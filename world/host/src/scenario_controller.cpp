@@ -1,0 +1,57 @@
+#include "scenario_controller.hpp"
+
+#include "pushbench/host/errors.hpp"
+#include "pushbench/host/text_file.hpp"
+
+namespace pb::host {
+
+namespace {
+
+using pb::config::Value;
+
+// The `controller:` map; null when there is none.
+YAML::Node controllerOverlay(const Value& root) {
+  const Value over = root["controller"];
+  if (over.defined() && !over.isMap() && !over.isNull()) over.fail("must be a map, got " + pb::config::describe(over.node()));
+  return over.defined() && over.isMap() ? over.node() : YAML::Node();
+}
+
+YAML::Node overlaid(const YAML::Node& config, const YAML::Node& overlay) {
+  return overlay.IsMap() ? pb::config::merge(config, overlay) : config;
+}
+
+// The file named at `file`, with the `controller:` map deep-merged over it.
+ControllerConfig compose(const Value& file, const YAML::Node& overlay, const std::string& base_dir) {
+  if (!file.isScalar() || file.node().Scalar().empty())
+    file.fail("must be a file path, got " + pb::config::describe(file.node()));
+  ControllerConfig out;
+  out.path = pb::config::resolvePath(base_dir, file.text());
+  std::string text;
+  try {
+    text = readTextFile(out.path);
+  } catch (const HostError&) {
+    file.fail("cannot read '" + out.path + "'");
+  }
+  out.text = pb::config::emit(overlaid(pb::config::parse(text, out.path), overlay));
+  return out;
+}
+
+}  // namespace
+
+std::map<std::string, ControllerConfig> parseControllerConfigs(const Value& root, const std::string& base_dir) {
+  const YAML::Node overlay = controllerOverlay(root);
+  std::map<std::string, ControllerConfig> configs;
+  if (const Value f = root["controller_config"]; f.defined()) configs["default"] = compose(f, overlay, base_dir);
+  if (const Value m = root["controller_configs"]; m.defined()) {
+    if (!m.isMap() || m.size() == 0) m.fail("must be a map controller name: file, got " + pb::config::describe(m.node()));
+    for (const auto& [name, file] : m.entries()) {
+      if (name == "default" && configs.count("default"))
+        m.source().fail(m.node()[name], file.path(), "given twice (controller_config is the default)");
+      configs[name] = compose(file, overlay, base_dir);
+    }
+  }
+  if (!configs.count("default")) configs["default"].text = pb::config::emit(overlaid(YAML::Node(YAML::NodeType::Map), overlay));
+  return configs;
+}
+
+}  // namespace pb::host

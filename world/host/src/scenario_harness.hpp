@@ -1,0 +1,13 @@
+// The `harness:` section (docs/scenarios.md, "harness").
+#pragma once
+
+#include <pushbench/sdk/config.hpp>
+
+#include "pushbench/world/world.hpp"
+
+namespace pb::host {
+
+// A missing section: no harness; a present one is enabled unless it says not.
+pb::world::HarnessSettings parseHarness(const pb::config::Value& harness);
+
+}  // namespace pb::host

@@ -1,0 +1,13 @@
+// The `physics:` section (docs/scenarios.md, "physics").
+#pragma once
+
+#include <pushbench/sdk/config.hpp>
+
+#include "pushbench/world/world.hpp"
+
+namespace pb::host {
+
+// Defaults for a missing section or key.
+pb::world::PhysicsSettings parsePhysics(const pb::config::Value& physics);
+
+}  // namespace pb::host

@@ -1,0 +1,12 @@
+// The `termination:` section (docs/scenarios.md, "termination").
+#pragma once
+
+#include <pushbench/sdk/config.hpp>
+
+#include "pushbench/host/scenario.hpp"
+
+namespace pb::host {
+
+Termination parseTermination(const pb::config::Value& termination);
+
+}  // namespace pb::host
