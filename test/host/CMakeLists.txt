@@ -3,6 +3,20 @@ add_executable(test_threshold test_threshold.cpp)
 target_link_libraries(test_threshold PRIVATE pb_host_core GTest::gtest_main)
 gtest_discover_tests(test_threshold DISCOVERY_MODE PRE_TEST)
 
+# The walking metrics on synthetic walks (pb_host_core only).
+add_executable(test_walking_metrics test_walking_metrics.cpp)
+target_link_libraries(test_walking_metrics PRIVATE pb_host_core GTest::gtest_main)
+gtest_discover_tests(test_walking_metrics DISCOVERY_MODE PRE_TEST)
+
+# The walking metrics in closed loop: valkyrie_walk under wblc_fixed against its own log.
+if(TARGET wblc_fixed)
+  add_executable(test_walking_run test_walking_run.cpp)
+  target_link_libraries(test_walking_run PRIVATE pb_host GTest::gtest_main)
+  target_compile_definitions(test_walking_run PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_walking_run wblc_fixed)
+  gtest_discover_tests(test_walking_run DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 180)
+endif()
+
 # The trajectory export of `pushbench view` and the SVG writer need only pb_host_core.
 add_executable(test_trajectory test_trajectory.cpp test_svg_plot.cpp)
 target_link_libraries(test_trajectory PRIVATE pb_host_core GTest::gtest_main)

@@ -6,6 +6,7 @@ add_library(pb_host_core STATIC
   src/plugin.cpp
   src/scenario.cpp
   src/metrics.cpp
+  src/walking_metrics.cpp
   src/format.cpp
   src/csv_log.cpp
   src/run_log.cpp

@@ -121,6 +121,111 @@ void metricsFromJson(const Json& j, RunResult& r) {
   m.est_force_error_rms = getNum(fe, "error_rms", fw);
 }
 
+// "walking": optional (only a walking controller has it); -1 counts are null.
+Json count(int v) { return v < 0 ? Json(nullptr) : Json(v); }
+int getCount(const Json& j, const char* key, const std::string& where) {
+  const Json& v = at(j, key, where);
+  if (v.is_null()) return -1;
+  if (!v.is_number_integer() || v.get<long>() < 0) throw HostError(path(where, key) + ": must be a count or null");
+  return v.get<int>();
+}
+std::vector<std::string> getStrings(const Json& j, const char* key, const std::string& where) {
+  const Json& v = at(j, key, where);
+  if (!v.is_array()) throw HostError(path(where, key) + ": must be a list of strings");
+  std::vector<std::string> out;
+  for (const auto& e : v) {
+    if (!e.is_string()) throw HostError(path(where, key) + ": must be a list of strings");
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+Json walkingJson(const WalkingMetrics& w) {
+  Json j = Json::object();
+  j["completed"] = w.completed;
+  j["failed_checks"] = w.failed_checks;
+  j["unchecked"] = w.unchecked;
+  j["tolerances"] = {{"placement", num(w.tolerances.placement)}, {"slip", num(w.tolerances.slip)},
+                     {"final_com", num(w.tolerances.final_com)}};
+  j["reached_final_stand"] = w.reached_final_stand;
+  j["fell"] = w.fell;
+  j["walk_window"] = window(w.walk_t0, w.walk_t1);
+  j["swings_planned"] = count(w.swings_planned);
+  j["swings_ended"] = count(w.swings_ended);
+  j["steps_completed"] = count(w.steps_completed);
+  j["placement_error_max"] = num(w.placement_error_max);
+  j["slip_max"] = num(w.slip_max);
+  j["com_iae"] = num(w.com_iae);
+  j["com_error_max"] = num(w.com_error_max);
+  j["final_com_error"] = num(w.final_com_error);
+  j["feet_available"] = w.feet_available;
+  j["feet"] = w.feet;
+  Json initial = Json::array();
+  for (double v : w.initial_slip) initial.push_back(num(v));
+  j["initial_stance_slip"] = initial;
+  Json steps = Json::array();
+  for (const WalkingStep& st : w.steps)
+    steps.push_back({{"index", st.index},
+                     {"foot", st.foot},
+                     {"touchdown_time", num(st.touchdown_time)},
+                     {"landed_time", num(st.landed_time)},
+                     {"planned", vec3(st.planned)},
+                     {"landed", vec3(st.landed)},
+                     {"placement_error", num(st.placement_error)},
+                     {"stance_slip", num(st.stance_slip)}});
+  j["steps"] = steps;
+  return j;
+}
+
+WalkingMetrics walkingFromJson(const Json& j) {
+  const std::string w = "walking";
+  WalkingMetrics m;
+  m.available = true;
+  m.completed = getBool(j, "completed", w);
+  m.failed_checks = getStrings(j, "failed_checks", w);
+  m.unchecked = getStrings(j, "unchecked", w);
+  const Json& tol = at(j, "tolerances", w);
+  m.tolerances.placement = getNum(tol, "placement", w + ".tolerances");
+  m.tolerances.slip = getNum(tol, "slip", w + ".tolerances");
+  m.tolerances.final_com = getNum(tol, "final_com", w + ".tolerances");
+  m.reached_final_stand = getBool(j, "reached_final_stand", w);
+  m.fell = getBool(j, "fell", w);
+  getWindow(j, "walk_window", w, m.walk_t0, m.walk_t1);
+  m.swings_planned = getCount(j, "swings_planned", w);
+  m.swings_ended = getCount(j, "swings_ended", w);
+  m.steps_completed = getCount(j, "steps_completed", w);
+  m.placement_error_max = getNum(j, "placement_error_max", w);
+  m.slip_max = getNum(j, "slip_max", w);
+  m.com_iae = getNum(j, "com_iae", w);
+  m.com_error_max = getNum(j, "com_error_max", w);
+  m.final_com_error = getNum(j, "final_com_error", w);
+  m.feet_available = getBool(j, "feet_available", w);
+  m.feet = getStrings(j, "feet", w);
+  const Json& initial = at(j, "initial_stance_slip", w);
+  if (!initial.is_array()) throw HostError(w + ".initial_stance_slip: must be a list");
+  for (const auto& e : initial) {
+    if (!e.is_null() && !e.is_number()) throw HostError(w + ".initial_stance_slip: must hold numbers or null");
+    m.initial_slip.push_back(elem(e));
+  }
+  const Json& steps = at(j, "steps", w);
+  if (!steps.is_array()) throw HostError(w + ".steps: must be a list");
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const std::string sw = w + ".steps." + std::to_string(k);
+    const Json& e = steps[k];
+    WalkingStep st;
+    st.index = static_cast<int>(getInt(e, "index", sw));
+    st.foot = getStr(e, "foot", sw);
+    st.touchdown_time = getNum(e, "touchdown_time", sw);
+    st.landed_time = getNum(e, "landed_time", sw);
+    st.planned = getVec3(e, "planned", sw);
+    st.landed = getVec3(e, "landed", sw);
+    st.placement_error = getNum(e, "placement_error", sw);
+    st.stance_slip = getNum(e, "stance_slip", sw);
+    m.steps.push_back(st);
+  }
+  return m;
+}
+
 }  // namespace
 
 long RunResult::clampsTotal() const {
@@ -154,6 +259,7 @@ void to_json(Json& j, const RunResult& r) {
   j["solver_messages"] = r.solver_messages;
   j["last_solver_message"] = r.last_solver_message;
   j["metrics"] = metricsJson(r);
+  if (r.walking.available) j["walking"] = walkingJson(r.walking);
 }
 
 void from_json(const Json& j, RunResult& r) {
@@ -192,6 +298,7 @@ void from_json(const Json& j, RunResult& r) {
   r.solver_messages = getInt(j, "solver_messages");
   r.last_solver_message = getStr(j, "last_solver_message");
   metricsFromJson(at(j, "metrics", ""), r);
+  r.walking = j.contains("walking") ? walkingFromJson(j["walking"]) : WalkingMetrics();
 }
 
 std::string summaryJson(const RunResult& r) { return Json(r).dump(2) + "\n"; }

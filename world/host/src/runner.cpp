@@ -15,6 +15,7 @@
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/run_log.hpp"
 #include "pushbench/host/termination.hpp"
+#include "pushbench/host/walking_metrics.hpp"
 #include "pushbench/world/world.hpp"
 
 namespace fs = std::filesystem;
@@ -214,7 +215,12 @@ class RunLoop {
         data_(sc, world.jointNames().size(), contact_bodies.size(), ctrl.telemetryNames().size()),
         detector_(sc, world, contact_bodies),
         com_des_(ctrl.telemetryNames(), PB_TM_COM_DES_X, PB_TM_COM_DES_Y, PB_TM_COM_DES_Z),
-        est_force_(ctrl.telemetryNames(), PB_TM_EST_FORCE_X, PB_TM_EST_FORCE_Y, PB_TM_EST_FORCE_Z) {
+        est_force_(ctrl.telemetryNames(), PB_TM_EST_FORCE_X, PB_TM_EST_FORCE_Y, PB_TM_EST_FORCE_Z),
+        walking_(ctrl.telemetryNames(), sc.contact_frames, sc.physics.control_period), walk_feet_(sc.contact_frames.size()) {
+    for (const auto& f : sc.contact_frames) {
+      const std::string body = bodyOf(sc, world, f, "contacts.frames");
+      walk_body_.push_back(static_cast<std::size_t>(std::find(contact_bodies.begin(), contact_bodies.end(), body) - contact_bodies.begin()));
+    }
     declareColumns(log_, data_, world.jointNames(), contact_bodies, ctrl.telemetryNames());
     log_.open((out / "log.csv").string());
     tick_us_.reserve(static_cast<std::size_t>(sc.ticks()));
@@ -241,6 +247,7 @@ class RunLoop {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     r_.real_time_factor = wall > 0 ? world_.time() / wall : NAN;
     r_.metrics = computeMetrics(samples_, sc_.metrics, disturbance_end_, sc_.physics.control_period);
+    r_.walking = walking_.result(r_.fall_time);
     r_.solver_messages = static_cast<long>(world_.solverMessageCount());
     r_.last_solver_message = world_.lastSolverMessage();
     return fall.empty() ? finish(outcome::kCompleted, "") : finish(outcome::kFell, fall);
@@ -309,6 +316,7 @@ class RunLoop {
       const double wxyz[4] = {qc.w(), qc.x(), qc.y(), qc.z()};
       std::copy(wxyz, wxyz + 4, row.quat);
     }
+    if (walking_.enabled()) pushWalking(t);
     world_.step();
     const auto contacts = world_.contacts(contact_bodies_);
     for (std::size_t c = 0; c < contact_bodies_.size(); ++c) {
@@ -322,6 +330,16 @@ class RunLoop {
     data_.harness = world_.harnessWrench();
     log_.writeRow();
     samples_.push(t, data_.com, com_des_.read(telemetry_), est_force_.read(telemetry_), true_force);
+  }
+
+  // The walking metrics' sample: the true contact frames at t, their bodies' ground
+  // contact over the tick before (the latest the world has reported).
+  void pushWalking(double t) {
+    for (std::size_t f = 0; f < walk_feet_.size(); ++f) {
+      walk_feet_[f].pos = world_.linkPose(sc_.contact_frames[f]).translation();
+      walk_feet_[f].ground = data_.contacts[walk_body_[f]].active != 0.0;
+    }
+    walking_.push(t, telemetry_, data_.com, walk_feet_.data(), std::isfinite(r_.fall_time));
   }
 
   const Scenario& sc_;
@@ -339,6 +357,9 @@ class RunLoop {
   RunLog log_;
   std::vector<double> tick_us_;
   MetricSamples samples_;
+  WalkingMeter walking_;
+  std::vector<WalkingFootSample> walk_feet_;
+  std::vector<std::size_t> walk_body_;  // per contact frame: its body's index in contact_bodies_
 };
 
 RunResult newRecord(const Scenario& sc, const Plugin& plugin, const std::vector<std::string>& joints) {

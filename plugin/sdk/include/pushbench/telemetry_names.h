@@ -28,4 +28,25 @@
  * plots the first ten such channels of each controller. */
 #define PB_TM_GAIN_PREFIX "gain."
 
+/* Walking (docs/cli.md "walking"): the host measures the walk against the plan
+ * the controller publishes here, with the true feet and CoM of the world.
+ * [-] contact state machine phase, one of the PB_WALK_PHASE_* ids. */
+#define PB_TM_WALK_PHASE "walk.phase"
+#define PB_WALK_PHASE_INITIAL_STAND 0
+#define PB_WALK_PHASE_TRANSFER 1
+#define PB_WALK_PHASE_LIFT_OFF 2
+#define PB_WALK_PHASE_SWING 3
+#define PB_WALK_PHASE_FINAL_STAND 4
+/* [-] index of the current or next swing (0-based; -1 before the walk); the
+ * number of swings once every swing has ended. */
+#define PB_TM_WALK_STEP "walk.step"
+/* Per contact frame F of pb_robot_description.contact_frames that walks:
+ * "walk.contact.F" [-] 1 while the plan has F in stance (also while its load
+ * ramps down before lift-off), 0 while it swings; and
+ * "walk.target.F.x", ".y", ".z" [m] the planned footstep (contact-frame
+ * position, world) of F's current swing; in stance, that of its last swing
+ * (the plan, not where it landed), or its start position before its first. */
+#define PB_TM_WALK_CONTACT_PREFIX "walk.contact."
+#define PB_TM_WALK_TARGET_PREFIX "walk.target."
+
 #endif /* PUSHBENCH_TELEMETRY_NAMES_H */

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pushbench/host/metrics.hpp"
+#include "pushbench/host/walking_metrics.hpp"
 
 namespace pb::host {
 
@@ -49,6 +50,7 @@ struct RunResult {
   long solver_messages = 0;  // ODE warnings during the run (e.g. LCP internal error)
   std::string last_solver_message;
   Metrics metrics;
+  WalkingMetrics walking;  // written as "walking" only when available (the controller walks)
 
   long clampsTotal() const;
 };

@@ -1,0 +1,95 @@
+// The walking metrics in closed loop: scenarios/valkyrie_walk.yaml under
+// wblc_fixed, checked against an independent reading of the run's own log
+// (the true CoM and the controller's telemetry, as logged). Holds whether the
+// robot finishes the walk or falls; the foot checks run when the controller
+// publishes the per-foot walking channels.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "pushbench/host/runner.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t col(const std::string& name) const {
+    auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error("no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  }
+};
+
+Csv readCsv(const fs::path& p) {
+  Csv c;
+  std::ifstream in(p);
+  std::string line, cell;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  while (std::getline(hs, cell, ',')) c.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::vector<double> row;
+    while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(WalkingRun, ValkyrieWalkMetricsMatchTheLog) {
+  const pb::host::Scenario sc = pb::host::loadScenario(std::string(PB_SOURCE_DIR) + "/scenarios/valkyrie_walk.yaml", {});
+  pb::host::RunOptions o;
+  o.controller = "wblc_fixed";
+  const fs::path out = fs::temp_directory_path() / ("pb_test_walking_run_" + std::to_string(::getpid()));
+  o.out_dir = out.string();
+  const pb::host::RunResult r = pb::host::runScenario(sc, o);
+  ASSERT_NE(r.outcome, "failed") << r.reason;
+  const pb::host::WalkingMetrics& w = r.walking;
+  ASSERT_TRUE(w.available);
+  EXPECT_EQ(w.fell, r.outcome == "fell");
+  if (w.completed) {
+    EXPECT_EQ(r.outcome, "completed");
+  }
+
+  // The walk starts at the configuration's start_time (2.5 s): the first transfer tick.
+  EXPECT_NEAR(w.walk_t0, 2.5, 1.5 * sc.physics.control_period);
+
+  // The CoM IAE and swing count again, from log.csv: true CoM against tm.com.des.
+  const Csv log = readCsv(out / "log.csv");
+  const std::size_t t = log.col("time"), phase = log.col("tm.walk.phase"), step = log.col("tm.walk.step");
+  const std::size_t com[3] = {log.col("com.x"), log.col("com.y"), log.col("com.z")};
+  const std::size_t des[3] = {log.col("tm.com.des.x"), log.col("tm.com.des.y"), log.col("tm.com.des.z")};
+  double iae = 0, last_step = -1;
+  const double dt = sc.physics.control_period;
+  for (const auto& row : log.rows) {
+    if (row[phase] >= 1) last_step = row[step];
+    if (row[t] < w.walk_t0 - 0.5 * dt || row[t] >= w.walk_t1 - 0.5 * dt) continue;
+    double e2 = 0;
+    for (int a = 0; a < 3; ++a) e2 += (row[des[a]] - row[com[a]]) * (row[des[a]] - row[com[a]]);
+    iae += std::sqrt(e2) * dt;
+  }
+  EXPECT_NEAR(w.com_iae, iae, 1e-9 + 1e-9 * iae);
+  EXPECT_GT(w.com_iae, 0.0);
+  EXPECT_EQ(w.swings_ended, static_cast<int>(last_step));
+
+  // Foot figures where published: a landed contact frame (the sole) is at the ground.
+  if (w.feet_available) {
+    for (const auto& st : w.steps)
+      if (std::isfinite(st.landed_time)) {
+        EXPECT_NEAR(st.landed.z(), 0.0, 0.005) << "step " << st.index;
+      }
+  } else {
+    EXPECT_EQ(w.unchecked.size(), 4u);
+  }
+  if (::testing::Test::HasFailure()) return;
+  fs::remove_all(out);
+}
