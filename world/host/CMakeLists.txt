@@ -14,6 +14,7 @@ add_library(pb_host_core STATIC
   src/scenario_physics.cpp
   src/scenario_termination.cpp
   src/metrics.cpp
+  src/walking_metrics.cpp
   src/format.cpp
   src/csv_log.cpp
   src/run_log.cpp
