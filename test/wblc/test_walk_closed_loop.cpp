@@ -115,7 +115,14 @@ void walks(const std::string& controller, const std::string& tag) {
   std::ifstream sf(out + "/summary.json");
   std::stringstream ss;
   ss << sf.rdbuf();
-  EXPECT_NE(ss.str().find("\"outcome\": \"completed\""), std::string::npos) << "the walk did not complete: " << out;
+  const std::string summary = ss.str();
+  EXPECT_NE(summary.find("\"outcome\": \"completed\""), std::string::npos) << "the run did not complete: " << out;
+  // The host's walking metrics (true ODE feet, docs/cli.md "walking") judge the same tolerances with
+  // every check evaluated; the computation below is an independent one on the controller's model.
+  const auto walking = summary.find("\"walking\":");
+  ASSERT_NE(walking, std::string::npos) << "no walking section in " << out << "/summary.json";
+  EXPECT_NE(summary.find("\"completed\": true", walking), std::string::npos) << out << "/summary.json: walking not completed";
+  EXPECT_NE(summary.find("\"unchecked\": []", walking), std::string::npos) << out << "/summary.json: walking checks missing";
 
   const pl::WalkingConfig cfg = pl::parseWalkingConfig(YAML::LoadFile(scenario)["controller"]["walking"], scenario);
   const Log log = readLog(out + "/log.csv");
@@ -131,7 +138,7 @@ void walks(const std::string& controller, const std::string& tag) {
   pl::buildFootstepPlan(cfg, start.pose[0], start.pose[1], plan);
   ASSERT_EQ(plan.size(), 6u);
 
-  const char* contact[2] = {"tm.walk.in_contact.left", "tm.walk.in_contact.right"};
+  const char* contact[2] = {"tm.walk.contact.leftCOP_Frame", "tm.walk.contact.rightCOP_Frame"};
   Eigen::Vector3d stance_origin[2] = {start.pose[0].position, start.pose[1].position};
   int target[2] = {-1, -1};  // footstep the foot stands on (-1: its start pose)
   double prev[2] = {1.0, 1.0};

@@ -165,10 +165,14 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
   t_tauff_ = static_cast<int>(tel_.names().size());
   for (const auto& j : jn) tel_.add("tau_ff." + j);
   if (walk_) {
-    t_walk_ = tel_.add("walk.phase");
-    for (const char* n : {"walk.step", "walk.dcm.x", "walk.dcm.y", "walk.cap.left", "walk.cap.right", "walk.w_xc.left",
-                          "walk.w_xc.right", "walk.in_contact.left", "walk.in_contact.right"})
+    t_walk_ = tel_.add(PB_TM_WALK_PHASE);
+    for (const char* n : {PB_TM_WALK_STEP, "walk.dcm.x", "walk.dcm.y", "walk.cap.left", "walk.cap.right", "walk.w_xc.left",
+                          "walk.w_xc.right"})
       tel_.add(n);
+    // The reserved per-foot channels the host's walking metrics read (docs/abi.md "Reserved telemetry").
+    for (int s = 0; s < 2; ++s) tel_.add(PB_TM_WALK_CONTACT_PREFIX + cfg_.walk_contacts[s]);
+    for (int s = 0; s < 2; ++s)
+      for (const char* a : {".x", ".y", ".z"}) tel_.add(PB_TM_WALK_TARGET_PREFIX + cfg_.walk_contacts[s] + a);
   }
 }
 
@@ -268,6 +272,13 @@ void Wblc::updateWalking(double t) {
   for (int s = 0; s < 2; ++s) tel_.set(id++, r.foot[s].normal_force_cap);
   for (int s = 0; s < 2; ++s) tel_.set(id++, r.foot[s].contact_weight);
   for (int s = 0; s < 2; ++s) tel_.set(id++, r.foot[s].in_contact);
+  for (int s = 0; s < 2; ++s) {
+    if (r.phase == pl::Phase::kInitialStand)
+      walk_target_[s] = walk_in_.foot_pos[s];
+    else if (r.swing_side == s && r.step >= 0 && r.step < static_cast<int>(walk_->footsteps().size()))
+      walk_target_[s] = walk_->footsteps()[static_cast<std::size_t>(r.step)].pose.position;
+    for (int a = 0; a < 3; ++a) tel_.set(id++, walk_target_[s][a]);
+  }
 }
 
 int Wblc::taskIndex(const std::string& name) const {

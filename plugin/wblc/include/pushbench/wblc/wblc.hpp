@@ -200,7 +200,9 @@ class Wblc {
   int walk_contact_[2] = {-1, -1};
   TrajectoryPointReference com_walk_;
   TrajectoryPoseReference foot_walk_[2], pelvis_walk_;
-  int t_walk_ = -1;            // J_c with the rows of contacts out of the kinematic level zeroed
+  // Planned footstep of each foot's current (in stance: last) swing; its start pose before the first.
+  Eigen::Vector3d walk_target_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  int t_walk_ = -1;  // first walking telemetry channel
   std::vector<TaskState> tasks_;
 
   Eigen::VectorXd kp_, kd_, kp_h_, kd_h_, kp_h_nominal_, kd_h_nominal_;
