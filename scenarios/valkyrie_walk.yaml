@@ -3,9 +3,12 @@
 # pb_locomotion's walking generator (docs/locomotion.md) drives the CoM, pelvis
 # and 6-D foot tasks, both feet's normal-force caps, W_xc (eq. 39) and the
 # kinematic contact set (docs/wblc.md "Walking"). Measured (docs/locomotion.md
-# "Closed loop"): both plugins complete the six swings; every foot lands within
-# 2 mm of its planned position, stance slip <= 2 mm, final CoM within 1 mm (xy)
-# and 4 mm (z) of the planned one, no torque clamp (test WblcWalking.*Walks*).
+# "Closed loop"): both plugins complete the six swings at their planned times;
+# every foot stays within 2.5 mm (horizontal; 4.3 mm 3-D at landing) of its
+# footstep, stance slip <= 1.8 mm, final CoM within 5 mm of the planned one (at
+# 11.2 s), no torque clamp, every QP solved (test WblcWalking.ValkyrieWalks*;
+# tolerances 2 cm / 1 cm / 3 cm). Adaptive walking tick: median 123-181 us,
+# p99 330-396 us CPU on a loaded 2-core machine (bench_walk, docs/benchmarks.md).
 description: Valkyrie - five steps forward from the nominal stand, walk starts at 2.5 s
 robot: ../robots/valkyrie/valkyrie.urdf
 controller_config: ../robots/valkyrie/wblc.yaml
