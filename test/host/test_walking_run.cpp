@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "pushbench/host/runner.hpp"
 
 namespace fs = std::filesystem;
@@ -92,4 +94,23 @@ TEST(WalkingRun, ValkyrieWalkMetricsMatchTheLog) {
   }
   if (::testing::Test::HasFailure()) return;
   fs::remove_all(out);
+}
+
+// valkyrie_walk_push.yaml is valkyrie_walk.yaml plus the push: the same robot,
+// controller settings, walk and termination (a change to one must reach the other).
+TEST(WalkingRun, PushScenarioIsTheWalkPlusThePush) {
+  const std::string dir = std::string(PB_SOURCE_DIR) + "/scenarios/";
+  YAML::Node walk = YAML::Load(pb::host::loadScenario(dir + "valkyrie_walk.yaml", {}).effective_yaml);
+  YAML::Node push = YAML::Load(pb::host::loadScenario(dir + "valkyrie_walk_push.yaml", {}).effective_yaml);
+  const YAML::Node d = push["disturbances"];
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0]["link"].as<std::string>(), "pelvis");
+  EXPECT_EQ(d[0]["force"].as<std::vector<double>>(), (std::vector<double>{0, -100, 0}));
+  EXPECT_EQ(d[0]["start"].as<double>(), 6.5);
+  EXPECT_EQ(d[0]["duration"].as<double>(), 2.0);
+  for (const char* key : {"description", "disturbances", "metrics"}) {
+    walk.remove(key);
+    push.remove(key);
+  }
+  EXPECT_EQ(YAML::Dump(push), YAML::Dump(walk));
 }

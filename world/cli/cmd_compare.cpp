@@ -6,6 +6,7 @@
 #include "pushbench/host/compare.hpp"
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/reports.hpp"
+#include "pushbench/host/walking_report.hpp"
 
 namespace pb::cli {
 
@@ -22,6 +23,7 @@ void printTable(const pb::host::CompareResult& c) {
                 formatOrNa(r.metrics.peak_deviation).c_str(), formatOrNa(r.metrics.settling_time).c_str(),
                 formatOrNa(r.tick_median_us).c_str(), r.reason.c_str());
   }
+  std::fputs(pb::host::walkingText(c.runs).c_str(), stdout);
   std::printf("written: %s/{compare.md, compare.csv, *.svg}\n", c.out_dir.c_str());
 }
 

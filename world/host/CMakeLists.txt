@@ -32,5 +32,6 @@ add_library(pb_host STATIC
   src/termination.cpp
   src/job_pool.cpp
   src/compare.cpp
-  src/reports.cpp)
+  src/reports.cpp
+  src/walking_report.cpp)
 target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)

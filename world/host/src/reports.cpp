@@ -10,6 +10,7 @@
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/log_table.hpp"
 #include "pushbench/host/svg_plot.hpp"
+#include "pushbench/host/walking_report.hpp"
 
 namespace fs = std::filesystem;
 
@@ -233,14 +234,18 @@ std::string csvCell(const std::string& s) {
 void writeCompareReport(const CompareResult& c) {
   std::vector<LogTable> logs;
   for (const auto& run : c.runs) logs.push_back(readLogTable((fs::path(run.dir) / "log.csv").string()));
-  const std::string md = compareMarkdown(c) + comPlots(c, logs) + gainPlots(c, logs) + forcePlot(c, logs);
+  const std::string md = compareMarkdown(c) + walkingMarkdown(c.runs) + comPlots(c, logs) + gainPlots(c, logs) + forcePlot(c, logs);
   writeText(fs::path(c.out_dir) / "compare.md", md);
   writeText(fs::path(c.out_dir) / "compare.csv", compareCsv(c));
+  if (anyWalks(c.runs)) writeText(fs::path(c.out_dir) / "walking.csv", walkingCsv(c.runs));
 }
 
 void writeSweepReport(const SweepResult& s) {
   writeText(fs::path(s.out_dir) / "sweep.csv", sweepCsv(s));
-  writeText(fs::path(s.out_dir) / "sweep.md", sweepMarkdown(s) + sweepPlots(s));
+  std::vector<std::string> rows;
+  for (std::size_t i = 0; i < s.runs.size(); ++i) rows.push_back(s.runs[i].label + " run" + std::to_string(s.point_of[i]));
+  writeText(fs::path(s.out_dir) / "sweep.md", sweepMarkdown(s) + walkingMarkdown(s.runs, rows) + sweepPlots(s));
+  if (anyWalks(s.runs)) writeText(fs::path(s.out_dir) / "walking.csv", walkingCsv(s.runs));
 }
 
 }  // namespace pb::host
