@@ -16,6 +16,7 @@
 #include "pushbench/host/reports.hpp"
 #include "pushbench/host/scenario.hpp"
 #include "pushbench/host/threshold.hpp"
+#include "pushbench/host/walking_report.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,7 +28,8 @@ using pb::host::UsageError;
 
 const char* kHelp =
     "usage: pushbench threshold SCENARIO --controller A [--controller B ...] --along KEY [--direction X,Y,Z]\n"
-    "                           --max M [--min m] [--tol T] [--set KEY=VALUE ...] [--out DIR] [-j N] [--drop-logs]\n"
+    "                           --max M [--min m] [--tol T] [--survive completed|walk] [--set KEY=VALUE ...]\n"
+    "                           [--out DIR] [-j N] [--drop-logs]\n"
     "\n"
     "Finds, per controller, the largest amplitude a in (min, max] the robot survives (outcome\n"
     "'completed'), to within T, by bisection: --set KEY=a, or KEY=[a X, a Y, a Z] with --direction.\n"
@@ -38,6 +40,9 @@ const char* kHelp =
     "  --direction X,Y,Z unit direction of a vector key, e.g. 0,-1,0 (omit for a scalar key)\n"
     "  --min m           amplitude assumed survived (default 0, not run)\n"
     "  --tol T           bracket width to stop at (default 0.5)\n"
+    "  --survive C       what counts as surviving: 'completed' (default: the run did not fall) or\n"
+    "                    'walk' (also summary.json walking.completed: the walk reached its final\n"
+    "                    stance within the walking tolerances, docs/cli.md)\n"
     "  -j N              runs at once (default 2): the controllers' searches share the slots,\n"
     "                    and one search with spare slots tries several points per round\n"
     "  --drop-logs       delete each run's log.csv once read (keeps summary.json, run.log)\n"
@@ -76,7 +81,7 @@ int thresholdCommand(int argc, char** argv) {
   std::vector<double> direction;
   double lo = 0.0, hi = NAN, tol = 0.5;
   int parallel = 2;
-  bool drop_logs = false;
+  bool drop_logs = false, survive_walk = false;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -105,6 +110,10 @@ int thresholdCommand(int argc, char** argv) {
     } else if (a == "--tol") {
       tol = number(a, value());
       if (!(tol > 0.0)) throw UsageError("--tol: must be > 0");
+    } else if (a == "--survive") {
+      const std::string c = value();
+      if (c != "completed" && c != "walk") throw UsageError("--survive: expected 'completed' or 'walk', got '" + c + "'");
+      survive_walk = c == "walk";
     } else if (a == "--out") {
       out = value();
     } else if (a == "-j") {
@@ -190,7 +199,11 @@ int thresholdCommand(int argc, char** argv) {
       Search* s = owner[i].first;
       const double amp = owner[i].second;
       if (r.result.outcome == "failed" || r.result.outcome == "crashed") any_failed = true;
-      s->search.record(amp, r.result.outcome == "completed");
+      if (survive_walk && r.result.outcome == "completed" && !r.result.walking.available) {
+        r.result.reason = "--survive walk: the controller publishes no walking plan (walk.phase)";
+        any_failed = true;
+      }
+      s->search.record(amp, r.result.outcome == "completed" && (!survive_walk || r.result.walking.completed));
       s->runs.push_back(r);
       s->amplitudes.push_back(amp);
       const pb::host::ThresholdResult t = s->search.result();
@@ -198,6 +211,11 @@ int thresholdCommand(int argc, char** argv) {
                    r.result.outcome.c_str(), r.result.outcome == "completed" ? "" : (" at " + fmt(r.result.end_time, "%.3f") + " s").c_str(),
                    r.result.reason.empty() || r.result.outcome == "completed" ? "" : (" (" + r.result.reason + ")").c_str(),
                    fmt(t.survived).c_str(), fmt(t.fell).c_str());
+      if (survive_walk && r.result.walking.available && !r.result.walking.completed) {
+        std::string checks;
+        for (const auto& c : r.result.walking.failed_checks) checks += " " + c;
+        std::fprintf(stderr, "  %-14s %10s  walk not completed:%s\n", "", "", checks.c_str());
+      }
     }
   }
 
@@ -205,7 +223,8 @@ int thresholdCommand(int argc, char** argv) {
   std::string md = "# threshold of " + sc.name + "\n\nAmplitude `" + along + "`" +
                    (direction.empty() ? std::string()
                                       : " along [" + fmt(direction[0]) + ", " + fmt(direction[1]) + ", " + fmt(direction[2]) + "]") +
-                   ", searched in (" + fmt(lo) + ", " + fmt(hi) + "] to " + fmt(tol) + ".\n\n";
+                   ", searched in (" + fmt(lo) + ", " + fmt(hi) + "] to " + fmt(tol) + "; survived = " +
+                   (survive_walk ? "the walk completed within its tolerances" : "outcome completed") + ".\n\n";
   md += "| controller | survived | fell | runs | monotonic |\n|---|---|---|---|---|\n";
   std::string csv = "controller,amplitude,outcome,end_time,iae,d_max_com,settling_time,dir,reason\n";
   std::printf("%-16s %12s %12s %6s  %s\n", "controller", "survived", "fell", "runs", "note");
@@ -238,6 +257,14 @@ int thresholdCommand(int argc, char** argv) {
              pb::host::csvCell(r.result.reason) + "\n";
     }
   }
+  std::vector<pb::host::ChildRun> all;
+  std::vector<std::string> rows;
+  for (const Search& s : searches)
+    for (std::size_t i = 0; i < s.runs.size(); ++i) {
+      all.push_back(s.runs[i]);
+      rows.push_back(s.label + " " + fmt(s.amplitudes[i]));
+    }
+  md += "\n" + pb::host::walkingMarkdown(all, rows);
   std::ofstream(dir / "threshold.md") << md;
   std::ofstream(dir / "threshold.csv") << csv;
   std::printf("written: %s/{threshold.md, threshold.csv}\n", dir.string().c_str());
