@@ -187,6 +187,9 @@ def main():
       "`log.csv`): `threshold-*/threshold.md` lists each bisection run, `compare-*/compare.md` each "
       "fixed-amplitude comparison.\n")
 
+    walking = os.path.join(os.path.dirname(out_md), "results_walking.md")  # scripts/results_walking
+    if os.path.exists(walking):
+        L.append(open(walking).read())
     reading = os.path.join(os.path.dirname(out_md), "results_reading.md")
     if os.path.exists(reading):
         L.append(open(reading).read())
