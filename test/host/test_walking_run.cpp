@@ -1,8 +1,8 @@
 // The walking metrics in closed loop: scenarios/valkyrie_walk.yaml under
-// wblc_fixed, checked against an independent reading of the run's own log
-// (the true CoM and the controller's telemetry, as logged). Holds whether the
-// robot finishes the walk or falls; the foot checks run when the controller
-// publishes the per-foot walking channels.
+// wblc_fixed until 0.4 s into the final stand, checked against an independent
+// reading of the run's own log (the true CoM and the controller's telemetry, as
+// logged); the foot checks run when the controller publishes the per-foot
+// walking channels.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -48,7 +48,8 @@ Csv readCsv(const fs::path& p) {
 }  // namespace
 
 TEST(WalkingRun, ValkyrieWalkMetricsMatchTheLog) {
-  const pb::host::Scenario sc = pb::host::loadScenario(std::string(PB_SOURCE_DIR) + "/scenarios/valkyrie_walk.yaml", {});
+  const pb::host::Scenario sc =
+      pb::host::loadScenario(std::string(PB_SOURCE_DIR) + "/scenarios/valkyrie_walk.yaml", {"duration=11.5"});
   pb::host::RunOptions o;
   o.controller = "wblc_fixed";
   const fs::path out = fs::temp_directory_path() / ("pb_test_walking_run_" + std::to_string(::getpid()));
@@ -58,9 +59,15 @@ TEST(WalkingRun, ValkyrieWalkMetricsMatchTheLog) {
   const pb::host::WalkingMetrics& w = r.walking;
   ASSERT_TRUE(w.available);
   EXPECT_EQ(w.fell, r.outcome == "fell");
-  if (w.completed) {
-    EXPECT_EQ(r.outcome, "completed");
-  }
+  // The walk completes: six swings, the final stand from 2.5 s + the plan's 8.598 s (docs/locomotion.md
+  // "DCM plan" with com_height 0.9665 m: b = 0.3139 s, settling 0.7227 s), the CoM on its reference.
+  EXPECT_EQ(r.outcome, "completed");
+  EXPECT_TRUE(w.completed) << (w.failed_checks.empty() ? "" : w.failed_checks[0]);
+  EXPECT_TRUE(w.reached_final_stand);
+  EXPECT_EQ(w.swings_planned, 6);
+  EXPECT_EQ(w.swings_ended, 6);
+  EXPECT_NEAR(w.walk_t1, 2.5 + 0.45 + 6 * 1.2 + 0.225 + 0.7227, 0.002);
+  EXPECT_LT(w.final_com_error, w.tolerances.final_com);
 
   // The walk starts at the configuration's start_time (2.5 s): the first transfer tick.
   EXPECT_NEAR(w.walk_t0, 2.5, 1.5 * sc.physics.control_period);
