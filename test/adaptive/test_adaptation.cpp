@@ -438,6 +438,46 @@ TEST(GainUpdate, ZeroZRetunesReferenceDracoGains) {
   }
 }
 
+// damping_ratio `nominal`: zeta^d is each joint's own k^_d / (2 sqrt(k^_p)), so with
+// (W_n^d)^2 = k^_p the update is the pure cancellation eps = z, and z = 0 gives back the
+// nominal gains exactly (the fixed controller); with a given (W_n^d)^2 the nominal ratio
+// is kept at the new frequency.
+TEST(GainUpdate, NominalDampingRatioOnlyCancelsZ) {
+  GainFixture f;
+  f.kd[1] = 1.0;  // a near-limp joint keeps its own (low) ratio
+  for (double wn2 : {0.0, 400.0}) {
+    Config cfg = torsoConfig();
+    cfg.wn_squared = wn2;
+    cfg.damping_ratio = 0.0;  // nominal
+    cfg.eps_p_min = cfg.eps_d_min = -1e9;
+    cfg.eps_p_max = cfg.eps_d_max = 1e9;
+    AdaptationModel am(f.m, cfg, 1e-3);
+    AdaptationData ad(am);
+    std::srand(3);
+    ad.z_p_used = 60.0 * VectorXd::Random(f.m.nj);
+    ad.z_d_used = 8.0 * VectorXd::Random(f.m.nj);
+    adaptation::updateGains(am, ad, f.kp, f.kd, f.kph, f.kdh);
+    for (int j = 0; j < f.m.nj; ++j) {
+      const double kp_hat = f.kp[j] + f.kph[j], kd_hat = f.kd[j] + f.kdh[j];
+      const double W2 = wn2 > 0 ? wn2 : kp_hat;
+      EXPECT_NEAR(f.kp[j] + ad.kp_h[j] - ad.z_p_used[j], W2, 1e-10);
+      EXPECT_NEAR(f.kd[j] + ad.kd_h[j] - ad.z_d_used[j], kd_hat / (2 * std::sqrt(kp_hat)) * 2 * std::sqrt(W2), 1e-10);
+      if (wn2 == 0.0) {
+        EXPECT_NEAR(ad.eps_p[j], ad.z_p_used[j], 1e-12);
+        EXPECT_NEAR(ad.eps_d[j], ad.z_d_used[j], 1e-12);
+      }
+    }
+    ad.z_p_used.setZero();
+    ad.z_d_used.setZero();
+    adaptation::updateGains(am, ad, f.kp, f.kd, f.kph, f.kdh);
+    if (wn2 == 0.0) {
+      EXPECT_EQ(ad.kp_h, f.kph);  // bit for bit: no re-tuning without a disturbance
+      EXPECT_EQ(ad.kd_h, f.kdh);
+    }
+  }
+  EXPECT_EQ(adaptation::parseConfig(YAML::Load("damping_ratio: nominal"), "x.yaml").damping_ratio, 0.0);
+}
+
 TEST(GainUpdate, Condition3ClampsAndMasks) {
   GainFixture f;
   Config cfg = torsoConfig();
@@ -678,7 +718,7 @@ TEST(AdaptationConfig, RejectsBadInputWithOneLineMessages) {
   EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key");
   EXPECT_EQ(msg("eps_p_bounds: [3, 1]"), "cfg.yaml: adaptation.eps_p_bounds: min > max");
   EXPECT_EQ(msg("eps_d_bounds: 3"), "cfg.yaml: adaptation.eps_d_bounds: expected [min, max]");
-  EXPECT_EQ(msg("damping_ratio: -1"), "cfg.yaml: adaptation.damping_ratio: must be > 0");
+  EXPECT_EQ(msg("damping_ratio: -1"), "cfg.yaml: adaptation.damping_ratio: must be > 0 (or nominal)");
   EXPECT_EQ(msg("xi: .nan"), "cfg.yaml: adaptation.xi: must be finite");
   EXPECT_EQ(msg("z_terms: maybe"), "cfg.yaml: adaptation.z_terms: expected a boolean (true/false/on/off)");
   EXPECT_EQ(msg("[1, 2]"), "cfg.yaml: adaptation.: expected a map");

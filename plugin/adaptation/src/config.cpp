@@ -97,8 +97,12 @@ Config parseConfig(const YAML::Node& node, const std::string& source) {
         if (c.wn_squared <= 0.0) fail(source, key, "must be > 0 (or auto)");
       }
     } else if (key == "damping_ratio") {
-      c.damping_ratio = readFinite(v, source, key);
-      if (c.damping_ratio <= 0.0) fail(source, key, "must be > 0");
+      // "nominal" (stored as 0) = each joint's own nominal ratio k^_d / (2 sqrt(k^_p))
+      if (v.IsScalar() && v.Scalar() == "nominal") c.damping_ratio = 0.0;
+      else {
+        c.damping_ratio = readFinite(v, source, key);
+        if (c.damping_ratio <= 0.0) fail(source, key, "must be > 0 (or nominal)");
+      }
     } else if (key == "eps_p_bounds") {
       readBounds(v, source, key, c.eps_p_min, c.eps_p_max);
     } else if (key == "eps_d_bounds") {

@@ -31,7 +31,13 @@ void updateGains(const AdaptationModel& am, AdaptationData& ad, const Eigen::Ref
     // when z_p exceeds k^_p + eps_p_max, and then asks for no damping, not a NaN.
     const double eps_p_in = c.clamp_inside_sqrt ? ad.eps_p[j] : ad.eps_p_raw[j];
     const double stiffness = std::max(ad.kp_hat[j] + eps_p_in - zp[j], 0.0);
-    ad.eps_d_raw[j] = 2.0 * c.damping_ratio * std::sqrt(stiffness) + zd[j] - ad.kd_hat[j];
+    // damping_ratio `nominal` (stored as 0): zeta^d is the joint's own nominal ratio
+    // k^_d / (2 sqrt(k^_p)), so 2 zeta^d sqrt(stiffness) = k^_d sqrt(stiffness / k^_p): with
+    // (W_n^d)^2 = k^_p the update only cancels z (eps = z) and z = 0 leaves the nominal gains.
+    const double damping = c.damping_ratio > 0.0 ? 2.0 * c.damping_ratio * std::sqrt(stiffness)
+                           : ad.kp_hat[j] > 0.0  ? ad.kd_hat[j] * std::sqrt(stiffness / ad.kp_hat[j])
+                                                 : ad.kd_hat[j];
+    ad.eps_d_raw[j] = damping + zd[j] - ad.kd_hat[j];
     if (am.eps_d_mask[j] == 0.0) {
       ad.eps_d[j] = 0.0;
     } else {

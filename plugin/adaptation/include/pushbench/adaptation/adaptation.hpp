@@ -71,7 +71,9 @@ struct Config {
   double eta_tau = 0.0;       // <= 0: same as eta_f
   double xi_tau = -1.0;       // < 0: same as xi_f
   // Closed-loop targets of (35): (W_n^d)^2 and zeta^d. wn_squared <= 0 means
-  // the reference rule (W_n^d)^2 = k^_p per joint (so eps_p = z_p).
+  // the reference rule (W_n^d)^2 = k^_p per joint (so eps_p = z_p). damping_ratio
+  // <= 0 (`nominal`) means each joint's own nominal ratio k^_d / (2 sqrt(k^_p)): with
+  // the reference rule the update then only cancels z (eps_p = z_p, eps_d = z_d).
   double wn_squared = 0.0;
   double damping_ratio = 1.5;
   // Condition 3 bounds (paper's Draco values, Section 4.1; the reference
