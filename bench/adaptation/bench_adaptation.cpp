@@ -2,15 +2,23 @@
 //   BM_Adaptation     pb_adaptation alone: snapshot (FK, CRBA, CoM, A_G, H_G, J_t) + Algorithm 1
 //   BM_TickFixed      the wblc_fixed controller's step (pb_wblc)
 //   BM_TickAdaptive   the wblc_adaptive controller's step (pb_wblc + Algorithm 1)
+//   BM_TickAdaptivePerTick  the same step timed call by call (thread CPU and wall time): median and
+//                     p99 as counters, for `law: invariant` with `damping_ratio: nominal` (arg 1)
+//                     and the paper's law (arg 0)
 // The adaptive benchmarks take the law as their argument: 0 paper, 1 invariant, 2 coupling, 3 stiffness.
 // Standing pose of robot-facts A6 with the contact points on the ground and a
 // small base motion, stepping forward in time.
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <adaptive_controller.hpp>
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <pushbench/adaptation/adaptation.hpp>
 #include <sstream>
+#include <vector>
 
 namespace {
 
@@ -80,6 +88,60 @@ void BM_TickAdaptive(benchmark::State& s) {
   tickBenchmark<pb::wblc_adaptive::AdaptiveController>(s, "wblc_adaptive", kLaws[s.range(0)]);
 }
 
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+double quantile(std::vector<double>& x, double p) {
+  const auto k = static_cast<std::size_t>(p * static_cast<double>(x.size() - 1));
+  std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(k), x.end());
+  return x[k];
+}
+
+void BM_TickAdaptivePerTick(benchmark::State& state) {
+  pb::wblc::CreateContext ctx = context("wblc_adaptive");
+  if (state.range(0) == 1) {
+    ctx.config_text += "  law: invariant\n";
+    const std::string key = "damping_ratio: 1.5";
+    const auto at = ctx.config_text.find(key);
+    if (at == std::string::npos) {
+      state.SkipWithError("wblc_adaptive.yaml has no 'damping_ratio: 1.5' to replace");
+      return;
+    }
+    ctx.config_text.replace(at, key.size(), "damping_ratio: nominal");
+  }
+  pb::wblc_adaptive::AdaptiveController c(ctx);
+  pb::wblc::RobotInput in = standInput(c.model());
+  c.reset(in);
+  Eigen::VectorXd tau(c.model().nj);
+  double t = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    in.time = t += 1e-3;
+    c.step(in, tau.data());
+  }
+  std::vector<double> cpu, wall;
+  cpu.reserve(static_cast<std::size_t>(state.max_iterations));
+  wall.reserve(static_cast<std::size_t>(state.max_iterations));
+  for (auto _ : state) {
+    in.time = t += 1e-3;
+    in.q[1] += 1e-3 * in.v[1];
+    const auto w0 = std::chrono::steady_clock::now();
+    const double c0 = threadCpuSeconds();
+    c.step(in, tau.data());
+    const double c1 = threadCpuSeconds();
+    const auto w1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(tau.data());
+    cpu.push_back(1e6 * (c1 - c0));
+    wall.push_back(std::chrono::duration<double, std::micro>(w1 - w0).count());
+  }
+  state.counters["cpu_median_us"] = quantile(cpu, 0.5);
+  state.counters["cpu_p99_us"] = quantile(cpu, 0.99);
+  state.counters["wall_median_us"] = quantile(wall, 0.5);
+  state.counters["wall_p99_us"] = quantile(wall, 0.99);
+}
+
 void BM_Adaptation(benchmark::State& state) {
   const pb::model::Model m = pb::model::buildModelFromUrdfFile(kSrc + "/robots/draco2/draco2.urdf");
   pb::adaptation::Config cfg;
@@ -113,4 +175,5 @@ void BM_Adaptation(benchmark::State& state) {
 BENCHMARK(BM_Adaptation)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TickFixed)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TickAdaptive)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TickAdaptivePerTick)->DenseRange(0, 1)->Iterations(20000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -369,6 +369,35 @@ TEST(AdaptivePlugin, ZTermsOffRetunesOnly) {
 // every controller), the plugin takes the robot's adaptation section from
 // wblc_adaptive.yaml beside it: here the ankle eps_d mask. Without that mask
 // Draco2 falls during the CoM move (measured; docs/adaptation.md).
+// z = 0 with `damping_ratio: nominal`: (35) then asks for eps = 0 exactly, so the adaptive
+// controller is the fixed one, torque for torque, in the closed loop (pushed by -20 N).
+// The shipped adaptive configuration (z on, zeta^d = 1.5) differs in the same run.
+TEST(AdaptivePlugin, ZTermsOffWithNominalDampingIsTheFixedController) {
+  Plugin pf("wblc_fixed"), pa("wblc_adaptive");
+  std::string cfg = readFile(kSrc + "/robots/draco2/wblc_adaptive.yaml");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"z_terms: on", "z_terms: off"},
+                                 std::pair<std::string, std::string>{"damping_ratio: 1.5", "damping_ratio: nominal"}}) {
+    const auto at = cfg.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    cfg.replace(at, from.size(), to);
+  }
+  WorldRun fixed(pf.api, "wblc"), nominal(pa.api, "wblc_adaptive", kUrdf, cfg), retuned(pa.api, "wblc_adaptive");
+  double max_nominal = 0.0, max_retuned = 0.0;
+  for (int k = 0; k < kTicks; ++k) {
+    fixed.tick();
+    nominal.tick();
+    retuned.tick();
+    for (std::size_t j = 0; j < fixed.tau.size(); ++j) {
+      max_nominal = std::max(max_nominal, std::abs(nominal.tau[j] - fixed.tau[j]));
+      max_retuned = std::max(max_retuned, std::abs(retuned.tau[j] - fixed.tau[j]));
+    }
+  }
+  std::printf("[ info ] max |tau - tau_fixed| over %d ticks: z off + nominal damping %.3g N m, wblc_adaptive.yaml %.3g N m\n",
+              kTicks, max_nominal, max_retuned);
+  EXPECT_EQ(max_nominal, 0.0);
+  EXPECT_GT(max_retuned, 1e-3);
+}
+
 TEST(AdaptivePlugin, PlainWblcConfigUsesTheSiblingAdaptationSection) {
   Plugin pa("wblc_adaptive");
   WorldRun r(pa.api, "wblc");

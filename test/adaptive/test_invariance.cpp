@@ -64,9 +64,10 @@ struct Correspondence {
 // Run `ticks` adaptation ticks on robot A along a generic trajectory and on
 // robot B along its image, both with the same law.
 void runPair(const model::Model& ma, const model::Model& mb, const Correspondence& c, Law law, Record& ra,
-             Record& rb, int ticks = 40) {
+             Record& rb, double damping_ratio, int ticks = 40) {
   Config cfg;
   cfg.law = law;
+  cfg.damping_ratio = damping_ratio;  // 0: `nominal`
   cfg.disturbance_frame = "torso";
   cfg.disturbance_offset = Vector3d(0.05, 0.0, 0.2);  // on the symmetry plane for the mirror case
   cfg.eps_p_min = cfg.eps_d_min = -1e6;                // no clamp: compare the raw law
@@ -150,12 +151,15 @@ Diffs compare(const Record& ra, const Record& rb, const std::vector<double>& sig
 // Checks shared by both properties: exact for the invariant laws, a
 // measurable difference (with the predicted sign relation) for the paper's.
 void expectInvariance(const model::Model& ma, const model::Model& mb, const Correspondence& c, const char* what) {
-  for (Law law : {Law::Paper, Law::Invariant, Law::Coupling, Law::Stiffness}) {
+  // Every law with the reference damping ratio, and the invariant law and the paper's with `nominal` (0).
+  const std::pair<Law, double> cases[] = {{Law::Paper, 1.5},     {Law::Invariant, 1.5}, {Law::Coupling, 1.5},
+                                          {Law::Stiffness, 1.5}, {Law::Invariant, 0.0}, {Law::Paper, 0.0}};
+  for (const auto& [law, damping_ratio] : cases) {
     Record ra, rb;
-    runPair(ma, mb, c, law, ra, rb);
+    runPair(ma, mb, c, law, ra, rb, damping_ratio);
     const Diffs d = compare(ra, rb, c.sign);
-    std::printf("[ info ] %s, law %s: max rel diff F^ %.1e, kp_h %.1e, kd_h %.1e, z %.1e (|z| up to %.3g)\n", what,
-                lawName(law), d.F, d.kp, d.kd, d.z, d.z_scale);
+    std::printf("[ info ] %s, law %s, damping_ratio %g: max rel diff F^ %.1e, kp_h %.1e, kd_h %.1e, z %.1e (|z| up to %.3g)\n",
+                what, lawName(law), damping_ratio, d.F, d.kp, d.kd, d.z, d.z_scale);
     // The estimate is a physical quantity under every law. (15) divides CoM
     // differences by dt^2, so the rounding of a model evaluated in another
     // order (the mirror: right leg first) reaches M_r eps |p| / dt^2 ~ 1e-9 N
