@@ -7,7 +7,16 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(pb_host_core STATIC
   src/plugin.cpp
   src/scenario.cpp
+  src/scenario_contacts.cpp
+  src/scenario_controller.cpp
+  src/scenario_disturbances.cpp
+  src/scenario_harness.cpp
+  src/scenario_initial.cpp
+  src/scenario_metrics.cpp
+  src/scenario_physics.cpp
+  src/scenario_termination.cpp
   src/metrics.cpp
+  src/walking_metrics.cpp
   src/format.cpp
   src/csv_log.cpp
   src/hdf5_log.cpp
@@ -37,5 +46,6 @@ add_library(pb_host STATIC
   src/termination.cpp
   src/job_pool.cpp
   src/compare.cpp
-  src/reports.cpp)
+  src/reports.cpp
+  src/walking_report.cpp)
 target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)

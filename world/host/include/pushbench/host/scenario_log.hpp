@@ -1,14 +1,10 @@
-// The scenario's `log:` section (docs/scenarios.md "log"): how the per-tick
-// run log is stored and which channel groups it holds.
+// Settings of the scenario's `log:` section (docs/scenarios.md "Log"): how the
+// per-tick run log is stored and which channel groups it holds. Parsed by
+// world/host/src/scenario_log.cpp.
 #pragma once
 
-#include <functional>
 #include <string>
 #include <vector>
-
-namespace YAML {
-class Node;
-}
 
 namespace pb::host {
 
@@ -23,13 +19,5 @@ struct LogSettings {
 
 // The channel groups a run log has, in order (the runner declares exactly these).
 const std::vector<std::string>& logGroupNames();
-
-// Names the place of a node for a message: "FILE:LINE: log.format" (or "FILE: --set log.format").
-using ScenarioPlace = std::function<std::string(const YAML::Node& node, const std::string& path)>;
-
-// `node` is the `log:` map (undefined: defaults). Throws ScenarioError "PLACE: problem".
-LogSettings parseLog(const YAML::Node& node, const ScenarioPlace& place);
-
-const char* logFormatName(LogFormat f);
 
 }  // namespace pb::host
