@@ -71,10 +71,10 @@ def read_log(run_dir):
         out = {}
         with h5py.File(h5, "r") as f:
             for group in f.attrs["groups"]:
-                d = f[group]
+                d = f[group]  # [channels, rows]
                 data = d[:]
                 for i, name in enumerate(d.attrs["channels"]):
-                    out[name] = data[:, i].tolist()
+                    out[name] = data[i].tolist()
         return out
     path = os.path.join(run_dir, "log.csv")
     if not os.path.exists(path):

@@ -103,7 +103,7 @@ Hdf5Log::Hdf5Log(const std::string& path, const std::vector<LogGroup>& groups, c
     first += d.width;
     if (d.width == 0) continue;  // an empty group (no disturbances, no telemetry) has no dataset
     d.buffer.assign(chunk_rows_ * d.width, 0.0);
-    const hsize_t dims[2] = {0, d.width}, max[2] = {H5S_UNLIMITED, d.width}, chunk[2] = {chunk_rows_, 1};
+    const hsize_t dims[2] = {d.width, 0}, max[2] = {d.width, H5S_UNLIMITED}, chunk[2] = {d.width, chunk_rows_};
     const hid_t space = H5Screate_simple(2, dims, max);
     const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_obj_track_times(dcpl, 0);
@@ -149,7 +149,10 @@ void Hdf5Log::fail(const std::string& what) {
 
 void Hdf5Log::writeRow(const double* values) {
   if (file_ < 0) throw LogWriteError(path_ + ": internal error: row written after close");
-  for (auto& d : sets_) std::memcpy(d.buffer.data() + buffered_ * d.width, values + d.first, d.width * sizeof(double));
+  for (auto& d : sets_) {
+    double* to = d.buffer.data() + buffered_;
+    for (std::size_t c = 0; c < d.width; ++c) to[c * chunk_rows_] = values[d.first + c];
+  }
   if (++buffered_ == chunk_rows_) writeChunk();
 }
 
@@ -157,12 +160,14 @@ void Hdf5Log::writeChunk() {
   if (buffered_ == 0) return;
   errno = 0;
   for (auto& d : sets_) {
-    const hsize_t extent[2] = {written_ + buffered_, d.width};
+    const hsize_t extent[2] = {d.width, written_ + buffered_};
     if (H5Dset_extent(d.id, extent) < 0) fail("cannot write the log");
     const hid_t file_space = H5Dget_space(d.id);
-    const hsize_t start[2] = {written_, 0}, count[2] = {buffered_, d.width};
+    const hsize_t start[2] = {0, written_}, count[2] = {d.width, buffered_};
     H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr);
-    const hid_t mem_space = H5Screate_simple(2, count, nullptr);
+    const hsize_t whole[2] = {d.width, chunk_rows_}, origin[2] = {0, 0};
+    const hid_t mem_space = H5Screate_simple(2, whole, nullptr);
+    H5Sselect_hyperslab(mem_space, H5S_SELECT_SET, origin, nullptr, count, nullptr);
     const herr_t rc = H5Dwrite(d.id, H5T_NATIVE_DOUBLE, mem_space, file_space, H5P_DEFAULT, d.buffer.data());
     H5Sclose(mem_space);
     H5Sclose(file_space);
@@ -194,17 +199,6 @@ namespace pb::host {
 
 namespace {
 
-// Column-major storage of a fully read HDF5 log.
-class Hdf5Table final : public LogReader {
- public:
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> cols;
-  std::size_t n_rows = 0;
-  const std::vector<std::string>& channels() const override { return names; }
-  std::size_t rows() const override { return n_rows; }
-  const std::vector<double>& column(std::size_t c) const override { return cols.at(c); }
-};
-
 // A 1-D attribute of variable-length strings.
 bool readStrings(hid_t obj, const char* name, std::vector<std::string>& out) {
   if (H5Aexists(obj, name) <= 0) return false;
@@ -233,7 +227,7 @@ std::unique_ptr<LogReader> readHdf5Log(const std::filesystem::path& file) {
   const std::string f = file.string();
   const hid_t h = H5Fopen(f.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (h < 0) throw HostError(f + ": cannot read the log: " + hdf5Reason());
-  auto log = std::make_unique<Hdf5Table>();
+  auto log = std::make_unique<TableLog>();
   // The groups in the writer's order (the root attribute "groups").
   std::vector<std::string> order;
   if (!readStrings(h, "groups", order)) {
@@ -248,11 +242,11 @@ std::unique_ptr<LogReader> readHdf5Log(const std::filesystem::path& file) {
     const hid_t space = d < 0 ? -1 : H5Dget_space(d);
     hsize_t dims[2] = {0, 0};
     const bool shape_ok = space >= 0 && H5Sget_simple_extent_ndims(space) == 2 && H5Sget_simple_extent_dims(space, dims, nullptr) == 2;
-    if (d < 0 || !shape_ok || !readStrings(d, "channels", names) || names.size() != dims[1]) {
+    if (d < 0 || !shape_ok || !readStrings(d, "channels", names) || names.size() != dims[0]) {
       if (space >= 0) H5Sclose(space);
       if (d >= 0) H5Dclose(d);
       H5Fclose(h);
-      throw HostError(f + ": dataset " + g + ": not a run log channel group ([rows, channels] with a 'channels' attribute)");
+      throw HostError(f + ": dataset " + g + ": not a run log channel group ([channels, rows] with a 'channels' attribute)");
     }
     std::vector<double> buf(static_cast<std::size_t>(dims[0] * dims[1]));
     const herr_t rc = buf.empty() ? 0 : H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
@@ -262,14 +256,12 @@ std::unique_ptr<LogReader> readHdf5Log(const std::filesystem::path& file) {
       H5Fclose(h);
       throw HostError(f + ": dataset " + g + ": cannot read: " + hdf5Reason());
     }
-    const std::size_t rows = static_cast<std::size_t>(dims[0]), width = static_cast<std::size_t>(dims[1]);
+    const std::size_t width = static_cast<std::size_t>(dims[0]), rows = static_cast<std::size_t>(dims[1]);
     log->n_rows = first ? rows : std::min(log->n_rows, rows);
     first = false;
     for (std::size_t c = 0; c < width; ++c) {
-      std::vector<double> col(rows);
-      for (std::size_t r = 0; r < rows; ++r) col[r] = buf[r * width + c];
       log->names.push_back(names[c]);
-      log->cols.push_back(std::move(col));
+      log->cols.emplace_back(buf.begin() + static_cast<long>(c * rows), buf.begin() + static_cast<long>((c + 1) * rows));
     }
   }
   H5Fclose(h);

@@ -20,21 +20,6 @@ long LogReader::find(const std::string& name) const {
   return -1;
 }
 
-namespace {
-
-// Column-major storage of a fully read log.
-class TableLog final : public LogReader {
- public:
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> cols;
-  std::size_t n_rows = 0;
-  const std::vector<std::string>& channels() const override { return names; }
-  std::size_t rows() const override { return n_rows; }
-  const std::vector<double>& column(std::size_t c) const override { return cols.at(c); }
-};
-
-}  // namespace
-
 std::unique_ptr<LogReader> readCsvLog(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw HostError(file.string() + ": cannot read the log: " + std::strerror(errno));

@@ -1,6 +1,6 @@
-// The HDF5 run log (docs/cli.md "Run log"): one 2-D dataset [rows, channels]
-// per channel group, chunked per channel along time (chunk_rows x 1) with
-// byte shuffling and deflate, attributes "channels", "units", "description";
+// The HDF5 run log (docs/cli.md "Run log"): one 2-D dataset [channels, rows]
+// per channel group, one chunk per chunk_rows rows (each channel's values
+// contiguous: byte shuffling then groups like bytes of one signal) and deflate, attributes "channels", "units", "description";
 // the file's root attributes carry what the run was (scenario, controller).
 // Rows are buffered per chunk in memory and written, then flushed, once per
 // chunk, so the tick itself only copies doubles. No object timestamps are
@@ -32,7 +32,7 @@ class Hdf5Log final : public LogWriter {
   struct Dataset {
     std::int64_t id = -1;
     std::size_t first = 0, width = 0;  // the group's span of a row
-    std::vector<double> buffer;        // chunk_rows x width, row-major
+    std::vector<double> buffer;        // width x chunk_rows: a channel's rows contiguous
   };
   void writeChunk();
   [[noreturn]] void fail(const std::string& what);

@@ -28,6 +28,17 @@ class LogReader {
   long find(const std::string& name) const;
 };
 
+// A fully read log, column-major (what the readers below return).
+class TableLog final : public LogReader {
+ public:
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;
+  std::size_t n_rows = 0;
+  const std::vector<std::string>& channels() const override { return names; }
+  std::size_t rows() const override { return n_rows; }
+  const std::vector<double>& column(std::size_t c) const override { return cols.at(c); }
+};
+
 // The log of the run folder `run_dir`. Throws HostError "FILE: PLACE: PROBLEM"
 // if there is no log or it is malformed (a short last row, from a run killed
 // mid-write, is dropped, not an error).
