@@ -4,7 +4,7 @@
 # and 6-D foot tasks, both feet's normal-force caps, W_xc (eq. 39) and the
 # kinematic contact set (docs/wblc.md "Walking"). Measured (docs/locomotion.md
 # "Closed loop"): both plugins complete the six swings at their planned times;
-# every foot stays within 2.5 mm (horizontal; 4.3 mm 3-D at landing) of its
+# every foot stays within 2.5 mm (horizontal; 4.5 mm 3-D at landing) of its
 # footstep, stance slip <= 1.8 mm, final CoM within 5 mm of the planned one (at
 # 11.2 s), no torque clamp, every QP solved (test WblcWalking.ValkyrieWalks*;
 # tolerances 2 cm / 1 cm / 3 cm). Adaptive walking tick: median 123-181 us,
