@@ -81,11 +81,12 @@ TEST(WalkingRun, ValkyrieWalkMetricsMatchTheLog) {
   EXPECT_GT(w.com_iae, 0.0);
   EXPECT_EQ(w.swings_ended, static_cast<int>(last_step));
 
-  // Foot figures where published: a landed contact frame (the sole) is at the ground.
+  // Foot figures where published: a landed contact frame is at its footstep's height. (Valkyrie's
+  // COP frames are 9.7 mm above the collision sole, docs/robots.md, so not at z = 0.)
   if (w.feet_available) {
     for (const auto& st : w.steps)
       if (std::isfinite(st.landed_time)) {
-        EXPECT_NEAR(st.landed.z(), 0.0, 0.005) << "step " << st.index;
+        EXPECT_NEAR(st.landed.z(), st.planned.z(), 0.005) << "step " << st.index;
       }
   } else {
     EXPECT_EQ(w.unchecked.size(), 4u);
