@@ -211,7 +211,7 @@ int thresholdCommand(int argc, char** argv) {
                    r.result.outcome.c_str(), r.result.outcome == "completed" ? "" : (" at " + fmt(r.result.end_time, "%.3f") + " s").c_str(),
                    r.result.reason.empty() || r.result.outcome == "completed" ? "" : (" (" + r.result.reason + ")").c_str(),
                    fmt(t.survived).c_str(), fmt(t.fell).c_str());
-      if (survive_walk && r.result.walking.available && !r.result.walking.completed) {
+      if (survive_walk && r.result.outcome == "completed" && r.result.walking.available && !r.result.walking.completed) {
         std::string checks;
         for (const auto& c : r.result.walking.failed_checks) checks += " " + c;
         std::fprintf(stderr, "  %-14s %10s  walk not completed:%s\n", "", "", checks.c_str());

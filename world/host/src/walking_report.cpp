@@ -27,29 +27,24 @@ std::string steps(const WalkingMetrics& w) {
   return count(w.steps_completed) + "/" + count(w.swings_planned);
 }
 
-}  // namespace
+constexpr const char* kHeader =
+    "| run | walk | steps landed/planned | swings ended | placement max [m] | slip max [m] | CoM IAE [m s] |"
+    " CoM err max [m] | final CoM err [m] | failed checks | unchecked |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|\n";
 
-bool anyWalks(const std::vector<ChildRun>& runs) {
-  return std::any_of(runs.begin(), runs.end(), [](const ChildRun& r) { return r.result.walking.available; });
-}
-
-std::string walkingHeader(const std::vector<std::string>& first) {
-  std::string h = "|", sep = "|";
-  for (const auto& f : first) {
-    h += " " + f + " |";
-    sep += "---|";
-  }
-  h += " walk | steps landed/planned | swings ended | placement max [m] | slip max [m] | CoM IAE [m s] |"
-       " CoM err max [m] | final CoM err [m] | failed checks | unchecked |\n";
-  return h + sep + "---|---|---|---|---|---|---|---|---|---|\n";
-}
-
+// The walking cells of one run (n/a cells when it does not walk).
 std::string walkingCells(const RunResult& r) {
   const WalkingMetrics& w = r.walking;
   if (!w.available) return " n/a | n/a | n/a | n/a | n/a | n/a | n/a | n/a | | |";
   return " " + verdict(w) + " | " + steps(w) + " | " + count(w.swings_ended) + " | " + formatOrNa(w.placement_error_max) +
          " | " + formatOrNa(w.slip_max) + " | " + formatOrNa(w.com_iae) + " | " + formatOrNa(w.com_error_max) + " | " +
          formatOrNa(w.final_com_error) + " | " + joined(w.failed_checks, ", ") + " | " + joined(w.unchecked, ", ") + " |";
+}
+
+}  // namespace
+
+bool anyWalks(const std::vector<ChildRun>& runs) {
+  return std::any_of(runs.begin(), runs.end(), [](const ChildRun& r) { return r.result.walking.available; });
 }
 
 std::string walkingMarkdown(const std::vector<ChildRun>& runs, const std::vector<std::string>& rows) {
@@ -59,7 +54,7 @@ std::string walkingMarkdown(const std::vector<ChildRun>& runs, const std::vector
                    "is completed when it reaches the final stance with every foot within " +
                    formatOrNa(tol.placement) + " m of its footstep, stance slip <= " + formatOrNa(tol.slip) +
                    " m and the final CoM within " + formatOrNa(tol.final_com) + " m of its reference.\n\n";
-  md += walkingHeader({"controller"});
+  md += kHeader;
   for (std::size_t i = 0; i < runs.size(); ++i)
     md += "| " + (i < rows.size() ? rows[i] : runs[i].label) + " |" + walkingCells(runs[i].result) + "\n";
   return md + "\n";

@@ -9,10 +9,6 @@
 
 namespace pb::host {
 
-// Markdown header and separator rows for `first` leading columns, then the walking columns.
-std::string walkingHeader(const std::vector<std::string>& first);
-// The walking cells of one run, "| completed | 6/6 | ... |" (n/a cells when it does not walk).
-std::string walkingCells(const RunResult& r);
 // "## Walking" with one row per run, named rows[i] (default: the run's label); "" when no run walks.
 std::string walkingMarkdown(const std::vector<ChildRun>& runs, const std::vector<std::string>& rows = {});
 // walking.csv: one row per run; "" when no run walks.
