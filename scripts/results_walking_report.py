@@ -6,6 +6,7 @@
                                                      exit 0 if CONTROLLER's walk completed
 """
 import csv
+import glob
 import json
 import os
 import sys
@@ -133,9 +134,14 @@ def report(runs, out_md, results_md):
         w("")
 
     th = {side: threshold(runs, side) for side in ("neg", "pos")}
+    def feet_in(folder):
+        found = [summary(os.path.dirname(p)) for p in glob.glob(os.path.join(runs, folder, "**", "summary.json"), recursive=True)]
+        return any(x and x.get("walking", {}).get("feet_available") for x in found)
     if any(th.values()):
         w("**Largest survived walking push** (`pushbench threshold ... --survive walk`, bisection to "
-          "2.5 N in (0, 300] N; a run survives when its walk completes):")
+          "2.5 N in (0, 300] N; a run survives when its walk completes"
+          + ("" if feet_in("threshold-neg") else "; these runs had no per-foot channels, so without the "
+             "placement and slip checks") + "):")
         w("")
         w("| push from | controller | survived [N] | fell [N] | runs | monotonic |")
         w("|---|---|---|---|---|---|")
@@ -163,7 +169,8 @@ def report(runs, out_md, results_md):
         s = summary(os.path.join(d, r["dir"]))
         points.setdefault(r["controller"], []).append((float(r["amplitude"]), survived(s), s and s["end_time"]))
     if sw:
-        w("**Sweep** of the push from the left (world -y), every amplitude run once per controller:")
+        w("**Sweep** of the push from the left (world -y), every amplitude run once per controller"
+          + ("" if feet_in("sweep-neg") else " (no per-foot channels in these runs: placement and slip unchecked)") + ":")
         w("")
         w("| push [N] | wblc_fixed | wblc_adaptive |")
         w("|---|---|---|")
