@@ -15,7 +15,8 @@ gtest_discover_tests(test_wblc DISCOVERY_TIMEOUT 60)
 
 # Separate binary: it replaces the global operator new.
 add_executable(test_wblc_alloc test_wblc_alloc.cpp)
-target_link_libraries(test_wblc_alloc PRIVATE pb_test_alloc_counter pb_wblc GTest::gtest_main)
+target_link_libraries(test_wblc_alloc PRIVATE pb_test_alloc_counter pb_wblc wblc_adaptive_core pb_host GTest::gtest_main)
+target_include_directories(test_wblc_alloc PRIVATE ${PROJECT_SOURCE_DIR}/bench/wblc)
 set_target_properties(test_wblc_alloc PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(test_wblc_alloc PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_wblc_alloc DISCOVERY_TIMEOUT 60)
@@ -35,4 +36,21 @@ if(TARGET pushbench AND TARGET wblc_fixed)
     add_dependencies(test_wblc_closed_loop wblc_adaptive)
   endif()
   gtest_discover_tests(test_wblc_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 170 LABELS closed_loop)
+endif()
+
+# Valkyrie walks valkyrie_walk.yaml with both plugins (about 2 x 25 s on a loaded 2-core machine).
+if(TARGET pushbench AND TARGET wblc_fixed)
+  add_executable(test_walk_closed_loop test_walk_closed_loop.cpp)
+  target_link_libraries(test_walk_closed_loop PRIVATE pb_locomotion pb_model GTest::gtest_main)
+  target_compile_definitions(test_walk_closed_loop PRIVATE
+    PB_PUSHBENCH_EXE="$<TARGET_FILE:pushbench>"
+    PB_WBLC_FIXED_SO="$<TARGET_FILE:wblc_fixed>"
+    PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PB_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+  add_dependencies(test_walk_closed_loop pushbench wblc_fixed)
+  if(TARGET wblc_adaptive)
+    target_compile_definitions(test_walk_closed_loop PRIVATE PB_WBLC_ADAPTIVE_SO="$<TARGET_FILE:wblc_adaptive>")
+    add_dependencies(test_walk_closed_loop wblc_adaptive)
+  endif()
+  gtest_discover_tests(test_walk_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 170 LABELS closed_loop)
 endif()
