@@ -16,6 +16,7 @@
 #include "scenario_disturbances.hpp"
 #include "scenario_harness.hpp"
 #include "scenario_initial.hpp"
+#include "scenario_log.hpp"
 #include "scenario_metrics.hpp"
 #include "scenario_physics.hpp"
 #include "scenario_termination.hpp"
@@ -82,7 +83,7 @@ Scenario parseDocument(YAML::Node& doc, const pb::config::Source& src, const std
   const Value root(doc, "", src);
   Scenario s;
   root.allowKeys({"description", "robot", "controller_config", "controller_configs", "controller", "duration", "initial",
-                  "harness", "physics", "contacts", "disturbances", "termination", "metrics"});
+                  "harness", "physics", "contacts", "disturbances", "termination", "metrics", "log"});
   s.description = root.text("description", "");
   s.robot = resolvePath(base_dir, root.required("robot").text());
   s.duration = root.number("duration", 5.0, aboveUpTo(0.0, 1e6));
@@ -107,6 +108,12 @@ Scenario parseDocument(YAML::Node& doc, const pb::config::Source& src, const std
   s.disturbances = parseDisturbances(root["disturbances"]);
   s.termination = parseTermination(root["termination"]);
   s.metrics = parseMetrics(root["metrics"], s.duration);
+  s.log = parseLog(root["log"]);
+  // The run folder's copy names every file absolutely, so it reruns from any folder.
+  doc["robot"] = s.robot;
+  if (doc["controller_config"].IsDefined()) doc["controller_config"] = s.controller_configs.at("default").path;
+  if (YAML::Node m = doc["controller_configs"]; m.IsDefined())
+    for (auto kv : m) kv.second = s.controller_configs.at(kv.first.Scalar()).path;
   s.effective_yaml = emit(doc);
   return s;
 }
