@@ -3,7 +3,7 @@
 set(PB_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 
 # One C99 source, one behaviour per definition (see test_plugin.c).
-set(_pb_test_plugins good wrong_major short_table null_fn empty_name null_table create_fails nan step_error segfault minor0 minor1)
+set(_pb_test_plugins good wrong_major short_table null_fn empty_name null_table create_fails nan step_error segfault minor0 minor1 hang)
 foreach(kind ${_pb_test_plugins})
   set(target pbtest_${kind})
   add_library(${target} MODULE plugins/test_plugin.c)

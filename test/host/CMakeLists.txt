@@ -28,3 +28,16 @@ target_link_libraries(test_cli_examples PRIVATE GTest::gtest_main)
 target_compile_definitions(test_cli_examples PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
 add_dependencies(test_cli_examples pushbench)
 gtest_discover_tests(test_cli_examples DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+
+# `pushbench campaign` through the executable (local executor), its file format and statistics.
+add_executable(test_campaign test_campaign.cpp)
+target_link_libraries(test_campaign PRIVATE pb_host GTest::gtest_main)
+target_compile_definitions(test_campaign PRIVATE
+  PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PB_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
+  PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_campaign pushbench joint_pd)
+if(TARGET pb_test_plugins)
+  add_dependencies(test_campaign pb_test_plugins)
+endif()
+gtest_discover_tests(test_campaign DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

@@ -18,7 +18,8 @@ add_executable(pushbench
   cmd_list.cpp
   cmd_model.cpp
   cmd_threshold.cpp
-  cmd_view.cpp)
+  cmd_view.cpp
+  cmd_campaign.cpp)
 target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect CLI11::CLI11)
 target_compile_definitions(pushbench PRIVATE PUSHBENCH_VERSION="${PROJECT_VERSION}")
 # `pushbench view` serves its page with cpp-httplib if present (else --static only).

@@ -1,4 +1,7 @@
 // `pushbench run SCENARIO --controller NAME|PATH` (docs/cli.md "run").
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -16,6 +19,7 @@ struct RunArgs {
   std::string scenario, controller, out;
   std::vector<std::string> sets;
   bool quiet = false;
+  double timeout = 0;  // [s] wall time; 0 = none
 };
 
 void printResult(const pb::host::RunResult& r) {
@@ -44,6 +48,9 @@ int run(const RunArgs& a) {
     opt.out_dir = pb::host::defaultRunFolder(sc, plugin->name());
   }
   installCrashReport(opt.out_dir);
+  // SIGALRM's default action ends the process even inside a hanging plugin; the parent
+  // (campaign) reads the signal as "timeout".
+  if (a.timeout > 0) alarm(static_cast<unsigned>(std::ceil(a.timeout)));
   const pb::host::RunResult r = pb::host::runScenario(sc, opt);
   if (!a.quiet) printResult(r);
   if (r.outcome == pb::host::outcome::kFailed) std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
@@ -66,6 +73,9 @@ void registerRun(CLI::App& app, int& exit_code) {
                   "output folder (default runs/<scenario>-<controller>/): log.csv, summary.json, scenario.yaml, "
                   "controller.yaml")
       ->type_name("DIR");
+  cmd->add_option("--timeout", a->timeout, "wall-clock limit [s]: the process ends with SIGALRM after it (0: none)")
+      ->type_name("SECONDS")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors");
   cmd->footer(
       "examples:\n"

@@ -25,6 +25,7 @@ void registerList(CLI::App& app, int& exit_code);
 void registerModel(CLI::App& app, int& exit_code);
 void registerThreshold(CLI::App& app, int& exit_code);
 void registerView(CLI::App& app, int& exit_code);
+void registerCampaign(CLI::App& app, int& exit_code);
 
 // A subcommand that reads its own arguments: everything after its name,
 // --help included, is handed to `run(argc, argv)` (which prints its own help).

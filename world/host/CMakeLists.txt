@@ -16,7 +16,8 @@ add_library(pb_host_core STATIC
   src/text_file.cpp
   src/trajectory.cpp
   src/svg_plot.cpp
-  src/threshold.cpp)
+  src/threshold.cpp
+  src/campaign_stats.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)
@@ -31,5 +32,8 @@ add_library(pb_host STATIC
   src/termination.cpp
   src/job_pool.cpp
   src/compare.cpp
-  src/reports.cpp)
+  src/reports.cpp
+  src/campaign.cpp
+  src/campaign_exec.cpp
+  src/campaign_report.cpp)
 target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)

@@ -10,6 +10,7 @@
  *   PB_TEST_NAN           step writes NaN on joint 1 from t >= 0.01 s
  *   PB_TEST_STEP_ERROR    step returns PB_ERROR from t >= 0.01 s
  *   PB_TEST_SEGFAULT      step dereferences NULL from t >= 0.02 s
+ *   PB_TEST_HANG          step never returns from t >= 0.01 s (a timeout must stop it)
  *   PB_TEST_MINOR0        declares abi_minor 0 and touches no field minor 1 appended
  *                         (what a plugin built against the minor-0 header does)
  *   PB_TEST_MINOR1        create fails unless pb_create_info says the host speaks
@@ -73,6 +74,12 @@ PB_TEST_FN int32_t step(pb_controller* c, const pb_state* s, pb_command* cmd) {
   if (s->time >= 0.02 - 1e-12) {
     volatile double* p = NULL;
     *p = 1.0; /* a real SIGSEGV */
+  }
+#endif
+#ifdef PB_TEST_HANG
+  if (s->time >= 0.01 - 1e-12) {
+    volatile unsigned long spin = 0;
+    for (;;) ++spin;
   }
 #endif
   return PB_OK;

@@ -1,0 +1,234 @@
+// `pushbench campaign`: reproducible bytes, resume after a kill, the per-run
+// timeout, bad campaign files, and the statistics it reports.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "pushbench/host/campaign.hpp"
+#include "pushbench/host/campaign_stats.hpp"
+
+namespace fs = std::filesystem;
+using namespace pb::host;
+
+namespace {
+
+const std::string kSrc = PB_SOURCE_DIR;
+const std::string kExe = PB_PUSHBENCH;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("pb_campaign_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// A short hanging-robot campaign with joint_pd: 2 grid values x 3 random draws.
+std::string campaignText(const fs::path& out, const std::string& extra = "") {
+  return "scenario: " + kSrc + "/scenarios/draco2_hang.yaml\n"
+         "set: {duration: 0.2, metrics.window: [0.0, 0.2]}\n"
+         "controllers:\n  - {plugin: joint_pd}\n  - {plugin: joint_pd, label: pd_soft, set: {controller.kp.lKnee: 100}}\n"
+         "grid:\n  - {key: physics.friction, values: [0.5, 1.0]}\n"
+         "random:\n  samples: 3\n  seed: 11\n  axes:\n"
+         "    - {key: harness.stiffness, uniform: [20000, 40000]}\n"
+         "timeout: 60\nout: " + out.string() + "\n" + extra;
+}
+
+int run(const std::vector<std::string>& args, std::string* output = nullptr) {
+  std::string cmd = "'" + kExe + "'";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char b[4096];
+  while (std::fgets(b, sizeof b, p)) out += b;
+  const int st = pclose(p);
+  if (output) *output = out;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+}  // namespace
+
+TEST(Campaign, SameSeedGivesTheSameCsvBytes) {
+  const fs::path d = scratch("repro");
+  const auto a = write(d, "a.yaml", campaignText(d / "out_a"));
+  const auto b = write(d, "b.yaml", campaignText(d / "out_b"));
+  std::string log;
+  ASSERT_EQ(run({"campaign", a.string(), "-j", "2"}, &log), 0) << log;
+  ASSERT_EQ(run({"campaign", b.string(), "-j", "1"}, &log), 0) << log;
+  const std::string ca = slurp(d / "out_a" / "campaign.csv");
+  EXPECT_EQ(std::count(ca.begin(), ca.end(), '\n'), 1 + 6 * 2);
+  EXPECT_EQ(ca, slurp(d / "out_b" / "campaign.csv"));
+  // A different seed draws different samples: the bytes must differ (the test can fail).
+  std::string other = campaignText(d / "out_c");
+  other.replace(other.find("seed: 11"), 8, "seed: 12");
+  const auto c = write(d, "c.yaml", other);
+  ASSERT_EQ(run({"campaign", c.string()}, &log), 0) << log;
+  EXPECT_NE(ca, slurp(d / "out_c" / "campaign.csv"));
+  // The second controller's override reached its runs: its hashes differ from the first's.
+  const Campaign plan = planCampaign(loadCampaign(a.string()));
+  ASSERT_EQ(plan.runs.size(), 12u);
+  EXPECT_NE(plan.runs[0].hash, plan.runs[1].hash);
+  for (const auto& r : plan.runs) EXPECT_TRUE(r.reused) << r.dir;
+}
+
+TEST(Campaign, ResumeAfterKillRunsOnlyTheMissingRuns) {
+  const fs::path d = scratch("resume");
+  const auto f = write(d, "c.yaml", campaignText(d / "out", "executor: {jobs: 1}\n"));
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, STDERR_FILENO);
+    dup2(null, STDOUT_FILENO);
+    execl(kExe.c_str(), "pushbench", "campaign", f.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill the campaign once 3 of its 12 runs are finished.
+  auto finished = [&] {
+    std::size_t n = 0;
+    if (fs::exists(d / "out" / "runs"))
+      for (const auto& e : fs::recursive_directory_iterator(d / "out" / "runs")) n += e.path().filename() == "exit_status";
+    return n;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  while (finished() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // an orphaned child run ends by itself
+  const std::size_t before = finished();
+  ASSERT_GE(before, 3u);
+  ASSERT_LT(before, 12u);
+  EXPECT_FALSE(fs::exists(d / "out" / "campaign.csv"));
+  std::string log;
+  ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
+  EXPECT_NE(log.find("12 runs, " + std::to_string(12 - before) + " to run"), std::string::npos) << log;
+  EXPECT_NE(log.find(std::to_string(before) + " runs already finished"), std::string::npos) << log;
+  // The resumed campaign's table is the one an uninterrupted campaign writes.
+  const auto g = write(d, "g.yaml", campaignText(d / "clean"));
+  ASSERT_EQ(run({"campaign", g.string()}, &log), 0) << log;
+  EXPECT_EQ(slurp(d / "out" / "campaign.csv"), slurp(d / "clean" / "campaign.csv"));
+}
+
+TEST(Campaign, ChangedCampaignRemovesStaleRunsAndNeverReadsThem) {
+  const fs::path d = scratch("stale");
+  const auto f = write(d, "c.yaml", campaignText(d / "out"));
+  std::string log;
+  ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
+  std::string changed = campaignText(d / "out");
+  changed.replace(changed.find("values: [0.5, 1.0]"), 18, "values: [0.5, 0.8]");
+  write(d, "c.yaml", changed);
+  ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
+  EXPECT_NE(log.find("12 runs, 6 to run"), std::string::npos) << log;
+  EXPECT_NE(log.find("6 stale run folders removed"), std::string::npos) << log;
+  const std::string csv = slurp(d / "out" / "campaign.csv");
+  EXPECT_NE(csv.find(",0.8,"), std::string::npos);
+  EXPECT_EQ(csv.find(",1.0,"), std::string::npos);
+  std::size_t folders = 0;
+  for (const auto& e : fs::directory_iterator(d / "out" / "runs" / "joint_pd")) folders += e.is_directory();
+  EXPECT_EQ(folders, 6u);
+}
+
+TEST(Campaign, HangingPluginIsStoppedByTheTimeoutAndRecorded) {
+  const fs::path d = scratch("timeout");
+  const std::string text = "scenario: " + kSrc + "/scenarios/draco2_hang.yaml\nset: {duration: 0.5}\n"
+                           "controllers:\n  - {plugin: " PB_TEST_PLUGIN_DIR "/pbtest_hang.so}\n  - {plugin: joint_pd}\n"
+                           "timeout: 1\nout: " + (d / "out").string() + "\n";
+  const auto f = write(d, "c.yaml", text);
+  std::string log;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(run({"campaign", f.string()}, &log), 1) << log;
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(30));
+  const std::string csv = slurp(d / "out" / "campaign.csv");
+  EXPECT_NE(csv.find(",pbtest_hang,,,timeout,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",joint_pd,,,completed,"), std::string::npos) << csv;
+}
+
+TEST(Campaign, BadFilesNameTheFileLineAndKey) {
+  const fs::path d = scratch("bad");
+  auto expectError = [&](const std::string& text, const std::string& what) {
+    const auto f = write(d, "bad.yaml", text);
+    try {
+      planCampaign(loadCampaign(f.string()));
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  };
+  const std::string head = "scenario: " + kSrc + "/scenarios/draco2_hang.yaml\ncontrollers: [joint_pd]\n";
+  expectError(head + "grid:\n  - {key: physics.friction, valus: [1]}\n", "bad.yaml:4: grid.0.valus: unknown key");
+  expectError(head + "random: {samples: 0, axes: [{key: a, uniform: [0, 1]}]}\n", "random.samples: must be in [1,");
+  expectError(head + "grid:\n  - {key: physics.friction, values: [-1]}\n", "physics.friction: must be >= 0");
+  expectError(head + "keep: everything\n", "bad.yaml:3: keep: must be summary or log");
+  expectError(head + "repetitions: 3\n", "repetitions: more than one repetition needs keys");
+  expectError("scenario: x.yaml\ncontrollers: [joint_pd, joint_pd]\n", "controllers.1.label: 'joint_pd' given twice");
+  expectError(head + "grid:\n  - {key: physics.friction, values: [1, 1]}\n", "run the same scenario");
+}
+
+TEST(CampaignStats, WilsonIntervalMatchesPublishedValues) {
+  // Newcombe (1998), Statistics in Medicine 17, table I: 81/263 -> [0.2553, 0.3662]; 0/10 -> [0, 0.2775].
+  auto [lo, hi] = wilsonInterval(81, 263);
+  EXPECT_NEAR(lo, 0.2553, 1e-4);
+  EXPECT_NEAR(hi, 0.3662, 1e-4);
+  std::tie(lo, hi) = wilsonInterval(0, 10);
+  EXPECT_DOUBLE_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 0.2775, 1e-4);
+  // Symmetric: k/n and (n-k)/n mirror each other.
+  const auto a = wilsonInterval(3, 17), b = wilsonInterval(14, 17);
+  EXPECT_NEAR(a.first, 1 - b.second, 1e-12);
+  EXPECT_NEAR(a.second, 1 - b.first, 1e-12);
+}
+
+TEST(CampaignStats, SignTestIsTheExactBinomialTail) {
+  EXPECT_DOUBLE_EQ(signTestP(0, 0), 1.0);
+  EXPECT_NEAR(signTestP(10, 0), 2.0 / 1024.0, 1e-15);
+  EXPECT_NEAR(signTestP(2, 8), 2 * (1 + 10 + 45) / 1024.0, 1e-12);
+  EXPECT_DOUBLE_EQ(signTestP(5, 5), 1.0);
+  EXPECT_DOUBLE_EQ(signTestP(2, 8), signTestP(8, 2));
+}
+
+TEST(CampaignStats, BootstrapRatioCoversTheTrueRatioAndIsSeeded) {
+  std::vector<double> a, b;
+  for (int i = 0; i < 200; ++i) {
+    a.push_back(1.0 + 0.01 * i);
+    b.push_back(0.8 * a.back() * (1 + 0.05 * std::sin(i)));
+  }
+  const RatioInterval r = bootstrapRatio(a, b, 2000, 3);
+  EXPECT_EQ(r.pairs, 200);
+  EXPECT_LT(r.lo, r.ratio);
+  EXPECT_GT(r.hi, r.ratio);
+  EXPECT_NEAR(r.ratio, 0.8, 0.01);
+  EXPECT_LT(r.hi - r.lo, 0.02);
+  const RatioInterval again = bootstrapRatio(a, b, 2000, 3);
+  EXPECT_EQ(r.lo, again.lo);
+  EXPECT_EQ(r.hi, again.hi);
+  // Ratio of b/a is the inverse of a/b.
+  EXPECT_NEAR(bootstrapRatio(b, a, 10, 3).ratio, 1 / r.ratio, 1e-12);
+}
+
+TEST(Campaign, StableHashIsFnv1a) {
+  // FNV-1a 64 reference values: "" and "a".
+  EXPECT_EQ(stableHash(""), "cbf29ce484222325");
+  EXPECT_EQ(stableHash("a"), "af63dc4c8601ec8c");
+}

@@ -1,0 +1,130 @@
+// `pushbench campaign CAMPAIGN.yaml` (docs/campaigns.md).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "pushbench/host/campaign.hpp"
+#include "pushbench/host/campaign_report.hpp"
+#include "pushbench/host/format.hpp"
+
+namespace pb::cli {
+
+namespace {
+
+struct CampaignArgs {
+  std::string file, executor, manifest;
+  int jobs = 0, chunk = 0;
+  long task = -1;
+  bool keep_log = false;
+};
+
+std::string clock(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = std::lround(s);
+  char b[32];
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%02ld:%02ld", t / 60, t % 60);
+  return b;
+}
+
+int runCampaign(const CampaignArgs& a) {
+  if (a.task >= 0) {
+    // One Slurm array task (the executor writes these command lines into task.sh).
+    if (a.manifest.empty() || a.chunk <= 0) throw pb::host::UsageError("campaign --task needs --manifest and --chunk");
+    pb::host::runCampaignTask(a.manifest, a.task, a.chunk, a.jobs > 0 ? a.jobs : 1, a.keep_log);
+    return kOk;
+  }
+  if (a.file.empty()) throw pb::host::UsageError("campaign: missing CAMPAIGN file");
+  pb::host::CampaignSpec spec = pb::host::loadCampaign(a.file);
+  if (!a.executor.empty()) {
+    if (a.executor != "local" && a.executor != "slurm") throw pb::host::UsageError("--executor must be local or slurm");
+    spec.executor.kind = a.executor;
+  }
+  if (a.jobs > 0) spec.executor.jobs = a.jobs;
+  if (a.chunk > 0) spec.executor.chunk = a.chunk;
+  pb::host::Campaign c = pb::host::planCampaign(spec);
+  std::size_t todo = 0;
+  for (const auto& r : c.runs) todo += r.reused ? 0 : 1;
+  std::fprintf(stderr, "campaign %s: %zu samples x %zu controllers = %zu runs, %zu to run (%s, %d at once)%s\n",
+               a.file.c_str(), c.samples.size(), spec.controllers.size(), c.runs.size(), todo, spec.executor.kind.c_str(),
+               spec.executor.jobs,
+               c.removed_stale ? (", " + std::to_string(c.removed_stale) + " stale run folders removed").c_str() : "");
+  const bool tty = isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t first_done = 0;
+  bool first = true;
+  pb::host::executeCampaign(c, [&](const pb::host::CampaignProgress& p) {
+    if (first) first_done = p.run ? p.done - 1 : p.done;
+    first = false;
+    if (!p.status.empty() && !p.run) {
+      std::fprintf(stderr, "%s%s\n", tty ? "\r\033[K" : "", p.status.c_str());
+      return;
+    }
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::size_t fresh = p.done - first_done;
+    const double eta = fresh ? el / static_cast<double>(fresh) * static_cast<double>(p.total - p.done) : NAN;
+    if (tty) {
+      std::fprintf(stderr, "\r\033[K[%zu/%zu] falls %zu, failed %zu, elapsed %s, ETA %s", p.done, p.total, p.falls, p.failures,
+                   clock(el).c_str(), clock(eta).c_str());
+      if (p.done == p.total) std::fputc('\n', stderr);
+    } else if (p.run) {
+      const auto& s = c.samples[p.run->sample];
+      std::fprintf(stderr, "[%zu/%zu] sample %zu %s %s: %s (falls %zu, ETA %s)\n", p.done, p.total, s.index,
+                   spec.controllers[p.run->controller].label.c_str(), p.run->hash.c_str(), p.run->outcome.c_str(), p.falls,
+                   clock(eta).c_str());
+    }
+    std::fflush(stderr);
+  });
+  pb::host::writeCampaignReport(c);
+  const pb::host::CampaignSummary S = pb::host::summarizeCampaign(c);
+  std::printf("%-16s %8s %10s %20s %14s\n", "controller", "runs", "survived", "95 % Wilson CI", "median IAE");
+  bool failed = false;
+  for (const auto& s : S.controllers) {
+    const auto ci = pb::host::wilsonInterval(s.survived, s.runs);
+    const std::string ci_text = "[" + pb::host::formatNumber(100 * ci.first, "%.1f") + ", " +
+                                pb::host::formatNumber(100 * ci.second, "%.1f") + "] %";
+    std::printf("%-16s %8ld %10ld %20s %14s\n", s.label.c_str(), s.runs, s.survived, ci_text.c_str(),
+                pb::host::formatOrNa(s.iae.empty() ? NAN : s.iae[s.iae.size() / 2]).c_str());
+    failed = failed || s.failed > 0;
+  }
+  for (const auto& p : S.pairs)
+    std::printf("%s vs %s: survival only-%s %ld, only-%s %ld (p = %.3g); IAE ratio %s [%s, %s] over %ld pairs (p = %.3g)\n",
+                p.b.c_str(), p.a.c_str(), p.a.c_str(), p.only_a, p.b.c_str(), p.only_b, p.survival_p,
+                pb::host::formatOrNa(p.iae_ratio.ratio).c_str(), pb::host::formatOrNa(p.iae_ratio.lo).c_str(),
+                pb::host::formatOrNa(p.iae_ratio.hi).c_str(), p.iae_ratio.pairs, p.iae_p);
+  std::printf("written: %s/{campaign.csv, campaign.md, *.svg}\n", c.out_dir.c_str());
+  return failed ? kFailed : kOk;
+}
+
+}  // namespace
+
+void registerCampaign(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<CampaignArgs>();
+  CLI::App* cmd = app.add_subcommand("campaign", "a robustness campaign: many runs over grid/random axes, resumable, local or Slurm");
+  cmd->add_option("CAMPAIGN", a->file, "campaign file (docs/campaigns.md)");
+  cmd->add_option("--executor", a->executor, "override executor.kind")->type_name("local|slurm");
+  cmd->add_option("-j", a->jobs, "child runs at once (overrides executor.jobs)")->check(CLI::Range(1, 256));
+  cmd->add_option("--chunk", a->chunk, "slurm: runs per array task (overrides executor.chunk)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--task", a->task, "run one Slurm array task of --manifest (what task.sh calls)")->group("");
+  cmd->add_option("--manifest", a->manifest, "the Slurm manifest (with --task)")->group("");
+  cmd->add_flag("--keep-log", a->keep_log, "with --task: keep log.csv")->group("");
+  cmd->footer(
+      "Runs every sample of the campaign with every controller; a run is named by a hash of its\n"
+      "effective scenario and controller configuration, so running the command again resumes\n"
+      "(finished runs are kept, folders of runs no longer in the campaign are removed). Writes\n"
+      "OUT/campaign.csv, campaign.md, survival_magnitude.svg, survival_direction.svg, iae_cdf.svg.\n"
+      "\n"
+      "examples:\n"
+      "  pushbench campaign scenarios/campaigns/draco2_random_pushes.yaml -j 2\n"
+      "  pushbench campaign scenarios/campaigns/draco2_random_pushes.yaml --executor slurm --chunk 20\n"
+      "\n"
+      "exit codes: 0 every run completed or fell, 1 a run failed, crashed or timed out, 2 bad input");
+  cmd->callback([a, &exit_code] { exit_code = runCampaign(*a); });
+}
+
+}  // namespace pb::cli

@@ -1,0 +1,465 @@
+// Campaign files (docs/campaigns.md): parsing, expansion into samples and
+// runs, the run identity (hash) and reading a finished run folder back.
+#include "pushbench/host/campaign.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "pushbench/host/compare.hpp"
+#include "pushbench/host/format.hpp"
+#include "pushbench/host/job_pool.hpp"
+#include "pushbench/host/plugin.hpp"
+#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/text_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pb::host {
+
+namespace {
+
+// Messages "FILE:LINE: key: problem".
+struct Where {
+  std::string file;
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& problem) const {
+    const std::string line = n.IsDefined() && !n.Mark().is_null() ? ":" + std::to_string(n.Mark().line + 1) : "";
+    throw ScenarioError(file + line + ": " + key + ": " + problem);
+  }
+  void keys(const YAML::Node& map, const std::string& key, const std::set<std::string>& allowed) const {
+    if (!map.IsMap()) fail(map, key.empty() ? "(top level)" : key, "must be a map");
+    for (const auto& kv : map)
+      if (!allowed.count(kv.first.Scalar())) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, (key.empty() ? "" : key + ".") + kv.first.Scalar(), "unknown key (allowed: " + list + ")");
+      }
+  }
+  double number(const YAML::Node& n, const std::string& key) const {
+    try {
+      if (n.IsScalar()) {
+        const double v = n.as<double>();
+        if (std::isfinite(v)) return v;
+      }
+    } catch (const YAML::Exception&) {
+    }
+    fail(n, key, "must be a finite number");
+  }
+  long integer(const YAML::Node& n, const std::string& key, long lo, long hi) const {
+    long v = 0;
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+      v = n.as<long>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "must be an integer");
+    }
+    if (v < lo || v > hi) fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
+    return v;
+  }
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar() || n.Scalar().empty()) fail(n, key, "must be a non-empty string");
+    return n.Scalar();
+  }
+  // [lo, hi] with lo <= hi.
+  std::pair<double, double> range(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() != 2) fail(n, key, "must be a list [low, high]");
+    const double lo = number(n[0], key + ".0"), hi = number(n[1], key + ".1");
+    if (hi < lo) fail(n, key, "must have low <= high");
+    return {lo, hi};
+  }
+};
+
+// A YAML value as the one-line text handed to --set.
+std::string flowText(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+std::string resolvePath(const std::string& base_dir, const std::string& p) {
+  fs::path path(p);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  return fs::absolute(path).lexically_normal().string();
+}
+
+// `set:` maps a dotted key to a YAML value.
+std::vector<std::string> setList(const Where& w, const YAML::Node& n, const std::string& key) {
+  std::vector<std::string> out;
+  if (!n.IsDefined()) return out;
+  if (!n.IsMap()) w.fail(n, key, "must be a map KEY: VALUE (dotted scenario keys)");
+  for (const auto& kv : n) out.push_back(kv.first.Scalar() + "=" + flowText(kv.second));
+  return out;
+}
+
+CampaignAxis parseAxis(const Where& w, const YAML::Node& n, const std::string& key, bool random) {
+  CampaignAxis a;
+  w.keys(n, key, random ? std::set<std::string>{"key", "uniform", "integer", "choice", "push"}
+                        : std::set<std::string>{"key", "values", "range", "push"});
+  a.key = w.text(n["key"], key + ".key");
+  int forms = 0;
+  if (const YAML::Node v = random ? n["choice"] : n["values"]; v.IsDefined()) {
+    const std::string k = key + (random ? ".choice" : ".values");
+    if (!v.IsSequence() || v.size() == 0) w.fail(v, k, "must be a non-empty list of values");
+    for (const auto& e : v) a.values.push_back(flowText(e));
+    a.kind = random ? CampaignAxis::Kind::Choice : CampaignAxis::Kind::Values;
+    ++forms;
+  }
+  if (const YAML::Node r = n["range"]; !random && r.IsDefined()) {
+    // [from, to, count]: count evenly spaced values, both ends included.
+    if (!r.IsSequence() || r.size() != 3) w.fail(r, key + ".range", "must be [from, to, count]");
+    const double from = w.number(r[0], key + ".range.0"), to = w.number(r[1], key + ".range.1");
+    const long count = w.integer(r[2], key + ".range.2", 1, 100000);
+    for (long i = 0; i < count; ++i)
+      a.values.push_back(formatNumber(count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1), "%.10g"));
+    a.kind = CampaignAxis::Kind::Values;
+    ++forms;
+  }
+  if (const YAML::Node u = n["uniform"]; random && u.IsDefined()) {
+    std::tie(a.lo, a.hi) = w.range(u, key + ".uniform");
+    a.kind = CampaignAxis::Kind::Uniform;
+    ++forms;
+  }
+  if (const YAML::Node u = n["integer"]; random && u.IsDefined()) {
+    std::tie(a.lo, a.hi) = w.range(u, key + ".integer");
+    a.integer = true;
+    a.kind = CampaignAxis::Kind::Uniform;
+    ++forms;
+  }
+  if (const YAML::Node p = n["push"]; p.IsDefined()) {
+    // A horizontal force [N]: magnitude and direction (deg, 0 = +x, 90 = +y), drawn uniformly
+    // (random) or every combination of `magnitudes` and `directions` (grid).
+    const std::string k = key + ".push";
+    if (random) {
+      w.keys(p, k, {"magnitude", "direction"});
+      std::tie(a.lo, a.hi) = w.range(p["magnitude"], k + ".magnitude");
+      if (a.lo < 0) w.fail(p["magnitude"], k + ".magnitude", "must be >= 0");
+      if (p["direction"].IsDefined()) std::tie(a.dir_lo, a.dir_hi) = w.range(p["direction"], k + ".direction");
+      a.kind = CampaignAxis::Kind::Push;
+    } else {
+      w.keys(p, k, {"magnitudes", "directions"});
+      const YAML::Node m = p["magnitudes"], d = p["directions"];
+      if (!m.IsSequence() || m.size() == 0) w.fail(m, k + ".magnitudes", "must be a non-empty list [N]");
+      if (!d.IsSequence() || d.size() == 0) w.fail(d, k + ".directions", "must be a non-empty list [deg]");
+      for (std::size_t i = 0; i < m.size(); ++i)
+        for (std::size_t j = 0; j < d.size(); ++j) {
+          const double mag = w.number(m[i], k + ".magnitudes." + std::to_string(i));
+          const double dir = w.number(d[j], k + ".directions." + std::to_string(j)) * M_PI / 180.0;
+          a.values.push_back("[" + formatNumber(mag * std::cos(dir), "%.6g") + ", " + formatNumber(mag * std::sin(dir), "%.6g") + ", 0]");
+        }
+      a.kind = CampaignAxis::Kind::Values;
+    }
+    ++forms;
+  }
+  if (forms != 1)
+    w.fail(n, key, random ? "needs exactly one of uniform, integer, choice, push" : "needs exactly one of values, range, push");
+  return a;
+}
+
+// splitmix64: a counter-based generator, so draw i of axis k does not depend
+// on how many samples the campaign has (growing `samples` keeps the old ones).
+uint64_t mix(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+double uniform01(uint64_t seed, uint64_t draw, uint64_t axis, uint64_t component) {
+  const uint64_t h = mix(mix(mix(mix(seed) ^ draw) ^ axis) ^ component);
+  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
+}
+
+std::string drawValue(const CampaignAxis& a, uint64_t seed, uint64_t draw, uint64_t axis) {
+  const double u = uniform01(seed, draw, axis, 0);
+  switch (a.kind) {
+    case CampaignAxis::Kind::Uniform:
+      if (a.integer) return std::to_string(static_cast<long>(a.lo) + static_cast<long>(std::floor(u * (a.hi - a.lo + 1))));
+      return formatNumber(a.lo + u * (a.hi - a.lo), "%.6g");
+    case CampaignAxis::Kind::Choice:
+      return a.values[std::min(a.values.size() - 1, static_cast<std::size_t>(u * static_cast<double>(a.values.size())))];
+    case CampaignAxis::Kind::Push: {
+      const double mag = std::stod(formatNumber(a.lo + u * (a.hi - a.lo), "%.6g"));
+      const double deg = std::stod(formatNumber(a.dir_lo + uniform01(seed, draw, axis, 1) * (a.dir_hi - a.dir_lo), "%.6g"));
+      const double r = deg * M_PI / 180.0;
+      return "[" + formatNumber(mag * std::cos(r), "%.6g") + ", " + formatNumber(mag * std::sin(r), "%.6g") + ", 0]";
+    }
+    case CampaignAxis::Kind::Values: break;
+  }
+  return "";
+}
+
+// |v| and the xy direction [deg, in [0, 360)] of a value: a number, or a list of numbers.
+void magnitudeOf(const std::string& value, double& magnitude, double& direction) {
+  magnitude = direction = NAN;
+  try {
+    const YAML::Node n = YAML::Load(value);
+    if (n.IsScalar()) {
+      magnitude = std::abs(n.as<double>());
+    } else if (n.IsSequence() && n.size() >= 2) {
+      double s = 0;
+      for (const auto& e : n) s += e.as<double>() * e.as<double>();
+      magnitude = std::sqrt(s);
+      const double x = n[0].as<double>(), y = n[1].as<double>();
+      if (x != 0 || y != 0) {
+        direction = std::atan2(y, x) * 180.0 / M_PI;
+        if (direction < 0) direction += 360.0;
+        direction = std::stod(formatNumber(direction, "%.4g"));
+      }
+    }
+  } catch (const YAML::Exception&) {
+  }
+}
+
+}  // namespace
+
+std::string stableHash(const std::string& text) {
+  uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 0x100000001b3ULL;  // FNV prime
+  }
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+CampaignSpec parseCampaign(const std::string& text, const std::string& file, const std::string& base_dir) {
+  const Where w{file};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  w.keys(root, "", {"description", "scenario", "set", "controllers", "grid", "random", "repetitions", "magnitude",
+                    "timeout", "keep", "executor", "out"});
+  CampaignSpec s;
+  s.file = file;
+  if (root["description"].IsDefined()) s.description = w.text(root["description"], "description");
+  if (!root["scenario"].IsDefined()) w.fail(root, "scenario", "missing (required)");
+  s.scenario = resolvePath(base_dir, w.text(root["scenario"], "scenario"));
+  s.sets = setList(w, root["set"], "set");
+
+  const YAML::Node cs = root["controllers"];
+  if (!cs.IsSequence() || cs.size() == 0) w.fail(cs, "controllers", "must be a non-empty list of {plugin, label, set}");
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    const std::string k = "controllers." + std::to_string(i);
+    CampaignController c;
+    if (cs[i].IsScalar()) {
+      c.plugin = cs[i].Scalar();
+    } else {
+      w.keys(cs[i], k, {"plugin", "label", "set"});
+      c.plugin = w.text(cs[i]["plugin"], k + ".plugin");
+      if (cs[i]["label"].IsDefined()) c.label = w.text(cs[i]["label"], k + ".label");
+      c.sets = setList(w, cs[i]["set"], k + ".set");
+    }
+    if (c.label.empty()) c.label = controllerLabel(c.plugin);
+    if (controllerLabel(c.label) != c.label) w.fail(cs[i], k + ".label", "must use only letters, digits, '_' and '-'");
+    if (!labels.insert(c.label).second) w.fail(cs[i], k + ".label", "'" + c.label + "' given twice (name them with label:)");
+    s.controllers.push_back(c);
+  }
+
+  if (const YAML::Node g = root["grid"]; g.IsDefined()) {
+    if (!g.IsSequence()) w.fail(g, "grid", "must be a list of axes");
+    for (std::size_t i = 0; i < g.size(); ++i) s.grid.push_back(parseAxis(w, g[i], "grid." + std::to_string(i), false));
+  }
+  if (const YAML::Node r = root["random"]; r.IsDefined()) {
+    w.keys(r, "random", {"samples", "seed", "axes"});
+    s.samples = w.integer(r["samples"], "random.samples", 1, 10000000);
+    if (r["seed"].IsDefined()) s.seed = static_cast<uint64_t>(w.integer(r["seed"], "random.seed", 0, 4294967295L));
+    const YAML::Node ax = r["axes"];
+    if (!ax.IsSequence() || ax.size() == 0) w.fail(ax, "random.axes", "must be a non-empty list of axes");
+    for (std::size_t i = 0; i < ax.size(); ++i) s.random.push_back(parseAxis(w, ax[i], "random.axes." + std::to_string(i), true));
+  }
+  if (const YAML::Node r = root["repetitions"]; r.IsDefined()) {
+    if (r.IsScalar()) {
+      s.repetitions = static_cast<int>(w.integer(r, "repetitions", 1, 100000));
+    } else {
+      w.keys(r, "repetitions", {"count", "keys"});
+      s.repetitions = static_cast<int>(w.integer(r["count"], "repetitions.count", 1, 100000));
+      if (const YAML::Node k = r["keys"]; k.IsDefined()) {
+        if (!k.IsSequence()) w.fail(k, "repetitions.keys", "must be a list of integer scenario keys (seeds)");
+        for (std::size_t i = 0; i < k.size(); ++i) s.repetition_keys.push_back(w.text(k[i], "repetitions.keys." + std::to_string(i)));
+      }
+    }
+    if (s.repetitions > 1 && s.repetition_keys.empty())
+      w.fail(r, "repetitions", "more than one repetition needs keys: (the seeds each repetition changes); "
+                               "the same scenario twice gives the same result");
+  }
+  std::set<std::string> axis_keys;
+  for (const auto* axes : {&s.grid, &s.random})
+    for (const auto& a : *axes)
+      if (!axis_keys.insert(a.key).second) w.fail(root, a.key, "swept by two axes");
+  if (const YAML::Node m = root["magnitude"]; m.IsDefined()) {
+    s.magnitude_key = w.text(m, "magnitude");
+    if (!axis_keys.count(s.magnitude_key)) w.fail(m, "magnitude", "'" + s.magnitude_key + "' is not an axis key");
+  } else {
+    for (const auto* axes : {&s.random, &s.grid})
+      for (const auto& a : *axes)
+        if (s.magnitude_key.empty() && a.kind == CampaignAxis::Kind::Push) s.magnitude_key = a.key;
+    if (s.magnitude_key.empty() && !s.grid.empty()) s.magnitude_key = s.grid[0].key;
+    if (s.magnitude_key.empty() && !s.random.empty()) s.magnitude_key = s.random[0].key;
+  }
+  if (const YAML::Node t = root["timeout"]; t.IsDefined()) {
+    s.timeout = w.number(t, "timeout");
+    if (s.timeout < 1) w.fail(t, "timeout", "must be >= 1 s");
+  }
+  if (const YAML::Node k = root["keep"]; k.IsDefined()) {
+    const std::string v = w.text(k, "keep");
+    if (v != "summary" && v != "log") w.fail(k, "keep", "must be summary or log, got '" + v + "'");
+    s.keep_log = v == "log";
+  }
+  if (const YAML::Node e = root["executor"]; e.IsDefined()) {
+    w.keys(e, "executor", {"kind", "jobs", "chunk", "partition", "sbatch", "sbatch_args", "poll"});
+    auto& x = s.executor;
+    if (e["kind"].IsDefined()) x.kind = w.text(e["kind"], "executor.kind");
+    if (x.kind != "local" && x.kind != "slurm") w.fail(e["kind"], "executor.kind", "must be local or slurm, got '" + x.kind + "'");
+    if (e["jobs"].IsDefined()) x.jobs = static_cast<int>(w.integer(e["jobs"], "executor.jobs", 1, 256));
+    if (e["chunk"].IsDefined()) x.chunk = static_cast<int>(w.integer(e["chunk"], "executor.chunk", 1, 100000));
+    if (e["partition"].IsDefined()) x.partition = w.text(e["partition"], "executor.partition");
+    if (e["sbatch"].IsDefined()) x.sbatch = w.text(e["sbatch"], "executor.sbatch");
+    if (const YAML::Node a = e["sbatch_args"]; a.IsDefined()) {
+      if (!a.IsSequence()) w.fail(a, "executor.sbatch_args", "must be a list of arguments");
+      for (std::size_t i = 0; i < a.size(); ++i) x.sbatch_args.push_back(w.text(a[i], "executor.sbatch_args." + std::to_string(i)));
+    }
+    if (e["poll"].IsDefined()) {
+      x.poll = w.number(e["poll"], "executor.poll");
+      if (x.poll <= 0) w.fail(e["poll"], "executor.poll", "must be > 0 s");
+    }
+  }
+  if (const YAML::Node o = root["out"]; o.IsDefined()) s.out_dir = resolvePath(base_dir, w.text(o, "out"));
+  if (s.out_dir.empty()) s.out_dir = (fs::path("runs") / ("campaign-" + fs::path(file).stem().string())).string();
+  return s;
+}
+
+CampaignSpec loadCampaign(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot read the campaign file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  return parseCampaign(ss.str(), path, dir.string());
+}
+
+std::string readRunOutcome(const std::string& dir, RunResult& result) {
+  const fs::path d(dir);
+  std::ifstream st(d / "exit_status");
+  int status = 0;
+  if (!(st >> status)) return "";
+  try {
+    result = readRunRecord((d / "summary.json").string());
+  } catch (const HostError& e) {
+    result = RunResult();
+    result.reason = e.what();
+  }
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    // The child arms SIGALRM with the campaign's timeout (`pushbench run --timeout`).
+    result.reason = sig == SIGALRM ? "timeout: the run did not end within the campaign's timeout"
+                                   : "killed by " + signalName(sig);
+    return sig == SIGALRM ? "timeout" : outcome::kCrashed;
+  }
+  if (result.outcome.empty()) return outcome::kFailed;
+  return result.outcome;
+}
+
+Campaign planCampaign(const CampaignSpec& spec) {
+  Campaign c;
+  c.spec = spec;
+  c.out_dir = spec.out_dir;
+  for (const auto& a : spec.grid) c.axis_keys.push_back(a.key);
+  for (const auto& a : spec.random) c.axis_keys.push_back(a.key);
+
+  // Grid points (every combination, first axis slowest), then random draws per point.
+  std::vector<std::vector<std::string>> points = {{}};
+  for (const auto& a : spec.grid) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& p : points)
+      for (const auto& v : a.values) {
+        next.push_back(p);
+        next.back().push_back(v);
+      }
+    points = next;
+  }
+  const long draws = spec.random.empty() ? 1 : spec.samples;
+  const std::size_t mag_axis = [&] {
+    for (std::size_t k = 0; k < c.axis_keys.size(); ++k)
+      if (c.axis_keys[k] == spec.magnitude_key) return k;
+    return c.axis_keys.size();
+  }();
+  for (std::size_t p = 0; p < points.size(); ++p)
+    for (long d = 0; d < draws; ++d)
+      for (int r = 0; r < spec.repetitions; ++r) {
+        CampaignSample s;
+        s.index = c.samples.size();
+        s.point = p;
+        s.draw = spec.random.empty() ? -1 : d;
+        s.repetition = r;
+        s.values = points[p];
+        // A draw depends on (seed, grid point, draw, axis): the same point gets the same draws.
+        for (std::size_t k = 0; k < spec.random.size(); ++k)
+          s.values.push_back(drawValue(spec.random[k], spec.seed, static_cast<uint64_t>(p) * 1000003ULL + static_cast<uint64_t>(d), k));
+        if (mag_axis < s.values.size()) magnitudeOf(s.values[mag_axis], s.magnitude, s.direction_deg);
+        s.sets = spec.sets;
+        for (std::size_t k = 0; k < c.axis_keys.size(); ++k) s.sets.push_back(c.axis_keys[k] + "=" + s.values[k]);
+        for (const auto& key : spec.repetition_keys) s.sets.push_back(key + "=" + std::to_string(r));
+        c.samples.push_back(s);
+      }
+
+  // Controllers: each loaded once (bad plugins fail before anything runs).
+  std::vector<std::string> plugin_names;
+  for (const auto& ctrl : spec.controllers) plugin_names.push_back(Plugin::load(resolveController(ctrl.plugin))->name());
+
+  std::set<std::string> keep;
+  for (const auto& s : c.samples)
+    for (std::size_t k = 0; k < spec.controllers.size(); ++k) {
+      const auto& ctrl = spec.controllers[k];
+      std::vector<std::string> sets = s.sets;
+      sets.insert(sets.end(), ctrl.sets.begin(), ctrl.sets.end());
+      // Every effective scenario is validated here: a bad axis value fails the whole campaign at once.
+      const Scenario sc = loadScenario(spec.scenario, sets);
+      CampaignRun run;
+      run.sample = s.index;
+      run.controller = k;
+      run.hash = stableHash(sc.effective_yaml + "\n--controller " + ctrl.plugin + "\n--config\n" +
+                            sc.configFor(plugin_names[k]).text);
+      run.dir = (fs::path(c.out_dir) / "runs" / ctrl.label / run.hash).string();
+      if (!keep.insert(run.dir).second)
+        throw ScenarioError(spec.file + ": samples " + std::to_string(s.index) +
+                            " and an earlier one run the same scenario with " + ctrl.label +
+                            " (an axis that changes nothing, or repetitions without keys)");
+      run.args = {"run", spec.scenario, "--controller", ctrl.plugin, "--out", run.dir, "--quiet",
+                  "--timeout", formatNumber(spec.timeout, "%.10g")};
+      for (const auto& set : sets) run.args.insert(run.args.end(), {"--set", set});
+      run.outcome = readRunOutcome(run.dir, run.result);
+      run.reused = !run.outcome.empty();
+      c.runs.push_back(run);
+    }
+
+  // Folders of runs that are not part of this campaign (an earlier version of it) go.
+  const fs::path runs_dir = fs::path(c.out_dir) / "runs";
+  std::error_code ec;
+  if (fs::is_directory(runs_dir, ec))
+    for (const auto& label_dir : fs::directory_iterator(runs_dir)) {
+      if (!label_dir.is_directory()) continue;
+      for (const auto& run_dir : fs::directory_iterator(label_dir.path()))
+        if (!keep.count(run_dir.path().string())) {
+          fs::remove_all(run_dir.path(), ec);
+          ++c.removed_stale;
+        }
+      if (fs::is_empty(label_dir.path(), ec)) fs::remove(label_dir.path(), ec);
+    }
+  return c;
+}
+
+}  // namespace pb::host
