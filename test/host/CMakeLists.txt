@@ -41,3 +41,17 @@ if(TARGET pb_test_plugins)
   add_dependencies(test_campaign pb_test_plugins)
 endif()
 gtest_discover_tests(test_campaign DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# The Slurm executor against a single-node cluster that the fixture starts and stops
+# (scripts/slurm-local; skipped without slurm-wlm unless PUSHBENCH_REQUIRE_SLURM=1).
+set(PB_SLURM_DIR ${CMAKE_BINARY_DIR}/slurm-local)
+add_test(NAME campaign_slurm_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local start --if-available)
+add_test(NAME campaign_slurm_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local stop)
+set_tests_properties(campaign_slurm_start PROPERTIES FIXTURES_SETUP slurm ENVIRONMENT "PUSHBENCH_SLURM_DIR=${PB_SLURM_DIR}")
+set_tests_properties(campaign_slurm_stop PROPERTIES FIXTURES_CLEANUP slurm ENVIRONMENT "PUSHBENCH_SLURM_DIR=${PB_SLURM_DIR}")
+add_executable(test_campaign_slurm test_campaign_slurm.cpp)
+target_link_libraries(test_campaign_slurm PRIVATE GTest::gtest_main)
+target_compile_definitions(test_campaign_slurm PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_campaign_slurm pushbench joint_pd)
+gtest_discover_tests(test_campaign_slurm DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED slurm
+                     ENVIRONMENT "SLURM_CONF=${PB_SLURM_DIR}/slurm.conf")
