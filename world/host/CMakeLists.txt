@@ -17,7 +17,11 @@ add_library(pb_host_core STATIC
   src/trajectory.cpp
   src/svg_plot.cpp
   src/threshold.cpp
-  src/campaign_stats.cpp)
+  src/campaign_stats.cpp
+  src/sensor_model.cpp
+  src/scenario_sensors.cpp
+  src/scenario_model_mismatch.cpp
+  src/scenario_random_pushes.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)
@@ -35,5 +39,6 @@ add_library(pb_host STATIC
   src/reports.cpp
   src/campaign.cpp
   src/campaign_exec.cpp
-  src/campaign_report.cpp)
-target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)
+  src/campaign_report.cpp
+  src/model_mismatch.cpp)
+target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads PRIVATE PkgConfig::TINYXML)

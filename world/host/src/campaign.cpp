@@ -19,6 +19,7 @@
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/scenario.hpp"
 #include "pushbench/host/text_file.hpp"
+#include "yaml_fields.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,55 +27,7 @@ namespace pb::host {
 
 namespace {
 
-// Messages "FILE:LINE: key: problem".
-struct Where {
-  std::string file;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& problem) const {
-    const std::string line = n.IsDefined() && !n.Mark().is_null() ? ":" + std::to_string(n.Mark().line + 1) : "";
-    throw ScenarioError(file + line + ": " + key + ": " + problem);
-  }
-  void keys(const YAML::Node& map, const std::string& key, const std::set<std::string>& allowed) const {
-    if (!map.IsMap()) fail(map, key.empty() ? "(top level)" : key, "must be a map");
-    for (const auto& kv : map)
-      if (!allowed.count(kv.first.Scalar())) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, (key.empty() ? "" : key + ".") + kv.first.Scalar(), "unknown key (allowed: " + list + ")");
-      }
-  }
-  double number(const YAML::Node& n, const std::string& key) const {
-    try {
-      if (n.IsScalar()) {
-        const double v = n.as<double>();
-        if (std::isfinite(v)) return v;
-      }
-    } catch (const YAML::Exception&) {
-    }
-    fail(n, key, "must be a finite number");
-  }
-  long integer(const YAML::Node& n, const std::string& key, long lo, long hi) const {
-    long v = 0;
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-      v = n.as<long>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "must be an integer");
-    }
-    if (v < lo || v > hi) fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
-    return v;
-  }
-  std::string text(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar() || n.Scalar().empty()) fail(n, key, "must be a non-empty string");
-    return n.Scalar();
-  }
-  // [lo, hi] with lo <= hi.
-  std::pair<double, double> range(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsSequence() || n.size() != 2) fail(n, key, "must be a list [low, high]");
-    const double lo = number(n[0], key + ".0"), hi = number(n[1], key + ".1");
-    if (hi < lo) fail(n, key, "must have low <= high");
-    return {lo, hi};
-  }
-};
+using Where = YamlFields;
 
 // A YAML value as the one-line text handed to --set.
 std::string flowText(const YAML::Node& n) {

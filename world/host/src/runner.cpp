@@ -12,8 +12,10 @@
 #include <fstream>
 
 #include "pushbench/host/format.hpp"
+#include "pushbench/host/text_file.hpp"
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/run_log.hpp"
+#include "pushbench/host/sensor_model.hpp"
 #include "pushbench/host/termination.hpp"
 #include "pushbench/world/world.hpp"
 
@@ -84,6 +86,7 @@ double disturbanceEnd(const Scenario& sc, const pb::world::World& world) {
 // live in the scenario, the world and `names`.
 struct CreateInfo {
   std::vector<const char*> joints, frames;
+  std::string nominal_urdf;  // with model_mismatch: the scenario's URDF, not the world's
   pb_robot_description robot{};
   pb_create_info info{};
 };
@@ -92,8 +95,9 @@ void fillCreateInfo(const Scenario& sc, const ControllerConfig& config, const pb
   for (const auto& j : world.jointNames()) c.joints.push_back(j.c_str());
   for (const auto& f : sc.contact_frames) c.frames.push_back(f.c_str());
   c.robot.struct_size = sizeof(c.robot);
-  c.robot.urdf_text = world.urdfText().c_str();
-  c.robot.urdf_length = world.urdfText().size();
+  const std::string& urdf = c.nominal_urdf.empty() ? world.urdfText() : c.nominal_urdf;
+  c.robot.urdf_text = urdf.c_str();
+  c.robot.urdf_length = urdf.size();
   c.robot.urdf_path = sc.robot.c_str();
   c.robot.num_joints = static_cast<uint32_t>(c.joints.size());
   c.robot.joint_names = c.joints.data();
@@ -212,10 +216,11 @@ class RunLoop {
       : sc_(sc), world_(world), ctrl_(ctrl), r_(r), out_(out), contact_bodies_(contact_bodies),
         disturbance_end_(disturbance_end), effort_(world.effortLimits()),
         data_(sc, world.jointNames().size(), contact_bodies.size(), ctrl.telemetryNames().size()),
-        detector_(sc, world, contact_bodies),
+        detector_(sc, world, contact_bodies), sensors_(sc.sensors, world.jointNames().size()),
         com_des_(ctrl.telemetryNames(), PB_TM_COM_DES_X, PB_TM_COM_DES_Y, PB_TM_COM_DES_Z),
         est_force_(ctrl.telemetryNames(), PB_TM_EST_FORCE_X, PB_TM_EST_FORCE_Y, PB_TM_EST_FORCE_Z) {
     declareColumns(log_, data_, world.jointNames(), contact_bodies, ctrl.telemetryNames());
+    sensors_.declareColumns(log_, world.jointNames());
     log_.open((out / "log.csv").string());
     tick_us_.reserve(static_cast<std::size_t>(sc.ticks()));
     samples_.reserve(static_cast<std::size_t>(sc.ticks()));
@@ -225,7 +230,7 @@ class RunLoop {
     pb::world::RobotState rs = world_.state();
     data_.readState(rs);
     g_run_time.store(rs.time);
-    if (ctrl_.reset(data_.st) != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + ctrl_.lastError());
+    if (ctrl_.reset(sensors_.measure(data_.st, 0)) != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + ctrl_.lastError());
     std::string fall;
     const auto wall0 = std::chrono::steady_clock::now();
     for (long k = 0; k < sc_.ticks(); ++k) {
@@ -264,7 +269,7 @@ class RunLoop {
     // NaN first: a joint the plugin forgets to write is caught as non-finite.
     std::fill(data_.tau_cmd.begin(), data_.tau_cmd.end(), NAN);
     const auto c0 = std::chrono::steady_clock::now();
-    const int32_t rc = ctrl_.step(data_.st, data_.cmd);
+    const int32_t rc = ctrl_.step(sensors_.measure(data_.st, std::lround(t / sc_.physics.control_period)), data_.cmd);
     tick_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
     auto at = [t] { return " at t=" + formatNumber(t, "%.3f"); };  // built on failure only: no allocation per tick
     if (rc != PB_OK) return "controller step failed" + at() + ": " + ctrl_.lastError();
@@ -334,12 +339,25 @@ class RunLoop {
   Eigen::VectorXd effort_;
   TickData data_;
   FallDetector detector_;
+  SensorModel sensors_;
   Channel3 com_des_, est_force_;
   const double* telemetry_ = nullptr;
   RunLog log_;
   std::vector<double> tick_us_;
   MetricSamples samples_;
 };
+
+// The URDF the world is built from: the scenario's, or with `model_mismatch:`
+// its perturbed copy written into the run folder as world_robot.urdf.
+std::string worldRobotFile(const Scenario& sc, const std::string& out_dir) {
+  if (!sc.model_mismatch.enabled()) return sc.robot;
+  const std::string text = perturbUrdf(readTextFile(sc.robot), fs::path(sc.robot).parent_path().string(), sc.model_mismatch, sc.file);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  const fs::path p = fs::path(out_dir) / "world_robot.urdf";
+  writeFile(p, text);
+  return p.string();
+}
 
 RunResult newRecord(const Scenario& sc, const Plugin& plugin, const std::vector<std::string>& joints) {
   RunResult r;
@@ -378,17 +396,19 @@ std::string defaultRunFolder(const Scenario& sc, const std::string& controller_n
 RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   // Inputs: anything wrong here is bad input (exceptions).
   std::shared_ptr<Plugin> plugin = Plugin::load(resolveController(opt.controller));
-  pb::world::World world(sc.robot, sc.physics, sc.harness);
+  const std::string out_dir = opt.out_dir.empty() ? defaultRunFolder(sc, plugin->name()) : opt.out_dir;
+  pb::world::World world(worldRobotFile(sc, out_dir), sc.physics, sc.harness);
   RunResult r = newRecord(sc, *plugin, world.jointNames());
   world.setInitialState(sc.base_position, sc.base_orientation, initialJointPositions(sc, world.jointNames()));
   const std::vector<std::string> contact_bodies = contactBodies(sc, world);
   const FallDetector link_check(sc, world, contact_bodies);  // bad termination links fail before anything is written
   const double disturbance_end = disturbanceEnd(sc, world);
   const ControllerConfig& config = sc.configFor(r.controller_name);
-  const fs::path out = prepareFolder(sc, config, r, opt.out_dir);
+  const fs::path out = prepareFolder(sc, config, r, out_dir);
 
   // The controller. From here on, its failures are a result.
   CreateInfo create;
+  if (sc.model_mismatch.enabled()) create.nominal_urdf = readTextFile(sc.robot);
   fillCreateInfo(sc, config, world, create);
   std::unique_ptr<Controller> ctrl;
   try {

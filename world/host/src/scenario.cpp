@@ -4,6 +4,7 @@
 #include "pushbench/host/scenario.hpp"
 
 #include "pushbench/host/format.hpp"
+#include "scenario_sections.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -570,7 +571,8 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
 
   checkKeys(c, root, "",
             {"description", "robot", "controller_config", "controller_configs", "controller", "duration", "initial",
-             "harness", "physics", "contacts", "disturbances", "termination", "metrics"});
+             "harness", "physics", "contacts", "disturbances", "termination", "metrics", "sensors",
+             "model_mismatch", "random_pushes"});
   s.description = text(c, root, "description", "", "");
   s.robot = resolve(base_dir, text(c, root, "robot", "", "", true));
   s.duration = number(c, root, "duration", "", 5.0, 0.0, 1e6, true);
@@ -588,6 +590,10 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
   parseDisturbances(c, root, s);
   parseTermination(c, root, s);
   parseMetrics(c, root, s);
+  const YamlFields fields{file};
+  s.sensors = parseSensors(root["sensors"], fields);
+  s.model_mismatch = parseModelMismatch(root["model_mismatch"], fields);
+  for (const auto& d : parseRandomPushes(root["random_pushes"], fields)) s.disturbances.push_back(d);
 
   YAML::Emitter e;
   e << root;

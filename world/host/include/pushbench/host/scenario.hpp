@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/model_mismatch.hpp"
+#include "pushbench/host/sensor_model.hpp"
 #include "pushbench/world/world.hpp"
 
 namespace pb::host {
@@ -84,6 +86,8 @@ struct Scenario {
   std::vector<Disturbance> disturbances;
   Termination termination;
   MetricsSettings metrics;
+  SensorSettings sensors;               // what the controller measures (`sensors:`)
+  ModelMismatchSettings model_mismatch;  // how the simulated robot differs from `robot:` (`model_mismatch:`)
   std::string effective_yaml;  // the scenario after --set overrides, for the run folder
 
   // Number of control ticks the run lasts.

@@ -1,0 +1,55 @@
+// What the controller measures (scenario section `sensors:`, docs/scenarios.md
+// "Sensors"): the true state with seeded Gaussian noise on the joint positions
+// and velocities and the base pose and twist, joint encoders quantised, the
+// whole measurement delayed by k control ticks. The log keeps the true state
+// and adds the measured one (meas.* columns).
+#pragma once
+
+#include <pushbench/controller_abi.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pb::host {
+
+class RunLog;
+
+// Standard deviations of zero-mean Gaussian noise, per component; 0 = none.
+struct SensorSettings {
+  uint64_t seed = 0;
+  double q_std = 0;                      // [rad] joint position
+  double qd_std = 0;                     // [rad/s] joint velocity
+  double base_position_std = 0;          // [m] per axis, world
+  double base_orientation_std = 0;       // [rad] per axis of a small rotation, base frame
+  double base_linear_velocity_std = 0;   // [m/s] per axis, world
+  double base_angular_velocity_std = 0;  // [rad/s] per axis, world
+  double encoder_resolution = 0;         // [rad] joint positions rounded to multiples (after noise); 0 = off
+  int delay_ticks = 0;                   // the controller sees the state of tick k - delay_ticks (tick 0 before)
+  bool enabled() const;
+};
+
+// Sized at construction; measure() does not allocate.
+class SensorModel {
+ public:
+  SensorModel(const SensorSettings& settings, std::size_t num_joints);
+  // The measured state for control tick `tick` (0, 1, ...), from the true one.
+  // Without `sensors:` it is `truth` itself. The time field is the true time:
+  // a delay makes the data old, not the clock.
+  const pb_state& measure(const pb_state& truth, long tick);
+  // meas.base.*, meas.q.*, meas.qd.* (only when enabled); sources live in this object.
+  void declareColumns(RunLog& log, const std::vector<std::string>& joints);
+
+ private:
+  struct Snapshot {
+    std::vector<double> q, qd;
+    double pos[3]{}, quat[4]{1, 0, 0, 0}, vel[3]{}, angvel[3]{};
+  };
+  double gauss(long tick, uint64_t channel) const;
+  SensorSettings s_;
+  std::vector<Snapshot> ring_;  // delay_ticks + 1 noisy states
+  Snapshot out_;
+  pb_state state_{};
+};
+
+}  // namespace pb::host
