@@ -185,3 +185,101 @@ TEST(Campaign, StableHashIsFnv1a) {
   EXPECT_EQ(stableHash(""), "cbf29ce484222325");
   EXPECT_EQ(stableHash("a"), "af63dc4c8601ec8c");
 }
+
+#include "pushbench/host/model_mismatch.hpp"
+#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/sensor_model.hpp"
+#include "pushbench/host/text_file.hpp"
+#include "pushbench/world/world.hpp"
+
+TEST(SensorModel, DelayQuantisationAndNoiseLevel) {
+  constexpr std::size_t nj = 2;
+  SensorSettings s;
+  s.delay_ticks = 3;
+  s.encoder_resolution = 0.01;
+  SensorModel m(s, nj);
+  double q[nj], qd[nj] = {0, 0};
+  pb_state truth{};
+  truth.struct_size = sizeof truth;
+  truth.num_joints = nj;
+  truth.q = q;
+  truth.qd = qd;
+  truth.base_orientation[0] = 1;
+  for (long k = 0; k < 10; ++k) {
+    q[0] = 0.1 * k + 0.003;  // rounds to 0.1 k
+    q[1] = -0.2;
+    const pb_state& seen = m.measure(truth, k);
+    const long from = std::max(0L, k - 3);
+    EXPECT_NEAR(seen.q[0], 0.1 * from, 1e-12) << k;
+    EXPECT_NEAR(std::remainder(seen.q[1], 0.01), 0.0, 1e-12);
+  }
+  // Noise: sample standard deviation of the error over many ticks, and the same seed, same draws.
+  SensorSettings n;
+  n.seed = 7;
+  n.q_std = 0.002;
+  n.base_angular_velocity_std = 0.5;
+  SensorModel a(n, nj), b(n, nj);
+  q[0] = q[1] = 0;
+  double sum = 0, sum2 = 0, w2 = 0;
+  const long N = 20000;
+  for (long k = 0; k < N; ++k) {
+    const double e = a.measure(truth, k).q[0];
+    EXPECT_EQ(e, b.measure(truth, k).q[0]);
+    sum += e;
+    sum2 += e * e;
+    w2 += std::pow(a.measure(truth, k).base_angular_velocity[2], 2);
+  }
+  EXPECT_NEAR(sum / N, 0.0, 4 * 0.002 / std::sqrt(double(N)));
+  EXPECT_NEAR(std::sqrt(sum2 / N), 0.002, 0.002 * 0.03);
+  EXPECT_NEAR(std::sqrt(w2 / N), 0.5, 0.5 * 0.03);
+  // Without settings the truth itself is handed on.
+  SensorModel off(SensorSettings{}, nj);
+  EXPECT_EQ(&off.measure(truth, 0), &truth);
+}
+
+TEST(ModelMismatch, PayloadAndMassScaleReachTheWorldNotTheNominalUrdf) {
+  const std::string urdf = kSrc + "/robots/draco2/draco2.urdf";
+  ModelMismatchSettings m;
+  m.links.push_back({"Torso", 1.2, Eigen::Vector3d(0.02, 0, 0), 1.0});
+  m.payloads.push_back({"Torso", 2.0, Eigen::Vector3d(0, 0, 0.2)});
+  const fs::path d = scratch("mismatch");
+  std::ofstream(d / "robot.urdf") << perturbUrdf(readTextFile(urdf), kSrc + "/robots/draco2", m, "test");
+  pb::world::PhysicsSettings physics;
+  pb::world::HarnessSettings harness;
+  pb::world::World nominal(urdf, physics, harness), perturbed((d / "robot.urdf").string(), physics, harness);
+  // Torso 9.67 kg in the URDF: +20 % is +1.934 kg, and the payload 2 kg.
+  EXPECT_NEAR(perturbed.totalMass() - nominal.totalMass(), 0.2 * 9.67 + 2.0, 1e-9);
+  // An unknown link is an error naming the key.
+  ModelMismatchSettings bad;
+  bad.links.push_back({"Tail", 2.0, Eigen::Vector3d::Zero(), 1.0});
+  try {
+    perturbUrdf(readTextFile(urdf), "", bad, "f.yaml");
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("f.yaml: model_mismatch.links.Tail: no link 'Tail'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RandomPushes, SeededAndAppendedToTheTimeline) {
+  const std::string base = kSrc + "/scenarios/draco2_push_stand.yaml";
+  const std::string rp = "random_pushes={count: 4, seed: 9, links: [Torso], magnitude: [10, 20], start: [11, 12], duration: [0.1, 0.2]}";
+  const Scenario a = loadScenario(base, {rp}), b = loadScenario(base, {rp});
+  ASSERT_EQ(a.disturbances.size(), 5u);
+  for (std::size_t i = 1; i < 5; ++i) {
+    EXPECT_EQ(a.disturbances[i].force, b.disturbances[i].force);
+    const double f = a.disturbances[i].force.norm();
+    EXPECT_GE(f, 10.0);
+    EXPECT_LE(f, 20.0);
+    EXPECT_GE(a.disturbances[i].start, 11.0);
+    EXPECT_LT(a.disturbances[i].start, 12.0);
+  }
+  std::string other = rp;
+  other.replace(other.find("seed: 9"), 7, "seed: 8");
+  EXPECT_NE(loadScenario(base, {other}).disturbances[1].force, a.disturbances[1].force);
+  try {
+    loadScenario(base, {"random_pushes={count: 1, links: [Torso], magnitude: [10, 5], start: [1, 2], duration: [1, 2]}"});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("random_pushes.magnitude"), std::string::npos) << e.what();
+  }
+}

@@ -17,6 +17,7 @@ namespace {
 struct CampaignArgs {
   std::string file, executor, manifest;
   int jobs = 0, chunk = 0;
+  long samples = 0;
   long task = -1;
   bool keep_log = false;
 };
@@ -47,6 +48,10 @@ int runCampaign(const CampaignArgs& a) {
   }
   if (a.jobs > 0) spec.executor.jobs = a.jobs;
   if (a.chunk > 0) spec.executor.chunk = a.chunk;
+  if (a.samples > 0) {
+    if (spec.random.empty()) throw pb::host::UsageError("--samples: the campaign has no random axes");
+    spec.samples = a.samples;
+  }
   pb::host::Campaign c = pb::host::planCampaign(spec);
   std::size_t todo = 0;
   for (const auto& r : c.runs) todo += r.reused ? 0 : 1;
@@ -110,6 +115,9 @@ void registerCampaign(CLI::App& app, int& exit_code) {
   cmd->add_option("--executor", a->executor, "override executor.kind")->type_name("local|slurm");
   cmd->add_option("-j", a->jobs, "child runs at once (overrides executor.jobs)")->check(CLI::Range(1, 256));
   cmd->add_option("--chunk", a->chunk, "slurm: runs per array task (overrides executor.chunk)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--samples", a->samples,
+                  "random draws per grid point (overrides random.samples; the first N of the seeded sequence)")
+      ->check(CLI::Range(1L, 10000000L));
   cmd->add_option("--task", a->task, "run one Slurm array task of --manifest (what task.sh calls)")->group("");
   cmd->add_option("--manifest", a->manifest, "the Slurm manifest (with --task)")->group("");
   cmd->add_flag("--keep-log", a->keep_log, "with --task: keep log.csv")->group("");

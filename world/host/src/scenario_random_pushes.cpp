@@ -1,9 +1,10 @@
 // `random_pushes:` (docs/scenarios.md "Random pushes"): N constant pushes whose
 // link, magnitude, horizontal direction, start and duration are drawn from
 // uniform distributions with a seed, appended to `disturbances:`.
+#include <algorithm>
 #include <cmath>
 
-#include "scenario_sections.hpp"
+#include "scenario_random_pushes.hpp"
 
 namespace pb::host {
 
@@ -23,33 +24,35 @@ double u01(uint64_t seed, uint64_t push, uint64_t field) {
 
 }  // namespace
 
-std::vector<Disturbance> parseRandomPushes(const YAML::Node& n, const YamlFields& f) {
+std::vector<Disturbance> parseRandomPushes(const pb::config::Value& n) {
+  using namespace pb::config;
   std::vector<Disturbance> out;
-  if (!n.IsDefined() || n.IsNull()) return out;
-  const std::string p = "random_pushes";
-  f.keys(n, p, {"count", "seed", "links", "point", "magnitude", "direction", "start", "duration"});
-  if (!n["count"].IsDefined()) f.fail(n, p + ".count", "missing (required)");
-  const long count = f.integer(n["count"], p + ".count", 0, 10000);
-  const uint64_t seed = n["seed"].IsDefined() ? static_cast<uint64_t>(f.integer(n["seed"], p + ".seed", 0, 4294967295L)) : 0;
-  std::vector<std::string> links;
-  const YAML::Node ln = n["links"];
-  if (!ln.IsSequence() || ln.size() == 0) f.fail(ln, p + ".links", "must be a non-empty list of link names");
-  for (std::size_t i = 0; i < ln.size(); ++i) links.push_back(f.text(ln[i], p + ".links." + std::to_string(i)));
-  const Eigen::Vector3d point = n["point"].IsDefined() ? f.vec3(n["point"], p + ".point") : Eigen::Vector3d::Zero();
-  auto range = [&](const char* key, bool required, std::pair<double, double> def) {
-    if (!n[key].IsDefined()) {
-      if (required) f.fail(n, p + "." + key, "missing (required)");
-      return def;
-    }
-    return f.range(n[key], p + "." + key);
+  if (!n.defined() || n.isNull()) return out;
+  n.allowKeys({"count", "seed", "links", "point", "magnitude", "direction", "start", "duration"});
+  const long count = n.required("count").integer(0, 10000);
+  const uint64_t seed = static_cast<uint64_t>(n.integer("seed", 0, 0, 4294967295L));
+  const std::vector<std::string> links = n.required("links").names();
+  if (links.empty()) n["links"].fail("must name at least one link");
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  if (n.has("point")) {
+    const auto x = n["point"].numbers(3);
+    point = {x[0], x[1], x[2]};
+  }
+  // [low, high] with low <= high, inside `r`.
+  auto range = [&](const char* key, const Range& r, std::pair<double, double> def) {
+    if (!n.has(key)) return def;
+    const Value v = n[key];
+    const std::vector<double> x = v.numbers(2, r);
+    if (x[1] < x[0]) v.fail("must be [low, high] with low <= high");
+    return std::make_pair(x[0], x[1]);
   };
-  const auto mag = range("magnitude", true, {0, 0});
-  const auto dir = range("direction", false, {0, 360});
-  const auto start = range("start", true, {0, 0});
-  const auto dur = range("duration", true, {0, 0});
-  if (mag.first < 0) f.fail(n["magnitude"], p + ".magnitude", "must be >= 0");
-  if (start.first < 0) f.fail(n["start"], p + ".start", "must be >= 0");
-  if (dur.first <= 0) f.fail(n["duration"], p + ".duration", "must be > 0");
+  n.required("magnitude");
+  n.required("start");
+  n.required("duration");
+  const auto mag = range("magnitude", atLeast(0.0), {0, 0});
+  const auto dir = range("direction", any(), {0, 360});
+  const auto start = range("start", atLeast(0.0), {0, 0});
+  const auto dur = range("duration", above(0.0), {0, 0});
   for (long i = 0; i < count; ++i) {
     const uint64_t k = static_cast<uint64_t>(i);
     Disturbance d;
