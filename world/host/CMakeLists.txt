@@ -46,6 +46,7 @@ add_library(pb_host STATIC
   src/job_pool.cpp
   src/compare.cpp
   src/reports.cpp
+  src/walking_report.cpp
   src/campaign.cpp
   src/campaign_exec.cpp
   src/campaign_report.cpp
