@@ -30,7 +30,12 @@ add_library(pb_host_core STATIC
   src/text_file.cpp
   src/trajectory.cpp
   src/svg_plot.cpp
-  src/threshold.cpp)
+  src/threshold.cpp
+  src/campaign_stats.cpp
+  src/sensor_model.cpp
+  src/scenario_sensors.cpp
+  src/scenario_model_mismatch.cpp
+  src/scenario_random_pushes.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)
@@ -47,5 +52,9 @@ add_library(pb_host STATIC
   src/job_pool.cpp
   src/compare.cpp
   src/reports.cpp
-  src/walking_report.cpp)
-target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)
+  src/walking_report.cpp
+  src/campaign.cpp
+  src/campaign_exec.cpp
+  src/campaign_report.cpp
+  src/model_mismatch.cpp)
+target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads PRIVATE PkgConfig::TINYXML)

@@ -18,7 +18,10 @@
 #include "scenario_initial.hpp"
 #include "scenario_log.hpp"
 #include "scenario_metrics.hpp"
+#include "scenario_model_mismatch.hpp"
 #include "scenario_physics.hpp"
+#include "scenario_random_pushes.hpp"
+#include "scenario_sensors.hpp"
 #include "scenario_termination.hpp"
 
 namespace fs = std::filesystem;
@@ -83,7 +86,8 @@ Scenario parseDocument(YAML::Node& doc, const pb::config::Source& src, const std
   const Value root(doc, "", src);
   Scenario s;
   root.allowKeys({"description", "robot", "controller_config", "controller_configs", "controller", "duration", "initial",
-                  "harness", "physics", "contacts", "disturbances", "termination", "metrics", "log"});
+                  "harness", "physics", "contacts", "disturbances", "termination", "metrics", "log", "sensors",
+                  "model_mismatch", "random_pushes"});
   s.description = root.text("description", "");
   s.robot = resolvePath(base_dir, root.required("robot").text());
   s.duration = root.number("duration", 5.0, aboveUpTo(0.0, 1e6));
@@ -108,6 +112,9 @@ Scenario parseDocument(YAML::Node& doc, const pb::config::Source& src, const std
   s.disturbances = parseDisturbances(root["disturbances"]);
   s.termination = parseTermination(root["termination"]);
   s.metrics = parseMetrics(root["metrics"], s.duration);
+  s.sensors = parseSensors(root["sensors"]);
+  s.model_mismatch = parseModelMismatch(root["model_mismatch"]);
+  for (const auto& d : parseRandomPushes(root["random_pushes"])) s.disturbances.push_back(d);
   s.log = parseLog(root["log"]);
   // The run folder's copy names every file absolutely, so it reruns from any folder.
   doc["robot"] = s.robot;
