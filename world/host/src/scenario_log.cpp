@@ -6,7 +6,7 @@ namespace pb::host {
 
 const std::vector<std::string>& logGroupNames() {
   static const std::vector<std::string> names = {"base",         "joints",  "com",       "contacts",
-                                                 "disturbances", "harness", "telemetry", "timing"};
+                                                 "disturbances", "harness", "telemetry", "sensors", "timing"};
   return names;
 }
 

@@ -93,13 +93,14 @@ const pb_state& SensorModel::measure(const pb_state& truth, long tick) {
 }
 
 void SensorModel::declareColumns(RunLog& log, const std::vector<std::string>& joints) {
+  log.group("sensors", "the state the controller was given (noise, quantisation, delay of `sensors:`), as the base and joints groups");
   if (!s_.enabled()) return;
-  log.addXyz("meas.base.pos", state_.base_position);
+  log.addXyz("meas.base.pos", state_.base_position, "m");
   log.addWxyz("meas.base.quat", state_.base_orientation);
-  log.addXyz("meas.base.vel", state_.base_linear_velocity);
-  log.addXyz("meas.base.angvel", state_.base_angular_velocity);
-  for (std::size_t j = 0; j < joints.size(); ++j) log.add("meas.q." + joints[j], &out_.q[j]);
-  for (std::size_t j = 0; j < joints.size(); ++j) log.add("meas.qd." + joints[j], &out_.qd[j]);
+  log.addXyz("meas.base.vel", state_.base_linear_velocity, "m/s");
+  log.addXyz("meas.base.angvel", state_.base_angular_velocity, "rad/s");
+  for (std::size_t j = 0; j < joints.size(); ++j) log.add("meas.q." + joints[j], &out_.q[j], "rad");
+  for (std::size_t j = 0; j < joints.size(); ++j) log.add("meas.qd." + joints[j], &out_.qd[j], "rad/s");
 }
 
 }  // namespace pb::host
