@@ -42,3 +42,39 @@ target_link_libraries(test_cli_examples PRIVATE GTest::gtest_main)
 target_compile_definitions(test_cli_examples PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
 add_dependencies(test_cli_examples pushbench)
 gtest_discover_tests(test_cli_examples DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+
+# The run log (formats, determinism with wall-clock channels apart, no allocation
+# per tick, write failures, export, rerunnable run folders).
+find_package(HDF5 REQUIRED COMPONENTS C)  # the test reads the attributes itself
+add_executable(test_log test_log.cpp)
+target_link_libraries(test_log PRIVATE pb_test_alloc_counter pb_host HDF5::HDF5 GTest::gtest_main)
+target_compile_definitions(test_log PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_log pushbench joint_pd wblc_fixed wblc_adaptive)
+gtest_discover_tests(test_log DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 180)
+
+# `pushbench campaign` through the executable (local executor), its file format and statistics.
+add_executable(test_campaign test_campaign.cpp)
+target_link_libraries(test_campaign PRIVATE pb_host GTest::gtest_main)
+target_compile_definitions(test_campaign PRIVATE
+  PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PB_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
+  PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_campaign pushbench joint_pd)
+if(TARGET pb_test_plugins)
+  add_dependencies(test_campaign pb_test_plugins)
+endif()
+gtest_discover_tests(test_campaign DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# The Slurm executor against a single-node cluster that the fixture starts and stops
+# (scripts/slurm-local; skipped without slurm-wlm unless PUSHBENCH_REQUIRE_SLURM=1).
+set(PB_SLURM_DIR ${CMAKE_BINARY_DIR}/slurm-local)
+add_test(NAME campaign_slurm_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local start --if-available)
+add_test(NAME campaign_slurm_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local stop)
+set_tests_properties(campaign_slurm_start PROPERTIES FIXTURES_SETUP slurm ENVIRONMENT "PUSHBENCH_SLURM_DIR=${PB_SLURM_DIR}")
+set_tests_properties(campaign_slurm_stop PROPERTIES FIXTURES_CLEANUP slurm ENVIRONMENT "PUSHBENCH_SLURM_DIR=${PB_SLURM_DIR}")
+add_executable(test_campaign_slurm test_campaign_slurm.cpp)
+target_link_libraries(test_campaign_slurm PRIVATE GTest::gtest_main)
+target_compile_definitions(test_campaign_slurm PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_campaign_slurm pushbench joint_pd)
+gtest_discover_tests(test_campaign_slurm DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED slurm
+                     ENVIRONMENT "SLURM_CONF=${PB_SLURM_DIR}/slurm.conf")

@@ -1,4 +1,7 @@
 // `pushbench run SCENARIO --controller NAME|PATH` (docs/cli.md "run").
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -6,6 +9,7 @@
 #include "crash_report.hpp"
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/plugin.hpp"
+#include "pushbench/host/run_log_files.hpp"
 #include "pushbench/host/runner.hpp"
 
 namespace pb::cli {
@@ -16,6 +20,7 @@ struct RunArgs {
   std::string scenario, controller, out;
   std::vector<std::string> sets;
   bool quiet = false;
+  double timeout = 0;  // [s] wall time; 0 = none
 };
 
 void printResult(const pb::host::RunResult& r) {
@@ -30,7 +35,8 @@ void printResult(const pb::host::RunResult& r) {
               formatOrNa(r.scenario.metrics.t0).c_str(), formatOrNa(r.scenario.metrics.t1).c_str(),
               m.window_complete ? "" : " (window not completed)", formatOrNa(m.iae).c_str(), formatOrNa(m.d_max).c_str(),
               formatOrNa(m.peak_deviation).c_str(), formatOrNa(m.settling_time).c_str(), r.clampsTotal());
-  std::printf("  log: %s/log.csv  summary: %s/summary.json\n", r.out_dir.c_str(), r.out_dir.c_str());
+  const std::string log = pb::host::runLogFile(r.out_dir).string();
+  std::printf("  log: %s  summary: %s/summary.json\n", log.empty() ? "none" : log.c_str(), r.out_dir.c_str());
 }
 
 int run(const RunArgs& a) {
@@ -44,6 +50,9 @@ int run(const RunArgs& a) {
     opt.out_dir = pb::host::defaultRunFolder(sc, plugin->name());
   }
   installCrashReport(opt.out_dir);
+  // SIGALRM's default action ends the process even inside a hanging plugin; the parent
+  // (campaign) reads the signal as "timeout".
+  if (a.timeout > 0) alarm(static_cast<unsigned>(std::ceil(a.timeout)));
   const pb::host::RunResult r = pb::host::runScenario(sc, opt);
   if (!a.quiet) printResult(r);
   if (r.outcome == pb::host::outcome::kFailed) std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
@@ -63,9 +72,12 @@ void registerRun(CLI::App& app, int& exit_code) {
                "override a scenario key by dotted path; VALUE is YAML; `controller.` keys go into the controller "
                "configuration (repeatable)");
   cmd->add_option("--out", a->out,
-                  "output folder (default runs/<scenario>-<controller>/): log.csv, summary.json, scenario.yaml, "
+                  "output folder (default runs/<scenario>-<controller>/): log.h5 (or log.csv), timing.h5, summary.json, scenario.yaml, "
                   "controller.yaml")
       ->type_name("DIR");
+  cmd->add_option("--timeout", a->timeout, "wall-clock limit [s]: the process ends with SIGALRM after it (0: none)")
+      ->type_name("SECONDS")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors");
   cmd->footer(
       "examples:\n"

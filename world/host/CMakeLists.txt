@@ -2,6 +2,8 @@
 # logs and metrics, compare/sweep, the threshold search. pb_host_core is everything that does not
 # need the ODE world (the ABI and scenario tests link only that).
 find_package(nlohmann_json 3 REQUIRED)
+# The run log's default format (Debian libhdf5-dev; the C library only).
+find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(pb_host_core STATIC
   src/plugin.cpp
   src/scenario.cpp
@@ -17,7 +19,10 @@ add_library(pb_host_core STATIC
   src/walking_metrics.cpp
   src/format.cpp
   src/csv_log.cpp
+  src/hdf5_log.cpp
   src/run_log.cpp
+  src/run_log_files.cpp
+  src/scenario_log.cpp
   src/run_record.cpp
   src/log_table.cpp
   src/log_reader.cpp
@@ -25,12 +30,18 @@ add_library(pb_host_core STATIC
   src/text_file.cpp
   src/trajectory.cpp
   src/svg_plot.cpp
-  src/threshold.cpp)
+  src/threshold.cpp
+  src/campaign_stats.cpp
+  src/sensor_model.cpp
+  src/scenario_sensors.cpp
+  src/scenario_model_mismatch.cpp
+  src/scenario_random_pushes.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)
   ${PROJECT_SOURCE_DIR}/world/sim/include)
 target_link_libraries(pb_host_core PUBLIC pushbench_abi Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_link_libraries(pb_host_core PRIVATE HDF5::HDF5)
 target_compile_definitions(pb_host_core PRIVATE
   PUSHBENCH_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}"
   PUSHBENCH_INSTALL_PLUGIN_DIR="${PUSHBENCH_INSTALL_PLUGIN_DIR}")
@@ -41,5 +52,9 @@ add_library(pb_host STATIC
   src/job_pool.cpp
   src/compare.cpp
   src/reports.cpp
-  src/walking_report.cpp)
-target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)
+  src/walking_report.cpp
+  src/campaign.cpp
+  src/campaign_exec.cpp
+  src/campaign_report.cpp
+  src/model_mismatch.cpp)
+target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads PRIVATE PkgConfig::TINYXML)

@@ -16,8 +16,12 @@
 #include "scenario_disturbances.hpp"
 #include "scenario_harness.hpp"
 #include "scenario_initial.hpp"
+#include "scenario_log.hpp"
 #include "scenario_metrics.hpp"
+#include "scenario_model_mismatch.hpp"
 #include "scenario_physics.hpp"
+#include "scenario_random_pushes.hpp"
+#include "scenario_sensors.hpp"
 #include "scenario_termination.hpp"
 
 namespace fs = std::filesystem;
@@ -82,7 +86,8 @@ Scenario parseDocument(YAML::Node& doc, const pb::config::Source& src, const std
   const Value root(doc, "", src);
   Scenario s;
   root.allowKeys({"description", "robot", "controller_config", "controller_configs", "controller", "duration", "initial",
-                  "harness", "physics", "contacts", "disturbances", "termination", "metrics"});
+                  "harness", "physics", "contacts", "disturbances", "termination", "metrics", "log", "sensors",
+                  "model_mismatch", "random_pushes"});
   s.description = root.text("description", "");
   s.robot = resolvePath(base_dir, root.required("robot").text());
   s.duration = root.number("duration", 5.0, aboveUpTo(0.0, 1e6));
@@ -107,6 +112,15 @@ Scenario parseDocument(YAML::Node& doc, const pb::config::Source& src, const std
   s.disturbances = parseDisturbances(root["disturbances"]);
   s.termination = parseTermination(root["termination"]);
   s.metrics = parseMetrics(root["metrics"], s.duration);
+  s.sensors = parseSensors(root["sensors"]);
+  s.model_mismatch = parseModelMismatch(root["model_mismatch"]);
+  for (const auto& d : parseRandomPushes(root["random_pushes"])) s.disturbances.push_back(d);
+  s.log = parseLog(root["log"]);
+  // The run folder's copy names every file absolutely, so it reruns from any folder.
+  doc["robot"] = s.robot;
+  if (doc["controller_config"].IsDefined()) doc["controller_config"] = s.controller_configs.at("default").path;
+  if (YAML::Node m = doc["controller_configs"]; m.IsDefined())
+    for (auto kv : m) kv.second = s.controller_configs.at(kv.first.Scalar()).path;
   s.effective_yaml = emit(doc);
   return s;
 }

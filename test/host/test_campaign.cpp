@@ -1,0 +1,285 @@
+// `pushbench campaign`: reproducible bytes, resume after a kill, the per-run
+// timeout, bad campaign files, and the statistics it reports.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "pushbench/host/campaign.hpp"
+#include "pushbench/host/campaign_stats.hpp"
+#include "campaign_test_util.hpp"
+
+namespace fs = std::filesystem;
+using namespace pb::host;
+using namespace pb_test;
+
+
+TEST(Campaign, SameSeedGivesTheSameCsvBytes) {
+  const fs::path d = scratch("repro");
+  const auto a = write(d, "a.yaml", campaignText(d / "out_a"));
+  const auto b = write(d, "b.yaml", campaignText(d / "out_b"));
+  std::string log;
+  ASSERT_EQ(run({"campaign", a.string(), "-j", "2"}, &log), 0) << log;
+  ASSERT_EQ(run({"campaign", b.string(), "-j", "1"}, &log), 0) << log;
+  const std::string ca = slurp(d / "out_a" / "campaign.csv");
+  EXPECT_EQ(std::count(ca.begin(), ca.end(), '\n'), 1 + 6 * 2);
+  EXPECT_EQ(ca, slurp(d / "out_b" / "campaign.csv"));
+  // A different seed draws different samples: the bytes must differ (the test can fail).
+  std::string other = campaignText(d / "out_c");
+  other.replace(other.find("seed: 11"), 8, "seed: 12");
+  const auto c = write(d, "c.yaml", other);
+  ASSERT_EQ(run({"campaign", c.string()}, &log), 0) << log;
+  EXPECT_NE(ca, slurp(d / "out_c" / "campaign.csv"));
+  // The second controller's override reached its runs: its hashes differ from the first's.
+  const Campaign plan = planCampaign(loadCampaign(a.string()));
+  ASSERT_EQ(plan.runs.size(), 12u);
+  EXPECT_NE(plan.runs[0].hash, plan.runs[1].hash);
+  for (const auto& r : plan.runs) EXPECT_TRUE(r.reused) << r.dir;
+}
+
+TEST(Campaign, ResumeAfterKillRunsOnlyTheMissingRuns) {
+  const fs::path d = scratch("resume");
+  const auto f = write(d, "c.yaml", campaignText(d / "out", "executor: {jobs: 1}\n"));
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, STDERR_FILENO);
+    dup2(null, STDOUT_FILENO);
+    execl(kExe.c_str(), "pushbench", "campaign", f.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill the campaign once 3 of its 12 runs are finished.
+  auto finished = [&] {
+    std::size_t n = 0;
+    if (fs::exists(d / "out" / "runs"))
+      for (const auto& e : fs::recursive_directory_iterator(d / "out" / "runs")) n += e.path().filename() == "exit_status";
+    return n;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  while (finished() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // an orphaned child run ends by itself
+  const std::size_t before = finished();
+  ASSERT_GE(before, 3u);
+  ASSERT_LT(before, 12u);
+  EXPECT_FALSE(fs::exists(d / "out" / "campaign.csv"));
+  std::string log;
+  ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
+  EXPECT_NE(log.find("12 runs, " + std::to_string(12 - before) + " to run"), std::string::npos) << log;
+  EXPECT_NE(log.find(std::to_string(before) + " runs already finished"), std::string::npos) << log;
+  // The resumed campaign's table is the one an uninterrupted campaign writes.
+  const auto g = write(d, "g.yaml", campaignText(d / "clean"));
+  ASSERT_EQ(run({"campaign", g.string()}, &log), 0) << log;
+  EXPECT_EQ(slurp(d / "out" / "campaign.csv"), slurp(d / "clean" / "campaign.csv"));
+}
+
+TEST(Campaign, ChangedCampaignRemovesStaleRunsAndNeverReadsThem) {
+  const fs::path d = scratch("stale");
+  const auto f = write(d, "c.yaml", campaignText(d / "out"));
+  std::string log;
+  ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
+  std::string changed = campaignText(d / "out");
+  changed.replace(changed.find("values: [0.5, 1.0]"), 18, "values: [0.5, 0.8]");
+  write(d, "c.yaml", changed);
+  ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
+  EXPECT_NE(log.find("12 runs, 6 to run"), std::string::npos) << log;
+  EXPECT_NE(log.find("6 stale run folders removed"), std::string::npos) << log;
+  const std::string csv = slurp(d / "out" / "campaign.csv");
+  EXPECT_NE(csv.find(",0.8,"), std::string::npos);
+  EXPECT_EQ(csv.find(",1.0,"), std::string::npos);
+  std::size_t folders = 0;
+  for (const auto& e : fs::directory_iterator(d / "out" / "runs" / "joint_pd")) folders += e.is_directory();
+  EXPECT_EQ(folders, 6u);
+}
+
+TEST(Campaign, HangingPluginIsStoppedByTheTimeoutAndRecorded) {
+  const fs::path d = scratch("timeout");
+  const std::string text = "scenario: " + kSrc + "/scenarios/draco2_hang.yaml\nset: {duration: 0.5}\n"
+                           "controllers:\n  - {plugin: " PB_TEST_PLUGIN_DIR "/pbtest_hang.so}\n  - {plugin: joint_pd}\n"
+                           "timeout: 1\nout: " + (d / "out").string() + "\n";
+  const auto f = write(d, "c.yaml", text);
+  std::string log;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(run({"campaign", f.string()}, &log), 1) << log;
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(30));
+  const std::string csv = slurp(d / "out" / "campaign.csv");
+  EXPECT_NE(csv.find(",pbtest_hang,,,timeout,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",joint_pd,,,completed,"), std::string::npos) << csv;
+}
+
+TEST(Campaign, BadFilesNameTheFileLineAndKey) {
+  const fs::path d = scratch("bad");
+  auto expectError = [&](const std::string& text, const std::string& what) {
+    const auto f = write(d, "bad.yaml", text);
+    try {
+      planCampaign(loadCampaign(f.string()));
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  };
+  const std::string head = "scenario: " + kSrc + "/scenarios/draco2_hang.yaml\ncontrollers: [joint_pd]\n";
+  expectError(head + "grid:\n  - {key: physics.friction, valus: [1]}\n", "bad.yaml:4: grid.0.valus: unknown key");
+  expectError(head + "random: {samples: 0, axes: [{key: a, uniform: [0, 1]}]}\n", "random.samples: must be in [1,");
+  expectError(head + "grid:\n  - {key: physics.friction, values: [-1]}\n", "physics.friction: must be >= 0");
+  expectError(head + "keep: everything\n", "bad.yaml:3: keep: must be summary or log");
+  expectError(head + "repetitions: 3\n", "repetitions: more than one repetition needs keys");
+  expectError("scenario: x.yaml\ncontrollers: [joint_pd, joint_pd]\n", "controllers.1.label: 'joint_pd' given twice");
+  expectError(head + "grid:\n  - {key: physics.friction, values: [1, 1]}\n", "run the same scenario");
+}
+
+TEST(CampaignStats, WilsonIntervalMatchesPublishedValues) {
+  // Newcombe (1998), Statistics in Medicine 17, table I: 81/263 -> [0.2553, 0.3662]; 0/10 -> [0, 0.2775].
+  auto [lo, hi] = wilsonInterval(81, 263);
+  EXPECT_NEAR(lo, 0.2553, 1e-4);
+  EXPECT_NEAR(hi, 0.3662, 1e-4);
+  std::tie(lo, hi) = wilsonInterval(0, 10);
+  EXPECT_DOUBLE_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 0.2775, 1e-4);
+  // Symmetric: k/n and (n-k)/n mirror each other.
+  const auto a = wilsonInterval(3, 17), b = wilsonInterval(14, 17);
+  EXPECT_NEAR(a.first, 1 - b.second, 1e-12);
+  EXPECT_NEAR(a.second, 1 - b.first, 1e-12);
+}
+
+TEST(CampaignStats, SignTestIsTheExactBinomialTail) {
+  EXPECT_DOUBLE_EQ(signTestP(0, 0), 1.0);
+  EXPECT_NEAR(signTestP(10, 0), 2.0 / 1024.0, 1e-15);
+  EXPECT_NEAR(signTestP(2, 8), 2 * (1 + 10 + 45) / 1024.0, 1e-12);
+  EXPECT_DOUBLE_EQ(signTestP(5, 5), 1.0);
+  EXPECT_DOUBLE_EQ(signTestP(2, 8), signTestP(8, 2));
+}
+
+TEST(CampaignStats, BootstrapRatioCoversTheTrueRatioAndIsSeeded) {
+  std::vector<double> a, b;
+  for (int i = 0; i < 200; ++i) {
+    a.push_back(1.0 + 0.01 * i);
+    b.push_back(0.8 * a.back() * (1 + 0.05 * std::sin(i)));
+  }
+  const RatioInterval r = bootstrapRatio(a, b, 2000, 3);
+  EXPECT_EQ(r.pairs, 200);
+  EXPECT_LT(r.lo, r.ratio);
+  EXPECT_GT(r.hi, r.ratio);
+  EXPECT_NEAR(r.ratio, 0.8, 0.01);
+  EXPECT_LT(r.hi - r.lo, 0.02);
+  const RatioInterval again = bootstrapRatio(a, b, 2000, 3);
+  EXPECT_EQ(r.lo, again.lo);
+  EXPECT_EQ(r.hi, again.hi);
+  // Ratio of b/a is the inverse of a/b.
+  EXPECT_NEAR(bootstrapRatio(b, a, 10, 3).ratio, 1 / r.ratio, 1e-12);
+}
+
+TEST(Campaign, StableHashIsFnv1a) {
+  // FNV-1a 64 reference values: "" and "a".
+  EXPECT_EQ(stableHash(""), "cbf29ce484222325");
+  EXPECT_EQ(stableHash("a"), "af63dc4c8601ec8c");
+}
+
+#include "pushbench/host/model_mismatch.hpp"
+#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/sensor_model.hpp"
+#include "pushbench/host/text_file.hpp"
+#include "pushbench/world/world.hpp"
+
+TEST(SensorModel, DelayQuantisationAndNoiseLevel) {
+  constexpr std::size_t nj = 2;
+  SensorSettings s;
+  s.delay_ticks = 3;
+  s.encoder_resolution = 0.01;
+  SensorModel m(s, nj);
+  double q[nj], qd[nj] = {0, 0};
+  pb_state truth{};
+  truth.struct_size = sizeof truth;
+  truth.num_joints = nj;
+  truth.q = q;
+  truth.qd = qd;
+  truth.base_orientation[0] = 1;
+  for (long k = 0; k < 10; ++k) {
+    q[0] = 0.1 * k + 0.003;  // rounds to 0.1 k
+    q[1] = -0.2;
+    const pb_state& seen = m.measure(truth, k);
+    const long from = std::max(0L, k - 3);
+    EXPECT_NEAR(seen.q[0], 0.1 * from, 1e-12) << k;
+    EXPECT_NEAR(std::remainder(seen.q[1], 0.01), 0.0, 1e-12);
+  }
+  // Noise: sample standard deviation of the error over many ticks, and the same seed, same draws.
+  SensorSettings n;
+  n.seed = 7;
+  n.q_std = 0.002;
+  n.base_angular_velocity_std = 0.5;
+  SensorModel a(n, nj), b(n, nj);
+  q[0] = q[1] = 0;
+  double sum = 0, sum2 = 0, w2 = 0;
+  const long N = 20000;
+  for (long k = 0; k < N; ++k) {
+    const double e = a.measure(truth, k).q[0];
+    EXPECT_EQ(e, b.measure(truth, k).q[0]);
+    sum += e;
+    sum2 += e * e;
+    w2 += std::pow(a.measure(truth, k).base_angular_velocity[2], 2);
+  }
+  EXPECT_NEAR(sum / N, 0.0, 4 * 0.002 / std::sqrt(double(N)));
+  EXPECT_NEAR(std::sqrt(sum2 / N), 0.002, 0.002 * 0.03);
+  EXPECT_NEAR(std::sqrt(w2 / N), 0.5, 0.5 * 0.03);
+  // Without settings the truth itself is handed on.
+  SensorModel off(SensorSettings{}, nj);
+  EXPECT_EQ(&off.measure(truth, 0), &truth);
+}
+
+TEST(ModelMismatch, PayloadAndMassScaleReachTheWorldNotTheNominalUrdf) {
+  const std::string urdf = kSrc + "/robots/draco2/draco2.urdf";
+  ModelMismatchSettings m;
+  m.links.push_back({"Torso", 1.2, Eigen::Vector3d(0.02, 0, 0), 1.0});
+  m.payloads.push_back({"Torso", 2.0, Eigen::Vector3d(0, 0, 0.2)});
+  const fs::path d = scratch("mismatch");
+  std::ofstream(d / "robot.urdf") << perturbUrdf(readTextFile(urdf), kSrc + "/robots/draco2", m, "test");
+  pb::world::PhysicsSettings physics;
+  pb::world::HarnessSettings harness;
+  pb::world::World nominal(urdf, physics, harness), perturbed((d / "robot.urdf").string(), physics, harness);
+  // Torso 9.67 kg in the URDF: +20 % is +1.934 kg, and the payload 2 kg.
+  EXPECT_NEAR(perturbed.totalMass() - nominal.totalMass(), 0.2 * 9.67 + 2.0, 1e-9);
+  // An unknown link is an error naming the key.
+  ModelMismatchSettings bad;
+  bad.links.push_back({"Tail", 2.0, Eigen::Vector3d::Zero(), 1.0});
+  try {
+    perturbUrdf(readTextFile(urdf), "", bad, "f.yaml");
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("f.yaml: model_mismatch.links.Tail: no link 'Tail'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RandomPushes, SeededAndAppendedToTheTimeline) {
+  const std::string base = kSrc + "/scenarios/draco2_push_stand.yaml";
+  const std::string rp = "random_pushes={count: 4, seed: 9, links: [Torso], magnitude: [10, 20], start: [11, 12], duration: [0.1, 0.2]}";
+  const Scenario a = loadScenario(base, {rp}), b = loadScenario(base, {rp});
+  ASSERT_EQ(a.disturbances.size(), 5u);
+  for (std::size_t i = 1; i < 5; ++i) {
+    EXPECT_EQ(a.disturbances[i].force, b.disturbances[i].force);
+    const double f = a.disturbances[i].force.norm();
+    EXPECT_GE(f, 10.0);
+    EXPECT_LE(f, 20.0);
+    EXPECT_GE(a.disturbances[i].start, 11.0);
+    EXPECT_LT(a.disturbances[i].start, 12.0);
+  }
+  std::string other = rp;
+  other.replace(other.find("seed: 9"), 7, "seed: 8");
+  EXPECT_NE(loadScenario(base, {other}).disturbances[1].force, a.disturbances[1].force);
+  try {
+    loadScenario(base, {"random_pushes={count: 1, links: [Torso], magnitude: [10, 5], start: [1, 2], duration: [1, 2]}"});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("random_pushes.magnitude"), std::string::npos) << e.what();
+  }
+}
