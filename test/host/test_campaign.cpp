@@ -237,7 +237,7 @@ TEST(SensorModel, DelayQuantisationAndNoiseLevel) {
   EXPECT_EQ(&off.measure(truth, 0), &truth);
 }
 
-TEST(ModelMismatch, PayloadAndMassScaleReachTheWorldNotTheNominalUrdf) {
+TEST(ModelMismatch, PayloadAndMassScaleReachTheWorldUrdf) {
   const std::string urdf = kSrc + "/robots/draco2/draco2.urdf";
   ModelMismatchSettings m;
   m.links.push_back({"Torso", 1.2, Eigen::Vector3d(0.02, 0, 0), 1.0});

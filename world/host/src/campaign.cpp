@@ -19,6 +19,7 @@
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/scenario.hpp"
 #include "pushbench/host/text_file.hpp"
+#include "pushbench/host/counter_random.hpp"
 #include "yaml_fields.hpp"
 
 namespace fs = std::filesystem;
@@ -116,18 +117,9 @@ CampaignAxis parseAxis(const Where& w, const YAML::Node& n, const std::string& k
   return a;
 }
 
-// splitmix64: a counter-based generator, so draw i of axis k does not depend
-// on how many samples the campaign has (growing `samples` keeps the old ones).
-uint64_t mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
+// Draw i of axis k is keyed by (seed, draw, axis, component): growing `samples` keeps the old ones.
 double uniform01(uint64_t seed, uint64_t draw, uint64_t axis, uint64_t component) {
-  const uint64_t h = mix(mix(mix(mix(seed) ^ draw) ^ axis) ^ component);
-  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
+  return uniformAt(seed, draw, axis, component);
 }
 
 std::string drawValue(const CampaignAxis& a, uint64_t seed, uint64_t draw, uint64_t axis) {

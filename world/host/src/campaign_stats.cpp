@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pushbench/host/counter_random.hpp"
+
 namespace pb::host {
 
 std::pair<double, double> wilsonInterval(long k, long n, double z) {
@@ -36,13 +38,8 @@ RatioInterval bootstrapRatio(const std::vector<double>& a, const std::vector<dou
   for (double l : logs) sum += l;
   r.ratio = std::exp(sum / static_cast<double>(logs.size()));
   // splitmix64 indices: the interval is a function of the inputs and the seed alone.
-  uint64_t x = seed;
-  auto next = [&x] {
-    uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  };
+  uint64_t counter = 0;
+  auto next = [&] { return mix64(mix64(seed) ^ counter++); };
   std::vector<double> means(static_cast<std::size_t>(draws));
   for (auto& m : means) {
     double s = 0;

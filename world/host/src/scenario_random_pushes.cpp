@@ -4,23 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pushbench/host/counter_random.hpp"
 #include "scenario_random_pushes.hpp"
 
 namespace pb::host {
 
 namespace {
 
-uint64_t mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 // Uniform in [0, 1), a function of (seed, push, field) alone.
-double u01(uint64_t seed, uint64_t push, uint64_t field) {
-  return static_cast<double>(mix(mix(mix(seed) ^ push) ^ field) >> 11) * (1.0 / 9007199254740992.0);
-}
+double u01(uint64_t seed, uint64_t push, uint64_t field) { return uniformAt(seed, push, field); }
 
 }  // namespace
 

@@ -4,18 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pushbench/host/counter_random.hpp"
 #include "pushbench/host/run_log.hpp"
 
 namespace pb::host {
 
 namespace {
 
-uint64_t mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 // Channels of the noise stream: one per measured component.
 enum : uint64_t { kPos = 0, kRot = 3, kVel = 6, kAngVel = 9, kJoints = 12 };
@@ -45,9 +40,9 @@ SensorModel::SensorModel(const SensorSettings& settings, std::size_t nj) : s_(se
 // (Box-Muller on two counter-based uniforms): no generator state, so the same
 // seed gives the same noise whatever else the run does.
 double SensorModel::gauss(long tick, uint64_t channel) const {
-  const uint64_t base = mix(mix(s_.seed) ^ static_cast<uint64_t>(tick)) ^ (channel * 0x632be59bd9b4e019ULL);
-  const double u1 = (static_cast<double>(mix(base) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  const double u2 = static_cast<double>(mix(base ^ 0xda942042e4dd58b5ULL) >> 11) * (1.0 / 9007199254740992.0);
+  const uint64_t base = mix64(mix64(s_.seed) ^ static_cast<uint64_t>(tick)) ^ (channel * 0x632be59bd9b4e019ULL);
+  const double u1 = unitInterval(mix64(base)) + 0.5 / 9007199254740992.0;  // (0, 1): log(u1) finite
+  const double u2 = unitInterval(mix64(base ^ 0xda942042e4dd58b5ULL));
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
