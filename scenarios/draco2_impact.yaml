@@ -5,8 +5,9 @@
 description: Draco2 - stand, -700 N lateral impact on the Torso for 0.01 s at t = 10 s (paper 4.1.3)
 robot: ../robots/draco2/draco2.urdf
 # The `paper` configuration (docs/wblc.md); the `stiff` one:
-#   --set controller_config=../robots/draco2/wblc.yaml
+#   --set controller_config=../robots/draco2/wblc.yaml --set controller_configs.wblc_adaptive=../robots/draco2/wblc_adaptive.yaml
 controller_config: ../robots/draco2/paper/wblc.yaml
+controller_configs: {wblc_adaptive: ../robots/draco2/paper/wblc_adaptive.yaml}   # wblc.yaml + the adaptation section
 controller:
   reference:
     com:

@@ -4,6 +4,7 @@
 description: Draco2 wblc_fixed - stand, -5 N lateral push on the Torso in [10, 15] s
 robot: ../robots/draco2/draco2.urdf
 controller_config: ../robots/draco2/wblc.yaml
+controller_configs: {wblc_adaptive: ../robots/draco2/wblc_adaptive.yaml}   # wblc.yaml + the adaptation section
 controller:
   reference:
     com:

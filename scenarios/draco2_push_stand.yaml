@@ -6,8 +6,9 @@
 description: Draco2 - stand, -12 N lateral push on the Torso in [10, 15] s (paper 4.1.1)
 robot: ../robots/draco2/draco2.urdf
 # The `paper` configuration (docs/wblc.md); the `stiff` one:
-#   --set controller_config=../robots/draco2/wblc.yaml
+#   --set controller_config=../robots/draco2/wblc.yaml --set controller_configs.wblc_adaptive=../robots/draco2/wblc_adaptive.yaml
 controller_config: ../robots/draco2/paper/wblc.yaml
+controller_configs: {wblc_adaptive: ../robots/draco2/paper/wblc_adaptive.yaml}   # wblc.yaml + the adaptation section
 controller:
   reference:
     com:

@@ -8,6 +8,7 @@
 description: Draco2 wblc_fixed - release at 6 s, stand up to CoM 0.70 m, hold 31 s
 robot: ../robots/draco2/draco2.urdf
 controller_config: ../robots/draco2/wblc.yaml
+controller_configs: {wblc_adaptive: ../robots/draco2/wblc_adaptive.yaml}   # wblc.yaml + the adaptation section
 controller:
   reference:
     com:

@@ -5,6 +5,7 @@
 description: Draco2 wblc_fixed - CoM sinusoid 0.03 m, 0.5 Hz, lateral, 22 s
 robot: ../robots/draco2/draco2.urdf
 controller_config: ../robots/draco2/wblc.yaml
+controller_configs: {wblc_adaptive: ../robots/draco2/wblc_adaptive.yaml}   # wblc.yaml + the adaptation section
 controller:
   reference:
     com:

@@ -15,4 +15,4 @@ add_library(pb_adaptation STATIC
 target_include_directories(pb_adaptation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pb_adaptation PUBLIC pb_model Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(pb_adaptation PUBLIC pb_model Eigen3::Eigen PRIVATE pushbench_abi yaml-cpp)

@@ -15,7 +15,7 @@ add_library(pb_locomotion STATIC
 target_include_directories(pb_locomotion PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pb_locomotion PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(pb_locomotion PUBLIC Eigen3::Eigen PRIVATE pushbench_abi yaml-cpp)
 
 # Prints the plan of a `walking:` configuration (docs/locomotion.md, "Example").
 add_executable(pb_walking_plan tools/walking_plan.cpp)

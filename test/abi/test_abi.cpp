@@ -208,7 +208,7 @@ TEST(JointPd, BadConfigIsAOneLineCreateError) {
       {"kp: {a: 1, zz: 2}\n", "cfg.yaml: kp.zz: no joint 'zz' in the robot"},
       {"kp: -1\n", "cfg.yaml: kp: must be >= 0"},
       {"kd: {b: [1]}\n", "cfg.yaml: kd.b: must be a number"},
-      {"kp: [1, 2\n", "cfg.yaml: line "},
+      {"kp: [1, 2\n", "cfg.yaml:2: invalid YAML: "},
   };
   for (const auto& [cfg, msg] : cases) {
     FakeRobot r(cfg);

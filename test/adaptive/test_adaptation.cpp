@@ -675,15 +675,15 @@ TEST(AdaptationConfig, RejectsBadInputWithOneLineMessages) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key");
+  EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key (allowed: clamp_inside_sqrt, damping_ratio, disturbance_frame, disturbance_offset, eps_d_bounds, eps_p_bounds, estimate_filter_window, eta, eta_tau, gate_condition1, gate_condition2, law, sigma_a, stiffness_length, wn_squared, xi, xi_tau, z_filter_window, z_terms, zero_eps_d_joints)");
   EXPECT_EQ(msg("eps_p_bounds: [3, 1]"), "cfg.yaml: adaptation.eps_p_bounds: min > max");
-  EXPECT_EQ(msg("eps_d_bounds: 3"), "cfg.yaml: adaptation.eps_d_bounds: expected [min, max]");
-  EXPECT_EQ(msg("damping_ratio: -1"), "cfg.yaml: adaptation.damping_ratio: must be > 0");
-  EXPECT_EQ(msg("xi: .nan"), "cfg.yaml: adaptation.xi: must be finite");
-  EXPECT_EQ(msg("z_terms: maybe"), "cfg.yaml: adaptation.z_terms: expected a boolean (true/false/on/off)");
-  EXPECT_EQ(msg("[1, 2]"), "cfg.yaml: adaptation.: expected a map");
-  EXPECT_EQ(msg("law: sideways"), "cfg.yaml: adaptation.law: expected paper, invariant, coupling or stiffness");
-  EXPECT_EQ(msg("stiffness_length: 0"), "cfg.yaml: adaptation.stiffness_length: must be > 0");
+  EXPECT_EQ(msg("eps_d_bounds: 3"), "cfg.yaml: adaptation.eps_d_bounds: must be a list of 2 numbers, got '3'");
+  EXPECT_EQ(msg("damping_ratio: -1"), "cfg.yaml: adaptation.damping_ratio: must be > 0, got -1");
+  EXPECT_EQ(msg("xi: .nan"), "cfg.yaml: adaptation.xi: must be a number, got NaN");
+  EXPECT_EQ(msg("z_terms: maybe"), "cfg.yaml: adaptation.z_terms: must be true or false, got 'maybe'");
+  EXPECT_EQ(msg("[1, 2]"), "cfg.yaml: adaptation: must be a map, got a list");
+  EXPECT_EQ(msg("law: sideways"), "cfg.yaml: adaptation.law: must be paper, invariant, coupling or stiffness, got 'sideways'");
+  EXPECT_EQ(msg("stiffness_length: 0"), "cfg.yaml: adaptation.stiffness_length: must be > 0, got 0");
   const model::Model m = tinyModel();
   Config c;
   c.disturbance_frame = "nope";

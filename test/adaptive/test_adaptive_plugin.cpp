@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include <pushbench/sdk/config.hpp>
+
 #include "alloc_counter.hpp"
 
 namespace {
@@ -37,6 +39,9 @@ std::string readFile(const std::string& p) {
   s << f.rdbuf();
   return s.str();
 }
+
+// A configuration file as the host hands it to create(): over its `base:`, re-emitted.
+std::string composedConfig(const std::string& path) { return pb::config::emit(pb::config::loadComposed(path)); }
 
 struct Plugin {
   void* handle = nullptr;
@@ -68,8 +73,8 @@ struct WorldRun {
   Eigen::Vector3d push{0, -20.0, 0};  // on the Torso from 0.35 s
   std::vector<double> base;            // world base position and orientation (w, x, y, z) of every tick
 
-  // `config` names robots/draco2/<config>.yaml; `config_text`, if given,
-  // replaces that file's text (the path still resolves `base:`).
+  // `config` names robots/draco2/<config>.yaml, composed as the host does;
+  // `config_text`, if given, replaces that document.
   WorldRun(const pb_controller_api* a, const std::string& config, const std::string& urdf = kUrdf,
            const std::string& config_text = "", const Eigen::Vector3d& push_force = Eigen::Vector3d(0, -20.0, 0))
       : api(a), push(push_force) {
@@ -96,7 +101,7 @@ struct WorldRun {
 
     const std::string config_path = kSrc + "/robots/draco2/" + config + ".yaml";
     const pbtest::AbiCreateInfo create_info(readFile(urdf), urdf, joint_names, contacts,
-                                            config_text.empty() ? readFile(config_path) : config_text, config_path);
+                                            config_text.empty() ? composedConfig(config_path) : config_text, config_path);
     char err[512] = "";
     ctrl = api->create(create_info.get(), err, sizeof err);
     if (!ctrl) throw std::runtime_error(std::string("create: ") + err);
@@ -315,11 +320,11 @@ TEST(AdaptivePlugin, ZTermsOffRetunesOnly) {
   // The third configuration: z = 0, so only (35)'s re-tuning to zeta^d remains:
   // kd_h = 3 sqrt(kp + kp_h) - kd = 3 sqrt(250) - 20 (joint kd 20) on the knees.
   Plugin pa("wblc_adaptive");
-  std::string cfg = readFile(kSrc + "/robots/draco2/wblc_adaptive.yaml");
+  std::string cfg = composedConfig(kSrc + "/robots/draco2/wblc_adaptive.yaml");
   const auto at = cfg.find("z_terms: on");
   ASSERT_NE(at, std::string::npos);
   cfg.replace(at, 11, "z_terms: off");
-  const std::string path = kSrc + "/robots/draco2/wblc_adaptive.yaml";  // for resolving `base:`
+  const std::string path = kSrc + "/robots/draco2/wblc_adaptive.yaml";  // named in messages
   pb::world::PhysicsSettings ph;
   pb::world::World w(kUrdf, ph, pb::world::HarnessSettings{});
   std::vector<std::string> jn = w.jointNames();
@@ -362,28 +367,27 @@ TEST(AdaptivePlugin, ZTermsOffRetunesOnly) {
   bad.replace(bad.find("xi: 100"), 7, "xi: -3");
   const pbtest::AbiCreateInfo bad_info(readFile(kUrdf), kUrdf, jn, {}, bad, path);
   EXPECT_EQ(pa.api->create(bad_info.get(), err, sizeof err), nullptr);
-  EXPECT_STREQ(err, (path + ": adaptation.xi: must be >= 0").c_str());
+  EXPECT_STREQ(err, (path + ": adaptation.xi: must be >= 0, got -3").c_str());
 }
 
-// Given a plain WBLC config (as `pushbench compare` passes the same one to
-// every controller), the plugin takes the robot's adaptation section from
-// wblc_adaptive.yaml beside it: here the ankle eps_d mask. Without that mask
-// Draco2 falls during the CoM move (measured; docs/adaptation.md).
-TEST(AdaptivePlugin, PlainWblcConfigUsesTheSiblingAdaptationSection) {
+// A plain WBLC config carries no adaptation section: the plugin takes the
+// defaults and opens no other file, so the ankles are not masked (the Draco2
+// scenarios name wblc_adaptive.yaml for this plugin; docs/adaptation.md).
+TEST(AdaptivePlugin, PlainWblcConfigGetsTheDefaultAdaptation) {
   Plugin pa("wblc_adaptive");
   WorldRun r(pa.api, "wblc");
   for (int k = 0; k < 5; ++k) r.tick();
-  EXPECT_EQ(r.channel("adapt.ed.lAnkle"), 0.0);
-  EXPECT_EQ(r.channel("adapt.ed.rAnkle"), 0.0);
+  EXPECT_NE(r.channel("adapt.ed.lAnkle"), 0.0);
+  EXPECT_NE(r.channel("adapt.ed.rAnkle"), 0.0);
   EXPECT_NEAR(r.channel("adapt.ed.lKnee"), 3.0 * std::sqrt(250.0) - 30.0 + r.channel("adapt.zd.lKnee"), 1e-9);
 }
 
-// The two named configurations reach the law: the `paper` one (xi 200, its own
-// wblc_adaptive.yaml beside paper/wblc.yaml) and the `stiff` one (xi 100). With the
+// The two named configurations reach the law: the `paper` one (xi 200,
+// paper/wblc_adaptive.yaml) and the `stiff` one (xi 100, wblc_adaptive.yaml). With the
 // torque side's gains equal to the force side's, z_d = xi dt z_p at every joint.
 TEST(AdaptivePlugin, PaperAndStiffConfigurationsCarryTheirXi) {
   Plugin pa("wblc_adaptive");
-  for (const auto& [config, xi] : {std::pair<std::string, double>{"paper/wblc", 200.0}, {"wblc", 100.0}}) {
+  for (const auto& [config, xi] : {std::pair<std::string, double>{"paper/wblc_adaptive", 200.0}, {"wblc_adaptive", 100.0}}) {
     WorldRun r(pa.api, config);
     for (int k = 0; k < 5; ++k) r.tick();
     const double zp = r.channel("adapt.zp.lKnee");
@@ -397,12 +401,12 @@ TEST(AdaptivePlugin, PaperAndStiffConfigurationsCarryTheirXi) {
 
 namespace {
 
-// robots/draco2/wblc_adaptive.yaml with `law:` appended to its adaptation
-// section (the file's last section).
+// robots/draco2/wblc_adaptive.yaml, composed, with `adaptation.law` set.
 std::string adaptiveConfigWithLaw(const std::string& law) {
-  std::string cfg = readFile(kSrc + "/robots/draco2/wblc_adaptive.yaml");
-  if (cfg.find("\nadaptation:") == std::string::npos) throw std::runtime_error("wblc_adaptive.yaml: no adaptation section");
-  return cfg + "  law: " + law + "\n";
+  YAML::Node cfg = pb::config::loadComposed(kSrc + "/robots/draco2/wblc_adaptive.yaml");
+  if (!cfg["adaptation"].IsMap()) throw std::runtime_error("wblc_adaptive.yaml: no adaptation section");
+  cfg["adaptation"]["law"] = law;
+  return pb::config::emit(cfg);
 }
 
 // max_k |a_k - b_k| / max_k |a_k| of two series (sign applies to b).

@@ -84,18 +84,18 @@ TEST(LocomotionConfig, AbsentSectionGivesDefaults) {
 }
 
 TEST(LocomotionConfig, BadInputIsOneLineNamingFileLineAndKey) {
-  EXPECT_EQ(errorOf("walking:\n  stepz: 3\n"), "walk.yaml: line 2: walking.stepz: unknown key");
-  EXPECT_EQ(errorOf("walking:\n  alpha: 1.5\n"), "walk.yaml: line 2: walking.alpha: value 1.5 outside [0.05, 0.95]");
-  EXPECT_EQ(errorOf("walking:\n  steps: 2.5\n"), "walk.yaml: line 2: walking.steps: expected an integer");
-  EXPECT_EQ(errorOf("walking:\n  t_ss: fast\n"), "walk.yaml: line 2: walking.t_ss: expected a number, got 'fast'");
+  EXPECT_EQ(errorOf("walking:\n  stepz: 3\n"), "walk.yaml:2: walking.stepz: unknown key (allowed: alpha, com_height, com_restart, dcm_velocity_filter, first_side, initial_transfer, nominal_cap, replan_from, settle, square_up, stand_time, start_time, steps, stride, swing_height, t_ds, t_ss, touchdown_after, touchdown_extension, touchdown_tolerance, weights, width, yaw)");
+  EXPECT_EQ(errorOf("walking:\n  alpha: 1.5\n"), "walk.yaml:2: walking.alpha: must be <= 0.95, got 1.5");
+  EXPECT_EQ(errorOf("walking:\n  steps: 2.5\n"), "walk.yaml:2: walking.steps: must be an integer, got '2.5'");
+  EXPECT_EQ(errorOf("walking:\n  t_ss: fast\n"), "walk.yaml:2: walking.t_ss: must be a number, got 'fast'");
   EXPECT_EQ(errorOf("walking:\n  first_side: up\n"),
-            "walk.yaml: line 2: walking.first_side: 'up' is not one of left | right");
-  EXPECT_EQ(errorOf("walking:\n  weights: {foot: 3}\n"), "walk.yaml: line 2: walking.weights.foot: unknown key");
-  EXPECT_EQ(errorOf("walking:\n  t_ds: .nan\n"), "walk.yaml: line 2: walking.t_ds: not a finite number");
+            "walk.yaml:2: walking.first_side: must be left or right, got 'up'");
+  EXPECT_EQ(errorOf("walking:\n  weights: {foot: 3}\n"), "walk.yaml:2: walking.weights.foot: unknown key (allowed: contact_stance, contact_swing, foot_stance, foot_swing)");
+  EXPECT_EQ(errorOf("walking:\n  t_ds: .nan\n"), "walk.yaml:2: walking.t_ds: must be a number, got NaN");
   EXPECT_EQ(errorOf("walking:\n  start_time: 0.5\n  stand_time: 1.0\n"),
-            "walk.yaml: line 3: walking.stand_time: must not exceed start_time");
-  EXPECT_EQ(errorOf("walking: 3\n"), "walk.yaml: line 1: walking: expected a map");
+            "walk.yaml:3: walking.stand_time: must not exceed start_time");
+  EXPECT_EQ(errorOf("walking: 3\n"), "walk.yaml:1: walking: must be a map, got '3'");
   const std::string syntax = errorOf("walking: [\n");
-  EXPECT_EQ(syntax.rfind("walk.yaml: line ", 0), 0u) << syntax;
+  EXPECT_EQ(syntax.rfind("walk.yaml:2: invalid YAML: ", 0), 0u) << syntax;
   EXPECT_EQ(syntax.find('\n'), std::string::npos);
 }

@@ -125,7 +125,7 @@ TEST(Scenario, OutOfRangeValues) {
                 "scenarios/x.yaml:2: initial.base_orientation: must be a unit quaternion (w, x, y, z), norm is 1.414", 0),
             0u);
   EXPECT_EQ(errorOf("robot: r.urdf\ndisturbances:\n  - {link: T, duration: 1, shape: ramp, ramp: 0.6}\n"),
-            "scenarios/x.yaml:3: disturbances.0.ramp: must be <= duration / 2 (0.5), got 0.59999999999999998");
+            "scenarios/x.yaml:3: disturbances.0.ramp: must be <= duration / 2 (0.5), got 0.6");
   EXPECT_EQ(errorOf("robot: r.urdf\nmetrics: {window: [3, 2]}\n"), "scenarios/x.yaml:2: metrics.window: must have t1 > t0, got [3, 2]");
   EXPECT_EQ(errorOf("robot: r.urdf\ninitial: {q: {a: .nan}}\n"), "scenarios/x.yaml:2: initial.q.a: must be a number, got NaN");
 }

@@ -70,37 +70,37 @@ TEST(WblcConfig, Eq4HasNoTaskFeedbackByDefault) {
   EXPECT_EQ(c.tasks[0].kp, (Eigen::Matrix<double, 6, 1>::Zero()));
   // Gains without the switch would do nothing: refused, not ignored.
   EXPECT_EQ(errorOf("tasks: [{name: c, type: com, kp: 10}]\ncontacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0].kp: task gains act only with ik.task_feedback: true (eq. 4 has no task feedback)");
+            "x.yaml: tasks.0.kp: task gains act only with ik.task_feedback: true (eq. 4 has no task feedback)");
   EXPECT_TRUE(parseConfig(kMinimal, "x.yaml").task_feedback);
 }
 
 TEST(WblcConfig, ErrorsNameFileKeyAndProblem) {
-  EXPECT_EQ(errorOf(std::string(kMinimal) + "bogus: 1\n"), "x.yaml: bogus: unknown key");
-  EXPECT_EQ(errorOf(std::string(kMinimal) + "qp: {kp_h: abc}\n"), "x.yaml: qp.kp_h: expected a number, got 'abc'");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "bogus: 1\n"), "x.yaml: bogus: unknown key (allowed: contacts, ik, joint_pd, model, qp, reference, tasks, walking, walking_map)");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "qp: {kp_h: abc}\n"), "x.yaml: qp.kp_h: must be a number, got 'abc'");
   EXPECT_EQ(errorOf(std::string(kMinimal) + "qp: {solver: osqp}\n"),
-            "x.yaml: qp.solver: 'osqp' is not one of goldfarb_idnani | nlopt_slsqp");
-  EXPECT_EQ(errorOf(std::string(kMinimal) + "qp: {w_force: 0}\n"), "x.yaml: qp.w_force: value 0 outside [1e-09, 1e+09]");
-  EXPECT_EQ(errorOf("contacts: {list: [{frame: a}]}\n"), "x.yaml: (root): missing 'tasks'");
+            "x.yaml: qp.solver: must be goldfarb_idnani or nlopt_slsqp, got 'osqp'");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "qp: {w_force: 0}\n"), "x.yaml: qp.w_force: must be >= 1e-09, got 0");
+  EXPECT_EQ(errorOf("contacts: {list: [{frame: a}]}\n"), "x.yaml: (top level): missing 'tasks'");
   EXPECT_EQ(errorOf(std::string(kMinimal) + "reference: {contact_ramps: [{frames: [b]}]}\n"),
-            "x.yaml: reference.contact_ramps[0].frames: 'b' is not a configured contact");
+            "x.yaml: reference.contact_ramps.0.frames: 'b' is not a configured contact");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: foot}]\ncontacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0].type: 'foot' is not one of com | base_orientation | frame_position | frame_orientation | frame_pose | "
+            "x.yaml: tasks.0.type: 'foot' is not one of com | base_orientation | frame_position | frame_orientation | frame_pose | "
             "joint_posture | angular_momentum");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: frame_position}]\ncontacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0]: a frame_position task needs a 'frame'");
+            "x.yaml: tasks.0: a frame_position task needs a 'frame'");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: com, frame: a}]\ncontacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0].frame: only frame_* tasks take a frame");
+            "x.yaml: tasks.0.frame: only frame_* tasks take a frame");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: frame_pose, frame: a, kp: [1, 2]}]\ncontacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0].kp: expected a number or a list of 3 or 6 numbers");
+            "x.yaml: tasks.0.kp: expected a number or a list of 3 or 6 numbers");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: frame_pose, frame: a, target: {position: [0, 0], orientation: [1, 0, 0, 0]}}]\n"
                     "contacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0].target.position: expected a position [x, y, z]");
+            "x.yaml: tasks.0.target.position: expected a position [x, y, z]");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: angular_momentum, target: 0}]\ncontacts: {list: [{frame: a}]}\n"),
-            "x.yaml: tasks[0].target: angular_momentum tasks take no target");
+            "x.yaml: tasks.0.target: angular_momentum tasks take no target");
   EXPECT_EQ(errorOf("tasks: [{name: c, type: com}]\ncontacts: {list: [{frame: a, type: surface}]}\n"),
-            "x.yaml: contacts.list[0]: a surface contact needs half_length > 0 and half_width > 0");
+            "x.yaml: contacts.list.0: a surface contact needs half_length > 0 and half_width > 0");
   EXPECT_EQ(errorOf("tasks: [\n"), errorOf("tasks: [\n"));  // deterministic
-  EXPECT_NE(errorOf("tasks: [\n").find("x.yaml: line"), std::string::npos);
+  EXPECT_EQ(errorOf("tasks: [\n").rfind("x.yaml:2: invalid YAML: ", 0), 0u) << errorOf("tasks: [\n");
   EXPECT_EQ(errorOf(std::string(kMinimal) + "joint_pd: {kd: {lAnkle: 1}}\n"),
             "x.yaml: joint_pd.kd: a per-joint gain map needs a 'default'");
 }

@@ -304,7 +304,7 @@ TEST(WblcGlue, AbiTableRunsWblcFixed) {
   bad.replace(bad.find("kp_h: 150"), 9, "kp_h: nope");
   const pbtest::AbiCreateInfo bad_info(urdf, up, host_names, {}, bad, cp);
   EXPECT_EQ(api.create(bad_info.get(), err, sizeof err), nullptr);
-  EXPECT_NE(std::string(err).find("qp.kp_h: expected a number, got 'nope'"), std::string::npos) << err;
+  EXPECT_NE(std::string(err).find("qp.kp_h: must be a number, got 'nope'"), std::string::npos) << err;
 }
 
 TEST(WblcDraco, MassWeightedJointPd) {

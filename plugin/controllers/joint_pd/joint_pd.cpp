@@ -22,56 +22,37 @@
 //   - keep nothing of the create info or the state past the call (copy);
 //   - map the host's joint order (joint_names) onto yours by name;
 //   - reject configuration keys you do not know, and report errors as one line
-//     "FILE: PLACE: PROBLEM" (config path first).
+//     "FILE: PLACE: PROBLEM" (config path first): <pushbench/sdk/config.hpp>
+//     does both (docs/config.md).
+#include <pushbench/sdk/config.hpp>
 #include <pushbench/sdk/plugin_glue.hpp>
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
 #include <exception>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace {
 
-// Configuration errors carry the config file and the key, like the host's.
-[[noreturn]] void fail(const std::string& file, const std::string& place, const std::string& problem) {
-  throw std::runtime_error((file.empty() ? std::string("joint_pd config") : file) + ": " + place + ": " + problem);
-}
-
-double number(const YAML::Node& n, const std::string& file, const std::string& place) {
-  double v = 0;
-  try {
-    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(file, place, "must be a number");
-  }
-  if (!std::isfinite(v)) fail(file, place, "must be finite");
-  return v;
-}
+namespace pc = pb::config;
 
 // `kp: 100` (every joint) or `kp: {lKnee: 100, ...}` (missing joints: `fallback`).
-std::vector<double> perJoint(const YAML::Node& n, const std::string& key, const std::vector<std::string>& joints,
-                             double fallback, bool non_negative, const std::string& file) {
+std::vector<double> perJoint(const pc::Value& v, const std::vector<std::string>& joints, double fallback,
+                             const pc::Range& range) {
   std::vector<double> out(joints.size(), fallback);
-  if (!n.IsDefined() || n.IsNull()) return out;
-  if (n.IsScalar()) {
-    const double v = number(n, file, key);
-    if (non_negative && v < 0) fail(file, key, "must be >= 0");
-    out.assign(joints.size(), v);
+  if (!v.defined() || v.isNull()) return out;
+  if (v.isScalar()) {
+    out.assign(joints.size(), v.number(range));
     return out;
   }
-  if (!n.IsMap()) fail(file, key, "must be a number or a map joint: number");
-  for (const auto& kv : n) {
-    const std::string name = kv.first.as<std::string>();
+  if (!v.isMap()) v.fail("must be a number or a map joint: number");
+  for (const auto& [name, value] : v.entries()) {
     std::size_t i = 0;
     while (i < joints.size() && joints[i] != name) ++i;
-    if (i == joints.size()) fail(file, key + "." + name, "no joint '" + name + "' in the robot");
-    out[i] = number(kv.second, file, key + "." + name);
-    if (non_negative && out[i] < 0) fail(file, key + "." + name, "must be >= 0");
+    if (i == joints.size()) value.fail("no joint '" + name + "' in the robot");
+    out[i] = value.number(range);
   }
   return out;
 }
@@ -80,23 +61,15 @@ std::vector<double> perJoint(const YAML::Node& n, const std::string& key, const 
 class JointPd {
  public:
   explicit JointPd(const pb::sdk::CreateContext& ctx) {
-    const std::string& file = ctx.config_path;
-    YAML::Node config(YAML::NodeType::Map);
-    try {
-      if (!ctx.config_text.empty()) config = YAML::Load(ctx.config_text);
-    } catch (const YAML::Exception& e) {
-      fail(file, "line " + std::to_string(e.mark.line + 1), "invalid YAML: " + e.msg);
-    }
-    if (config.IsNull()) config = YAML::Node(YAML::NodeType::Map);
-    if (!config.IsMap()) fail(file, "(top level)", "must be a map");
+    // The host composed the document (file + overrides) and re-emitted it: its lines are not the file's.
+    const pc::Source src(ctx.config_path.empty() ? std::string("joint_pd config") : ctx.config_path, {}, false);
+    const YAML::Node doc = pc::parse(ctx.config_text, src.file());
+    const pc::Value config(doc, "", src);
     // Reject unknown keys: a misspelt "kd" must not silently become 0.
-    const std::set<std::string> known = {"kp", "kd", "target"};
-    for (const auto& kv : config)
-      if (!known.count(kv.first.as<std::string>()))
-        fail(file, kv.first.as<std::string>(), "unknown key (allowed: kd, kp, target)");
-    kp_ = perJoint(config["kp"], "kp", ctx.joint_names, 0.0, true, file);
-    kd_ = perJoint(config["kd"], "kd", ctx.joint_names, 0.0, true, file);
-    target_ = perJoint(config["target"], "target", ctx.joint_names, 0.0, false, file);
+    config.allowKeys({"kp", "kd", "target"});
+    kp_ = perJoint(config["kp"], ctx.joint_names, 0.0, pc::atLeast(0.0));
+    kd_ = perJoint(config["kd"], ctx.joint_names, 0.0, pc::atLeast(0.0));
+    target_ = perJoint(config["target"], ctx.joint_names, 0.0, pc::any());
     // Telemetry channels, one per joint: pd.err.<joint> = q_target - q.
     for (const auto& j : ctx.joint_names) channel_names_.push_back("pd.err." + j);
     channel_values_.assign(ctx.joint_names.size(), 0.0);

@@ -2,91 +2,32 @@
 #include "adaptive_controller.hpp"
 
 #include <pushbench/telemetry_names.h>
+#include <pushbench/sdk/config.hpp>
 #include <yaml-cpp/yaml.h>
-
-#include <fstream>
-#include <sstream>
 
 namespace pb::wblc_adaptive {
 
 namespace pa = pb::adaptation;
 
-namespace {
-
-// Deep merge: maps merge key by key, anything else in `over` replaces.
-YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(base);
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    out[key] = out[key] ? merge(out[key], kv.second) : YAML::Clone(kv.second);
-  }
-  return out;
-}
-
-YAML::Node loadYaml(const std::string& text, const std::string& source) {
-  try {
-    YAML::Node n = YAML::Load(text);
-    if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
-    if (!n.IsMap()) throw pa::AdaptationError(source + ": (root): expected a map");
-    return n;
-  } catch (const YAML::Exception& e) {
-    throw pa::AdaptationError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
-}
-
-}  // namespace
-
 SplitConfig splitConfig(const std::string& text, const std::string& path) {
   const std::string source = path.empty() ? std::string("wblc_adaptive config") : path;
-  YAML::Node root = loadYaml(text, source);
-  SplitConfig out;
-  YAML::Node adaptation = root["adaptation"] ? YAML::Clone(root["adaptation"]) : YAML::Node();
-  out.adaptation_source = root["adaptation"] ? source : std::string("defaults");
-  if (!root["base"]) {
-    // A plain WBLC config (e.g. a scenario shared with wblc_fixed): the robot's
-    // adaptation section comes from wblc_adaptive.yaml beside it, if any, and
-    // `adaptation:` keys given here (scenario `controller:` or --set) override it.
-    const auto slash = path.find_last_of('/');
-    const std::string sibling = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) + "wblc_adaptive.yaml";
-    std::ifstream in(sibling);
-    if (!path.empty() && sibling != path && in) {
-      std::stringstream ss;
-      ss << in.rdbuf();
-      const YAML::Node sib = loadYaml(ss.str(), sibling);
-      if (sib["adaptation"]) {
-        adaptation = root["adaptation"] ? merge(sib["adaptation"], adaptation) : YAML::Clone(sib["adaptation"]);
-        out.adaptation_source = root["adaptation"] ? source + " (over " + sibling + ")" : sibling;
-      }
-    }
+  YAML::Node root;
+  try {
+    root = pb::config::parse(text, source);
+    pb::config::Value(root, "", pb::config::Source(source, {}, false)).requireMap();
+  } catch (const pb::config::ConfigError& e) {
+    throw pa::AdaptationError(e.what());
   }
-  out.adaptation = pa::parseConfig(adaptation, out.adaptation_source);
+  SplitConfig out;
+  out.adaptation_source = root["adaptation"] ? source : std::string("defaults");
+  out.adaptation = pa::parseConfig(root["adaptation"], out.adaptation_source);
   YAML::Node wblc(YAML::NodeType::Map);
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key != "adaptation" && key != "base") wblc[key] = YAML::Clone(kv.second);
+    if (key != "adaptation") wblc[key] = YAML::Clone(kv.second);
   }
   out.wblc_source = source;
-  if (root["base"]) {
-    if (!root["base"].IsScalar()) throw pa::AdaptationError(source + ": base: expected a file name");
-    std::string base_path = root["base"].Scalar();
-    if (!base_path.empty() && base_path.front() != '/') {
-      const auto slash = path.find_last_of('/');
-      if (slash != std::string::npos) base_path = path.substr(0, slash + 1) + base_path;
-    }
-    std::ifstream in(base_path);
-    if (!in) throw pa::AdaptationError(source + ": base: cannot read '" + base_path + "'");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    YAML::Node base = loadYaml(ss.str(), base_path);
-    if (base["adaptation"] || base["base"])
-      throw pa::AdaptationError(base_path + ": (root): a base config may not have 'adaptation' or 'base' keys");
-    wblc = merge(base, wblc);
-    out.wblc_source = source + " (over " + base_path + ")";
-  }
-  YAML::Emitter e;
-  e << wblc;
-  out.wblc_text = std::string(e.c_str()) + "\n";
+  out.wblc_text = pb::config::emit(wblc);
   return out;
 }
 

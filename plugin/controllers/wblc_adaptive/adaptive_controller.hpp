@@ -2,14 +2,11 @@
 // online gain adaptation of Section 3 (pb_adaptation). Every tick, after the
 // QP, Algorithm 1 computes the QP gains k^h used by the next tick.
 //
-// Configuration: the WBLC keys (docs/wblc.md) plus
-//   base: <file>      optional, a WBLC config (relative to this file) that the
-//                     other keys are deep-merged over (maps merge, the rest replaces)
-//   adaptation: {...} pb_adaptation's keys (docs/adaptation.md). Absent: the
-//                     `adaptation:` section of wblc_adaptive.yaml in the same
-//                     folder as the config, if that file exists, else the defaults
-//                     (so a scenario shared with wblc_fixed still gets the robot's
-//                     adaptation settings).
+// Configuration: one document composed by the host (a file over its `base:`,
+// the scenario's `controller:` map, --set overrides; docs/config.md): the WBLC
+// keys (docs/wblc.md) plus
+//   adaptation: {...} pb_adaptation's keys (docs/adaptation.md); absent: the defaults.
+// The plugin opens no file.
 #pragma once
 
 #include <chrono>
@@ -20,8 +17,7 @@
 
 namespace pb::wblc_adaptive {
 
-// The config text split into the WBLC part (with `base:` resolved) and the
-// `adaptation:` part. Throws pb::adaptation::AdaptationError on bad input.
+// The config text split into the WBLC part and the `adaptation:` part. Throws pb::adaptation::AdaptationError on bad input.
 struct SplitConfig {
   std::string wblc_text;
   std::string wblc_source;  // file named in the WBLC's messages

@@ -1,74 +1,43 @@
 // Parsing of the `walking:` section: every key known, typed and range-checked
 // (ranges in docs/locomotion.md, "Configuration").
+#include <pushbench/sdk/config.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <pushbench/locomotion/config.hpp>
 #include <set>
-#include <sstream>
 
 namespace pb::locomotion {
 namespace {
 
-struct Reader {
-  const std::string& source;
+namespace pc = pb::config;
 
+// The SDK's strict reader (pushbench/sdk/config.hpp) for keys under `walking.`.
+struct Reader {
+  const pc::Source& src;
+
+  pc::Value at(const YAML::Node& n, const std::string& key) const {
+    return pc::Value(n, key.empty() ? "walking" : "walking." + key, src);
+  }
   [[noreturn]] void fail(const std::string& key, const std::string& problem, const YAML::Node* n = nullptr) const {
-    std::string where = source;
-    if (n && n->Mark().line >= 0) where += ": line " + std::to_string(n->Mark().line + 1);
-    throw WalkingConfigError(where + ": walking" + (key.empty() ? "" : "." + key) + ": " + problem);
+    at(n ? *n : YAML::Node(YAML::NodeType::Undefined), key).fail(problem);
   }
   double number(const YAML::Node& n, const std::string& key, double lo, double hi) const {
-    if (!n.IsScalar()) fail(key, "expected a number", &n);
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected a number, got '" + n.Scalar() + "'", &n);
-    }
-    if (!std::isfinite(v)) fail(key, "not a finite number", &n);
-    if (v < lo || v > hi) {
-      std::ostringstream s;
-      s << "value " << v << " outside [" << lo << ", " << hi << "]";
-      fail(key, s.str(), &n);
-    }
-    return v;
+    return at(n, key).number(pc::between(lo, hi));
   }
   int integer(const YAML::Node& n, const std::string& key, int lo, int hi) const {
-    const double v = number(n, key, lo, hi);
-    if (v != std::floor(v)) fail(key, "expected an integer", &n);
-    return static_cast<int>(v);
+    return static_cast<int>(at(n, key).integer(lo, hi));
   }
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(key, "expected true or false", &n);
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected true or false", &n);
-    }
-  }
+  bool boolean(const YAML::Node& n, const std::string& key) const { return at(n, key).boolean(); }
   std::string oneOf(const YAML::Node& n, const std::string& key, std::initializer_list<const char*> choices) const {
-    if (!n.IsScalar()) fail(key, "expected a string", &n);
-    const std::string v = n.Scalar();
-    std::string all;
-    for (const char* c : choices) {
-      if (v == c) return v;
-      all += (all.empty() ? "" : " | ") + std::string(c);
-    }
-    fail(key, "'" + v + "' is not one of " + all, &n);
+    return at(n, key).oneOf(choices);
   }
   void allowKeys(const YAML::Node& n, const std::string& prefix, const std::set<std::string>& ok) const {
-    if (!n.IsMap()) fail(prefix, "expected a map", &n);
-    for (const auto& kv : n) {
-      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-      if (!ok.count(k)) fail(prefix.empty() ? k : prefix + "." + k, "unknown key", &kv.first);
-    }
+    at(n, prefix).allowKeys(ok);
   }
 };
 
-}  // namespace
-
-WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source) {
+WalkingConfig parseSection(const YAML::Node& node, const pc::Source& source) {
   WalkingConfig c;
   if (!node || node.IsNull()) return c;
   const Reader r{source};
@@ -125,15 +94,24 @@ WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& sour
   return c;
 }
 
-WalkingConfig parseWalkingConfigText(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
+}  // namespace
+
+WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source, bool lines) {
   try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw WalkingConfigError(source + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg);
+    return parseSection(node, pc::Source(source, {}, lines));
+  } catch (const pc::ConfigError& e) {
+    throw WalkingConfigError(e.what());
   }
-  if (root && !root.IsNull() && !root.IsMap()) throw WalkingConfigError(source + ": (root): expected a map");
-  return parseWalkingConfig(root ? root["walking"] : YAML::Node(), source);
+}
+
+WalkingConfig parseWalkingConfigText(const std::string& yaml_text, const std::string& source) {
+  try {
+    const YAML::Node root = pc::parse(yaml_text, source);
+    pc::Value(root, "", pc::Source(source)).requireMap();
+    return parseWalkingConfig(root["walking"], source);
+  } catch (const pc::ConfigError& e) {
+    throw WalkingConfigError(e.what());
+  }
 }
 
 }  // namespace pb::locomotion

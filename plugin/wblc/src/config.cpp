@@ -3,6 +3,7 @@
 
 #include "pushbench/wblc/task.hpp"
 
+#include <pushbench/sdk/config.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -13,71 +14,27 @@
 namespace pb::wblc {
 namespace {
 
-// A YAML node together with its dotted path, so every error names its key.
+namespace pc = pb::config;
+
+// The SDK's strict reader (pushbench/sdk/config.hpp) under the names this
+// parser uses; `n` is the YAML node for shape tests and iteration.
 struct Node {
+  pc::Value v;
   YAML::Node n;
-  std::string path;
-  const std::string* src;
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw ConfigError(*src + ": " + (path.empty() ? std::string("(root)") : path) + ": " + what);
-  }
-  Node child(const std::string& key) const { return Node{n[key], path.empty() ? key : path + "." + key, src}; }
-  Node item(std::size_t i) const { return Node{n[i], path + "[" + std::to_string(i) + "]", src}; }
-  bool has(const std::string& key) const { return n.IsMap() && n[key] && !n[key].IsNull(); }
+  explicit Node(const pc::Value& value) : v(value), n(value.node()) {}
 
-  void requireMap() const {
-    if (!n.IsMap()) fail("expected a map");
-  }
-  void allowKeys(std::initializer_list<const char*> keys) const {
-    requireMap();
-    std::set<std::string> ok(keys.begin(), keys.end());
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      if (!ok.count(k)) child(k).fail("unknown key");
-    }
-  }
-  double number() const {
-    if (!n.IsScalar()) fail("expected a number");
-    double v;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail("expected a number, got '" + n.as<std::string>() + "'");
-    }
-    if (!std::isfinite(v)) fail("not a finite number");
-    return v;
-  }
-  double number(double lo, double hi) const {
-    const double v = number();
-    if (v < lo || v > hi) {
-      std::ostringstream s;
-      s << "value " << v << " outside [" << lo << ", " << hi << "]";
-      fail(s.str());
-    }
-    return v;
-  }
-  std::string text() const {
-    if (!n.IsScalar()) fail("expected a string");
-    return n.as<std::string>();
-  }
-  bool boolean() const {
-    if (!n.IsScalar()) fail("expected true or false");
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail("expected true or false");
-    }
-  }
-  std::string oneOf(std::initializer_list<const char*> choices) const {
-    const std::string v = text();
-    std::string all;
-    for (const char* c : choices) {
-      if (v == c) return v;
-      all += (all.empty() ? "" : " | ") + std::string(c);
-    }
-    fail("'" + v + "' is not one of " + all);
-  }
+  [[noreturn]] void fail(const std::string& what) const { v.fail(what); }
+  Node child(const std::string& key) const { return Node(v[key]); }
+  Node item(std::size_t i) const { return Node(v[i]); }
+  bool has(const std::string& key) const { return v.has(key); }
+  void requireMap() const { v.requireMap(); }
+  void allowKeys(std::initializer_list<const char*> keys) const { v.allowKeys({keys.begin(), keys.end()}); }
+  double number() const { return v.number(); }
+  double number(double lo, double hi) const { return v.number(pc::between(lo, hi)); }
+  std::string text() const { return v.text(); }
+  bool boolean() const { return v.boolean(); }
+  std::string oneOf(std::initializer_list<const char*> choices) const { return v.oneOf(choices); }
   Eigen::Vector3d vec3(double lo, double hi) const {
     if (n.IsScalar()) {
       const double v = number(lo, hi);
@@ -297,18 +254,13 @@ void parseReference(const Node& r, WblcConfig& cfg) {
   }
 }
 
-}  // namespace
-
-WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) {
+WblcConfig parseDocument(const std::string& yaml_text, const std::string& source) {
   WblcConfig cfg;
   cfg.source = source;
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg);
-  }
-  const Node r{root, "", &cfg.source};
+  // The text was composed and re-emitted by the host: its lines are not the file's.
+  const pc::Source src(source, {}, false);
+  const YAML::Node root = pc::parse(yaml_text, source);
+  const Node r(pc::Value(root, "", src));
   r.allowKeys({"model", "joint_pd", "qp", "ik", "tasks", "contacts", "reference", "walking", "walking_map"});
 
   if (r.has("model")) {
@@ -385,7 +337,7 @@ WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) 
   if (r.has("walking")) {
     cfg.walking = true;
     try {
-      cfg.walk = pb::locomotion::parseWalkingConfig(r.child("walking").n, source);
+      cfg.walk = pb::locomotion::parseWalkingConfig(r.child("walking").n, source, false);
     } catch (const pb::locomotion::WalkingConfigError& e) {
       throw ConfigError(e.what());
     }
@@ -420,6 +372,16 @@ WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) 
     if (!com) r.child("tasks").fail("walking needs a com task");
   }
   return cfg;
+}
+
+}  // namespace
+
+WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) {
+  try {
+    return parseDocument(yaml_text, source);
+  } catch (const pc::ConfigError& e) {
+    throw ConfigError(e.what());
+  }
 }
 
 WblcConfig loadConfigFile(const std::string& path) {

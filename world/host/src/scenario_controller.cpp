@@ -1,7 +1,6 @@
 #include "scenario_controller.hpp"
 
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/text_file.hpp"
+#include <filesystem>
 
 namespace pb::host {
 
@@ -20,19 +19,14 @@ YAML::Node overlaid(const YAML::Node& config, const YAML::Node& overlay) {
   return overlay.IsMap() ? pb::config::merge(config, overlay) : config;
 }
 
-// The file named at `file`, with the `controller:` map deep-merged over it.
+// The file named at `file` (over its `base:`), with the `controller:` map deep-merged over it.
 ControllerConfig compose(const Value& file, const YAML::Node& overlay, const std::string& base_dir) {
   if (!file.isScalar() || file.node().Scalar().empty())
     file.fail("must be a file path, got " + pb::config::describe(file.node()));
   ControllerConfig out;
   out.path = pb::config::resolvePath(base_dir, file.text());
-  std::string text;
-  try {
-    text = readTextFile(out.path);
-  } catch (const HostError&) {
-    file.fail("cannot read '" + out.path + "'");
-  }
-  out.text = pb::config::emit(overlaid(pb::config::parse(text, out.path), overlay));
+  if (!std::filesystem::is_regular_file(out.path)) file.fail("cannot read '" + out.path + "'");
+  out.text = pb::config::emit(overlaid(pb::config::loadComposed(out.path), overlay));
   return out;
 }
 

@@ -74,7 +74,7 @@ struct WalkingConfig {
 };
 
 // Parses the `walking:` map (node may be null: defaults). source names the file in errors.
-WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source);
+WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source, bool lines = true);
 // Parses the `walking:` key of a YAML document (absent: defaults).
 WalkingConfig parseWalkingConfigText(const std::string& yaml_text, const std::string& source);
 

@@ -3,8 +3,8 @@
 // range-checked, and every error one line
 //   FILE:LINE: dotted.key: problem        (a value read from the file)
 //   FILE: --set dotted.key: problem       (a value a --set override replaced)
-// Also the one deep merge, the one `--set KEY=VALUE` applier and the one
-// relative-path resolver.
+// Also the one deep merge, the one `--set KEY=VALUE` applier, the one
+// relative-path resolver and the one composition of a file over its `base:`.
 //
 // Header only (it ships with the SDK); needs yaml-cpp.
 #pragma once
@@ -15,9 +15,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -31,10 +33,14 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Numbers in messages: shortest text that reads back to the same double.
+// Numbers in messages: the shortest text that reads back to the same double
+// (0.6, 1e-09; never 0.59999999999999998).
 inline std::string formatValue(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    if (std::strtod(b, nullptr) == v || std::isnan(v)) break;
+  }
   return b;
 }
 
@@ -371,6 +377,37 @@ inline std::string resolvePath(const std::string& base_dir, const std::string& p
   std::error_code ec;
   const std::filesystem::path abs = std::filesystem::absolute(path, ec);
   return (ec ? path : abs).lexically_normal().string();
+}
+
+// The bytes of a file; ConfigError "PATH: cannot read the file".
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot read the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A configuration file as one document: when its top level has `base: FILE`
+// (relative to the file), that file's document with this one deep-merged over
+// it, without the `base` key. One level: a base may not name a base.
+inline YAML::Node loadComposed(const std::string& path) {
+  YAML::Node doc = parse(readFile(path), path);
+  if (!doc.IsMap() || !doc["base"].IsDefined()) return doc;
+  const Source src(path);
+  const Value base_key = Value(doc, "", src)["base"];
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const std::string base_path = resolvePath(dir.empty() ? "." : dir, base_key.name());
+  std::string base_text;
+  try {
+    base_text = readFile(base_path);
+  } catch (const ConfigError&) {
+    base_key.fail("cannot read '" + base_path + "'");
+  }
+  const YAML::Node base = parse(base_text, base_path);
+  if (base.IsMap() && base["base"].IsDefined()) Source(base_path).fail(base["base"], "base", "a base may not name another base");
+  doc.remove("base");
+  return merge(base, doc);
 }
 
 }  // namespace pb::config
