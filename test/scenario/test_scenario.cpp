@@ -182,6 +182,33 @@ TEST(Scenario, ControllerMapIsDeepMergedOverTheConfigFile) {
             "scenarios/x.yaml:2: controller_config: cannot read '/nonexistent/c.yaml'");
 }
 
+// A file's `base:` is composed by the host (the plugin opens no file): the base
+// document, the file over it, then the scenario's `controller:` map.
+TEST(Scenario, ConfigFileIsComposedOverItsBase) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pb_test_scenario_base_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "sub");
+  std::ofstream(dir / "base.yaml") << "kp: 1\nkd: 2\nmodel: {urdf: r.urdf, x: 1}\n";
+  std::ofstream(dir / "sub" / "top.yaml") << "base: ../base.yaml\nkd: 5\nmodel: {x: 2}\nadaptation: {xi: 3}\n";
+  const Scenario s = parseScenario("robot: r.urdf\ncontroller_configs: {wblc_adaptive: sub/top.yaml}\ncontroller: {kp: 9}\n",
+                                   "x.yaml", dir.string());
+  const YAML::Node c = YAML::Load(s.configFor("wblc_adaptive").text);
+  EXPECT_FALSE(c["base"].IsDefined());
+  EXPECT_DOUBLE_EQ(c["kp"].as<double>(), 9);  // controller: over both
+  EXPECT_DOUBLE_EQ(c["kd"].as<double>(), 5);  // the file over its base
+  EXPECT_EQ(c["model"]["urdf"].as<std::string>(), "r.urdf");
+  EXPECT_DOUBLE_EQ(c["model"]["x"].as<double>(), 2);
+  EXPECT_DOUBLE_EQ(c["adaptation"]["xi"].as<double>(), 3);
+  std::ofstream(dir / "sub" / "bad.yaml") << "kd: 1\nbase: nothere.yaml\n";
+  try {
+    parseScenario("robot: r.urdf\ncontroller_config: sub/bad.yaml\n", "x.yaml", dir.string());
+    ADD_FAILURE() << "accepted a missing base";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "sub" / "bad.yaml").string() + ":2: base: cannot read '" +
+                                         (dir / "sub" / "nothere.yaml").string() + "'");
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Disturbance, ConstantWindowCoversExactlyItsTicks) {
   pb::host::Disturbance d;
   d.start = 10.0;

@@ -14,6 +14,7 @@ add_library(pb_host_core STATIC
   src/scenario_physics.cpp
   src/scenario_termination.cpp
   src/metrics.cpp
+  src/walking_metrics.cpp
   src/format.cpp
   src/csv_log.cpp
   src/run_log.cpp
@@ -39,5 +40,6 @@ add_library(pb_host STATIC
   src/termination.cpp
   src/job_pool.cpp
   src/compare.cpp
-  src/reports.cpp)
+  src/reports.cpp
+  src/walking_report.cpp)
 target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)

@@ -50,7 +50,8 @@ Config parseSection(const pc::Value& root) {
     } else if (key == "wn_squared") {
       c.wn_squared = v.isScalar() && v.node().Scalar() == "auto" ? 0.0 : v.number(pc::above(0.0));
     } else if (key == "damping_ratio") {
-      c.damping_ratio = v.number(pc::above(0.0));
+      // "nominal" (stored as 0) = each joint's own nominal ratio k^_d / (2 sqrt(k^_p))
+      c.damping_ratio = v.isScalar() && v.node().Scalar() == "nominal" ? 0.0 : v.number(pc::above(0.0));
     } else if (key == "eps_p_bounds") {
       readBounds(v, c.eps_p_min, c.eps_p_max);
     } else if (key == "eps_d_bounds") {
