@@ -9,6 +9,7 @@
 description: Valkyrie - stand in the nominal pose, release at 1.5 s, 20 s
 robot: ../robots/valkyrie/valkyrie.urdf
 controller_config: ../robots/valkyrie/wblc.yaml
+controller_configs: {wblc_adaptive: ../robots/valkyrie/wblc_adaptive.yaml}   # wblc.yaml + the adaptation section
 duration: 20.0
 initial:
   base_position: [0, 0, 1.0194]

@@ -12,6 +12,7 @@
 description: Valkyrie - five steps forward from the nominal stand, walk starts at 2.5 s
 robot: ../robots/valkyrie/valkyrie.urdf
 controller_config: ../robots/valkyrie/wblc.yaml
+controller_configs: {wblc_adaptive: ../robots/valkyrie/wblc_adaptive.yaml}   # wblc.yaml + the adaptation section
 controller:
   joint_pd:
     # A swing foot's ankle has little inertia about its axes (roll 0.012, pitch

@@ -18,6 +18,7 @@
 description: Valkyrie - five steps forward, 100 N lateral push (world -y) on the pelvis in [6.5, 8.5] s (paper 4.3.2)
 robot: ../robots/valkyrie/valkyrie.urdf
 controller_config: ../robots/valkyrie/wblc.yaml
+controller_configs: {wblc_adaptive: ../robots/valkyrie/wblc_adaptive.yaml}   # wblc.yaml + the adaptation section
 controller:
   joint_pd:
     # A swing foot's ankle has little inertia about its axes (roll 0.012, pitch

@@ -18,6 +18,8 @@
 #include <fstream>
 #include <pushbench/adaptation/adaptation.hpp>
 #include <sstream>
+
+#include <pushbench/sdk/config.hpp>
 #include <vector>
 
 namespace {
@@ -36,7 +38,7 @@ pb::wblc::CreateContext context(const std::string& config) {
   ctx.urdf_path = kSrc + "/robots/draco2/draco2.urdf";
   ctx.urdf_text = readFile(ctx.urdf_path);
   ctx.config_path = kSrc + "/robots/draco2/" + config + ".yaml";
-  ctx.config_text = readFile(ctx.config_path);
+  ctx.config_text = pb::config::emit(pb::config::loadComposed(ctx.config_path));  // as the host composes it
   ctx.control_period = 1e-3;
   return ctx;
 }
@@ -65,7 +67,7 @@ const char* const kLaws[] = {"paper", "invariant", "coupling", "stiffness"};
 template <class Controller>
 void tickBenchmark(benchmark::State& state, const std::string& config, const char* law = nullptr) {
   pb::wblc::CreateContext ctx = context(config);
-  if (law) ctx.config_text += std::string("  law: ") + law + "\n";  // the adaptation section is the file's last
+  if (law) ctx.config_text += std::string("  law: ") + law + "\n";  // the adaptation section is the document's last
   Controller c(ctx);
   pb::wblc::RobotInput in = standInput(c.model());
   c.reset(in);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "pushbench/host/scenario.hpp"
@@ -43,8 +44,11 @@ struct BasicSimDriver {
     c.contact_frames = s.contact_frames;
     for (int i = 0; i < 3; ++i) c.gravity[i] = s.physics.gravity[i];
     c.control_period = s.physics.control_period;
-    c.config_text = s.controller_config_text;
-    c.config_path = s.controller_config_path;
+    // The scenario's configuration for this plugin (controller_configs), as `pushbench run` hands it.
+    const pb::host::ControllerConfig& config =
+        s.configFor(std::is_same_v<Controller, pb::wblc::WblcController> ? "wblc_fixed" : "wblc_adaptive");
+    c.config_text = config.text;
+    c.config_path = config.path;
     return c;
   }
 

@@ -125,7 +125,7 @@ TEST(Scenario, OutOfRangeValues) {
                 "scenarios/x.yaml:2: initial.base_orientation: must be a unit quaternion (w, x, y, z), norm is 1.414", 0),
             0u);
   EXPECT_EQ(errorOf("robot: r.urdf\ndisturbances:\n  - {link: T, duration: 1, shape: ramp, ramp: 0.6}\n"),
-            "scenarios/x.yaml:3: disturbances.0.ramp: must be <= duration / 2 (0.5), got 0.59999999999999998");
+            "scenarios/x.yaml:3: disturbances.0.ramp: must be <= duration / 2 (0.5), got 0.6");
   EXPECT_EQ(errorOf("robot: r.urdf\nmetrics: {window: [3, 2]}\n"), "scenarios/x.yaml:2: metrics.window: must have t1 > t0, got [3, 2]");
   EXPECT_EQ(errorOf("robot: r.urdf\ninitial: {q: {a: .nan}}\n"), "scenarios/x.yaml:2: initial.q.a: must be a number, got NaN");
 }
@@ -180,6 +180,33 @@ TEST(Scenario, ControllerMapIsDeepMergedOverTheConfigFile) {
   std::filesystem::remove_all(dir);
   EXPECT_EQ(errorOf("robot: r.urdf\ncontroller_config: /nonexistent/c.yaml\n"),
             "scenarios/x.yaml:2: controller_config: cannot read '/nonexistent/c.yaml'");
+}
+
+// A file's `base:` is composed by the host (the plugin opens no file): the base
+// document, the file over it, then the scenario's `controller:` map.
+TEST(Scenario, ConfigFileIsComposedOverItsBase) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pb_test_scenario_base_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "sub");
+  std::ofstream(dir / "base.yaml") << "kp: 1\nkd: 2\nmodel: {urdf: r.urdf, x: 1}\n";
+  std::ofstream(dir / "sub" / "top.yaml") << "base: ../base.yaml\nkd: 5\nmodel: {x: 2}\nadaptation: {xi: 3}\n";
+  const Scenario s = parseScenario("robot: r.urdf\ncontroller_configs: {wblc_adaptive: sub/top.yaml}\ncontroller: {kp: 9}\n",
+                                   "x.yaml", dir.string());
+  const YAML::Node c = YAML::Load(s.configFor("wblc_adaptive").text);
+  EXPECT_FALSE(c["base"].IsDefined());
+  EXPECT_DOUBLE_EQ(c["kp"].as<double>(), 9);  // controller: over both
+  EXPECT_DOUBLE_EQ(c["kd"].as<double>(), 5);  // the file over its base
+  EXPECT_EQ(c["model"]["urdf"].as<std::string>(), "r.urdf");
+  EXPECT_DOUBLE_EQ(c["model"]["x"].as<double>(), 2);
+  EXPECT_DOUBLE_EQ(c["adaptation"]["xi"].as<double>(), 3);
+  std::ofstream(dir / "sub" / "bad.yaml") << "kd: 1\nbase: nothere.yaml\n";
+  try {
+    parseScenario("robot: r.urdf\ncontroller_config: sub/bad.yaml\n", "x.yaml", dir.string());
+    ADD_FAILURE() << "accepted a missing base";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "sub" / "bad.yaml").string() + ":2: base: cannot read '" +
+                                         (dir / "sub" / "nothere.yaml").string() + "'");
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Disturbance, ConstantWindowCoversExactlyItsTicks) {

@@ -319,7 +319,7 @@ TEST(WblcWalking, GeneratorDrivesTasksAndContacts) {
     parseConfig(no_map, "walk.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "walk.yaml: (root): 'walking' and 'walking_map' go together");
+    EXPECT_STREQ(e.what(), "walk.yaml: (top level): 'walking' and 'walking_map' go together");
   }
   try {
     parseConfig(cfg.substr(0, cfg.find("pelvis_task")) + "pelvis_task: com}\n", "walk.yaml");
