@@ -1,4 +1,7 @@
-# Shared test utilities. alloc_counter is an OBJECT library so that its malloc
-# definitions always land in the test executable (and so interpose glibc's).
-add_library(pb_test_alloc_counter OBJECT alloc_counter.cpp)
-target_include_directories(pb_test_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Shared test utilities. The allocation counter's objects (pb_alloc_counter,
+# world/host) are added to each test executable itself, so that its malloc
+# definitions interpose glibc's.
+add_library(pb_test_alloc_counter INTERFACE)
+target_sources(pb_test_alloc_counter INTERFACE $<TARGET_OBJECTS:pb_alloc_counter>)
+target_include_directories(pb_test_alloc_counter INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/world/host/include)

@@ -1,14 +1,11 @@
-// Counts heap allocations made by the calling thread while counting is on.
-//
-// alloc_counter.cpp defines malloc, calloc, realloc, aligned_alloc,
-// posix_memalign and memalign, forwarding to glibc's __libc_* functions; being
-// defined in the executable they interpose every allocation of the test
-// process, including dlopen()ed plugins, Eigen (which allocates with malloc)
-// and operator new (which libstdc++ implements with malloc).
+// The tests' names for the process-wide allocation counter
+// (pushbench/host/alloc_counter.hpp, linked in as pb_test_alloc_counter).
 #pragma once
 #include <cstddef>
 
+#include "pushbench/host/alloc_counter.hpp"
+
 namespace pbtest {
-void startCountingAllocations();
-std::size_t stopCountingAllocations();  // allocations since start
+inline void startCountingAllocations() { pb::host::startCountingAllocations(); }
+inline std::size_t stopCountingAllocations() { return pb::host::stopCountingAllocations(); }
 }  // namespace pbtest

@@ -414,13 +414,13 @@ TEST(Host, RunRecordRoundTrip) {
   EXPECT_EQ(back.joint_names, r.joint_names);
   EXPECT_EQ(back.metrics.d_max, r.metrics.d_max);
   std::string text = slurp(file);
-  text.replace(text.find("\"schema_version\": 1"), 19, "\"schema_version\": 0");
+  text.replace(text.find("\"schema_version\": 2"), 19, "\"schema_version\": 0");
   std::ofstream(file) << text;
   try {
     pb::host::readRunRecord(file);
     FAIL() << "an old schema_version must be refused";
   } catch (const pb::host::HostError& e) {
-    EXPECT_EQ(std::string(e.what()), file + ": schema_version: 0, this pushbench reads 1");
+    EXPECT_EQ(std::string(e.what()), file + ": schema_version: 0, this pushbench reads 2");
   }
 }
 

@@ -179,7 +179,7 @@ TEST(Scenario, ControllerMapIsDeepMergedOverTheConfigFile) {
   ASSERT_EQ(c["gains"].size(), 1u);                         // lists are replaced, not merged
   std::filesystem::remove_all(dir);
   EXPECT_EQ(errorOf("robot: r.urdf\ncontroller_config: /nonexistent/c.yaml\n"),
-            "scenarios/x.yaml:2: controller_config: cannot read '/nonexistent/c.yaml'");
+            "scenarios/x.yaml:2: controller_config: cannot read '/nonexistent/c.yaml': No such file or directory");
 }
 
 TEST(Disturbance, ConstantWindowCoversExactlyItsTicks) {

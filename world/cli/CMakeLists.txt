@@ -19,7 +19,7 @@ add_executable(pushbench
   cmd_model.cpp
   cmd_threshold.cpp
   cmd_view.cpp)
-target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect CLI11::CLI11)
+target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect CLI11::CLI11 pb_alloc_counter)
 target_compile_definitions(pushbench PRIVATE PUSHBENCH_VERSION="${PROJECT_VERSION}")
 # `pushbench view` serves its page with cpp-httplib if present (else --static only).
 pkg_check_modules(CPPHTTPLIB QUIET IMPORTED_TARGET cpp-httplib)

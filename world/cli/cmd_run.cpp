@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "crash_report.hpp"
+#include "pushbench/host/alloc_counter.hpp"
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/runner.hpp"
@@ -13,9 +14,10 @@ namespace pb::cli {
 namespace {
 
 struct RunArgs {
-  std::string scenario, controller, out;
+  std::string scenario, controller, out, run_id;
   std::vector<std::string> sets;
-  bool quiet = false;
+  pb::host::RunLimits limits;
+  bool quiet = false, force = false;
 };
 
 void printResult(const pb::host::RunResult& r) {
@@ -35,9 +37,19 @@ void printResult(const pb::host::RunResult& r) {
 
 int run(const RunArgs& a) {
   const pb::host::Scenario sc = pb::host::loadScenario(a.scenario, a.sets);
+  // Before any plugin is loaded: the limit covers everything the plugin maps and allocates.
+  pb::host::applyMemoryLimit(pb::host::resolveLimits(a.limits, sc.duration).memory_mib);
   pb::host::RunOptions opt;
   opt.controller = a.controller;
   opt.out_dir = a.out;
+  opt.run_id = a.run_id;
+  opt.limits = a.limits;
+  opt.force = a.force;
+  opt.on_warning = [](const std::string& w) { std::fprintf(stderr, "pushbench: warning: %s\n", w.c_str()); };
+  opt.on_guard_fail = [](const std::string& why) { std::fprintf(stderr, "pushbench: run failed: %s\n", why.c_str()); };
+  if (pb::host::allocationsCounted())
+    pb::host::setStepAllocationCounter({pb::host::startCountingAllocations,
+                                        [] { return static_cast<long>(pb::host::stopCountingAllocations()); }});
   if (opt.out_dir.empty()) {
     // Named after the plugin's own name, as the runner does; known before the run for the crash report.
     auto plugin = pb::host::Plugin::load(pb::host::resolveController(a.controller));
@@ -66,14 +78,18 @@ void registerRun(CLI::App& app, int& exit_code) {
                   "output folder (default runs/<scenario>-<controller>/): log.csv, summary.json, scenario.yaml, "
                   "controller.yaml")
       ->type_name("DIR");
-  cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors");
+  cmd->add_flag("-q,--quiet", a->quiet, "print nothing but errors and warnings");
+  addRunSafetyOptions(*cmd, a->limits, a->force);
+  cmd->add_option("--run-id", a->run_id, "the id summary.json carries (default: a new one; compare/sweep pass theirs)")
+      ->type_name("ID");
   cmd->footer(
       "examples:\n"
       "  pushbench run scenarios/draco2_hang.yaml --controller joint_pd --set duration=8\n"
       "  pushbench run scenarios/draco2_hang.yaml --controller joint_pd --set controller.kp.lKnee=300\n"
       "  pushbench run scenarios/draco2_push_stand.yaml --controller wblc_fixed --set disturbances.0.force=[0,-15,0]\n"
       "\n"
-      "exit codes: 0 completed or fell, 1 failed (controller error/non-finite torque), 2 bad input");
+      "exit codes: 0 completed or fell, 1 failed (controller error, exception, non-finite torque, write past tau,\n"
+      "exit() in the plugin, wall-clock limit), 2 bad input; a crash ends with its signal (docs/reliability.md)");
   cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }
 

@@ -15,6 +15,7 @@
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/reports.hpp"
 #include "pushbench/host/scenario.hpp"
+#include "pushbench/host/run_folder.hpp"
 #include "pushbench/host/threshold.hpp"
 
 namespace fs = std::filesystem;
@@ -141,15 +142,12 @@ int thresholdCommand(int argc, char** argv) {
   }
   for (const auto& c : controllers) pb::host::Plugin::load(pb::host::resolveController(c));
   const fs::path dir = out.empty() ? fs::path("runs") / ("threshold-" + sc.name) : fs::path(out);
-  fs::create_directories(dir);
+  pb::host::prepareOutputFolder(dir.string(), "threshold", pb::host::newRunId(), false);
 
   std::vector<Search> searches;
-  std::map<std::string, int> seen;
-  for (const auto& c : controllers) {
-    std::string label = pb::host::controllerLabel(c);
-    if (seen[label]++) label += "_" + std::to_string(seen[label]);
-    searches.push_back({c, label, pb::host::ThresholdSearch(lo, hi, tol), {}, {}});
-  }
+  const std::vector<std::string> labels = pb::host::controllerLabels(controllers);
+  for (std::size_t i = 0; i < controllers.size(); ++i)
+    searches.push_back({controllers[i], labels[i], pb::host::ThresholdSearch(lo, hi, tol), {}, {}});
   std::fprintf(stderr, "threshold: %s along %s in (%s, %s], tol %s, %zu controller(s), %d at once\n", sc.name.c_str(),
                along.c_str(), fmt(lo).c_str(), fmt(hi).c_str(), fmt(tol).c_str(), searches.size(), parallel);
 

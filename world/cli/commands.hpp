@@ -7,6 +7,7 @@
 
 namespace pb::host {
 struct BatchOptions;
+struct RunLimits;
 }
 
 namespace pb::cli {
@@ -34,7 +35,9 @@ void registerForwardedCommand(CLI::App& app, int& exit_code, const std::string& 
 // Shared option spellings, so every command words them the same way.
 void addSetOption(CLI::App& cmd, std::vector<std::string>& sets, const std::string& help);
 void addControllerOption(CLI::App& cmd, std::vector<std::string>& controllers, bool many);
-// SCENARIO, --controller (repeated), --set, --out, -j: compare and sweep.
+// --time-limit, --tick-limit, --memory-limit, --force: run, compare, sweep.
+void addRunSafetyOptions(CLI::App& cmd, pb::host::RunLimits& limits, bool& force);
+// SCENARIO, --controller (repeated), --set, --out, -j, and the safety options: compare and sweep.
 void addBatchOptions(CLI::App& cmd, pb::host::BatchOptions& options, const std::string& set_help);
 
 }  // namespace pb::cli

@@ -14,6 +14,8 @@ namespace pb::cli {
 namespace {
 
 char g_crash_log[4096];
+// The handler runs here, so that a stack overflow still gets its message.
+alignas(16) char g_signal_stack[64 * 1024];
 
 void writeAll(const char* s) {
   std::size_t n = std::strlen(s);
@@ -66,10 +68,14 @@ void crashHandler(int sig) {
 
 void installCrashReport(const std::string& log_dir) {
   std::snprintf(g_crash_log, sizeof g_crash_log, "%s", log_dir.c_str());
+  stack_t ss{};
+  ss.ss_sp = g_signal_stack;
+  ss.ss_size = sizeof g_signal_stack;
+  sigaltstack(&ss, nullptr);
   struct sigaction sa {};
   sa.sa_handler = crashHandler;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+  sa.sa_flags = SA_RESETHAND | SA_NODEFER | SA_ONSTACK;
   for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(s, &sa, nullptr);
 }
 

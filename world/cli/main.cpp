@@ -1,5 +1,7 @@
 // pushbench — command-line front end (docs/cli.md). The subcommands are in
 // cmd_*.cpp; this file builds the app from kCommands and maps errors to exit codes.
+#include <signal.h>
+
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -7,6 +9,7 @@
 #include "commands.hpp"
 #include "pushbench/controller_abi.h"
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/job_pool.hpp"
 
 #ifndef PUSHBENCH_VERSION
 #define PUSHBENCH_VERSION "0.0.0"
@@ -44,6 +47,12 @@ int main(int argc, char** argv) {
     if (argc < 2) std::fputs(app.help().c_str(), stderr);
     std::fprintf(stderr, "pushbench: %s\n", e.what());
     return kBadInput;
+  } catch (const pb::host::Interrupted& e) {
+    // The children got the signal and were reaped; end the way the signal would have.
+    std::fprintf(stderr, "pushbench: %s; the child runs were stopped\n", e.what());
+    ::signal(e.signal, SIG_DFL);
+    ::raise(e.signal);
+    return 128 + e.signal;
   } catch (const pb::host::UsageError& e) {
     std::fprintf(stderr, "pushbench: %s\n", e.what());
     return kBadInput;

@@ -21,12 +21,31 @@ void addControllerOption(CLI::App& cmd, std::vector<std::string>& controllers, b
       ->multi_option_policy(many ? CLI::MultiOptionPolicy::TakeAll : CLI::MultiOptionPolicy::Throw);
 }
 
+void addRunSafetyOptions(CLI::App& cmd, pb::host::RunLimits& limits, bool& force) {
+  cmd.add_option("--time-limit", limits.wall_clock_s,
+                 "wall-clock limit of a run; beyond it the run is stopped and failed, its log kept "
+                 "(default max(60, 50 x duration); 0: none)")
+      ->type_name("SECONDS")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--tick-limit", limits.tick_s,
+                 "a controller step longer than this is counted and warned about (default 0.02; 0: none)")
+      ->type_name("SECONDS")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--memory-limit", limits.memory_mib, "address-space limit of a run process (default 4096; 0: none)")
+      ->type_name("MIB")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_flag("--force", force,
+               "write into a non-empty folder pushbench did not make (only its own file names are replaced), and run "
+               "past the log-size limit");
+}
+
 void addBatchOptions(CLI::App& cmd, pb::host::BatchOptions& o, const std::string& set_help) {
   cmd.add_option("SCENARIO", o.scenario, "scenario file (docs/scenarios.md)")->required();
   addControllerOption(cmd, o.controllers, true);
   addSetOption(cmd, o.sets, set_help);
   cmd.add_option("--out", o.out_dir, "output folder")->type_name("DIR");
   cmd.add_option("-j", o.parallel, "child runs at once")->default_val(2)->check(CLI::Range(1, 64));
+  addRunSafetyOptions(cmd, o.limits, o.force);
 }
 
 void registerForwardedCommand(CLI::App& app, int& exit_code, const std::string& name, const std::string& description,

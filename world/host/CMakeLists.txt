@@ -5,11 +5,13 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(pb_host_core STATIC
   src/plugin.cpp
   src/scenario.cpp
+  src/scenario_limits.cpp
   src/metrics.cpp
   src/format.cpp
   src/csv_log.cpp
   src/run_log.cpp
   src/run_record.cpp
+  src/run_folder.cpp
   src/log_table.cpp
   src/log_reader.cpp
   src/json.cpp
@@ -30,6 +32,15 @@ add_library(pb_host STATIC
   src/runner.cpp
   src/termination.cpp
   src/job_pool.cpp
+  src/run_guard.cpp
   src/compare.cpp
   src/reports.cpp)
 target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads)
+
+# The process-wide heap-allocation counter (alloc_counter.hpp): an OBJECT
+# library, so that its malloc definitions land in the executable itself.
+add_library(pb_alloc_counter OBJECT src/alloc_counter.cpp)
+target_include_directories(pb_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+if(PUSHBENCH_SANITIZE)
+  target_compile_definitions(pb_alloc_counter PRIVATE PB_ALLOC_COUNTER_DISABLED)
+endif()

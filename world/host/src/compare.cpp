@@ -9,10 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
+#include "pushbench/host/format.hpp"
 #include "pushbench/host/job_pool.hpp"
 #include "pushbench/host/plugin.hpp"
+#include "pushbench/host/run_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -32,24 +35,38 @@ std::string lastLine(const fs::path& p) {
 
 // The child's record; a child killed by a signal is "crashed" at the time its
 // crash handler printed, and its summary.json is rewritten to say so.
-void collect(ChildRun& run, int status) {
+void collect(ChildRun& run, const ChildJob& job) {
+  const int status = job.status;
   const fs::path dir(run.dir);
   const std::string line = lastLine(dir / "run.log");
+  std::string why;
   try {
     run.result = readRunRecord((dir / "summary.json").string());
-  } catch (const HostError&) {
+    if (run.result.run_id != run.run_id) why = "its summary.json is from another run (run_id " + run.result.run_id + ")";
+  } catch (const HostError& e) {
+    why = e.what();
+  }
+  if (!why.empty()) {
     run.result = RunResult();
     run.result.outcome = outcome::kFailed;
-    run.result.reason = line;  // bad input: the child's one-line error
+    // Bad input: the child's one-line error; else why there is no record of this run.
+    run.result.reason = !line.empty() ? line : "the run left no record: " + why;
+    run.result.run_id = run.run_id;
   }
-  if (WIFSIGNALED(status)) {
+  if (job.timed_out) {
+    run.result.outcome = outcome::kFailed;
+    run.result.reason = "killed after " + formatNumber(job.time_limit_s, "%g") +
+                        " s of wall clock (its --time-limit plus a grace of " + formatNumber(kBatchKillGrace, "%g") +
+                        " s): the run did not stop itself";
+    if (why.empty()) writeRunRecord((dir / "summary.json").string(), run.result);
+  } else if (WIFSIGNALED(status)) {
     const std::size_t at = line.find(" at t=");
     std::string when;
     if (at != std::string::npos) when = line.substr(at + 1, line.find(' ', at + 6) - at - 1);
     run.result.outcome = outcome::kCrashed;
     run.result.reason = "killed by " + signalName(WTERMSIG(status)) + (when.empty() ? "" : " " + when + " s");
     run.result.end_time = when.empty() ? NAN : std::strtod(line.c_str() + at + 6, nullptr);
-    if (!run.result.scenario.name.empty()) writeRunRecord((dir / "summary.json").string(), run.result);
+    if (why.empty()) writeRunRecord((dir / "summary.json").string(), run.result);
   } else if (WIFEXITED(status) && WEXITSTATUS(status) == 2 && run.result.reason.find("did not finish") != std::string::npos) {
     run.result.reason = line;
   }
@@ -59,18 +76,23 @@ void collect(ChildRun& run, int status) {
 
 void runChildRuns(std::vector<ChildRun>& runs, const BatchOptions& o) {
   std::vector<ChildJob> jobs;
-  for (const auto& r : runs) {
-    fs::create_directories(r.dir);
+  const std::vector<std::string> limit_args = limitArgs(o.limits);
+  for (auto& r : runs) {
+    r.run_id = newRunId();
+    prepareOutputFolder(r.dir, "run", r.run_id, o.force);
     ChildJob j;
-    j.args = {"run", o.scenario, "--controller", r.controller, "--out", r.dir, "--quiet"};
+    j.args = {"run", o.scenario, "--controller", r.controller, "--out", r.dir, "--run-id", r.run_id, "--quiet"};
     for (const auto& s : r.sets) j.args.insert(j.args.end(), {"--set", s});
+    j.args.insert(j.args.end(), limit_args.begin(), limit_args.end());
     j.output = (fs::path(r.dir) / "run.log").string();
+    const double limit = resolveLimits(o.limits, loadScenario(o.scenario, r.sets).duration).wall_clock_s;
+    j.time_limit_s = limit + kBatchKillGrace;
     jobs.push_back(j);
   }
   runChildren(jobs, o.parallel, [&](std::size_t done, std::size_t total, const ChildJob& j) {
     if (o.on_run_done) o.on_run_done(done, total, runs[static_cast<std::size_t>(&j - jobs.data())].label);
   });
-  for (std::size_t i = 0; i < runs.size(); ++i) collect(runs[i], jobs[i].status);
+  for (std::size_t i = 0; i < runs.size(); ++i) collect(runs[i], jobs[i]);
 }
 
 std::string controllerLabel(const std::string& controller) {
@@ -82,18 +104,23 @@ std::string controllerLabel(const std::string& controller) {
 
 namespace {
 
-// Folder-safe label of a controller argument: "joint_pd", "/x/my.so" -> "my";
-// a repeated one gets "_2", "_3", ...
-std::vector<std::string> labels(const std::vector<std::string>& controllers) {
+}  // namespace
+
+std::vector<std::string> controllerLabels(const std::vector<std::string>& controllers) {
   std::vector<std::string> out;
-  std::map<std::string, int> seen;
+  std::set<std::string> taken;
   for (const auto& c : controllers) {
-    std::string s = controllerLabel(c);
-    if (seen[s]++) s += "_" + std::to_string(seen[s]);
+    const std::string base = controllerLabel(c);
+    std::string s = base;
+    // "a_2.so a.so a.so": the second "a" may not become the first's "a_2".
+    for (int k = 2; taken.count(s); ++k) s = base + "_" + std::to_string(k);
+    taken.insert(s);
     out.push_back(s);
   }
   return out;
 }
+
+namespace {
 
 void checkControllers(const BatchOptions& o) {
   if (o.controllers.empty()) throw UsageError("missing --controller");
@@ -210,10 +237,10 @@ CompareResult compare(const BatchOptions& o) {
   c.scenario = loadScenario(o.scenario, o.sets);
   checkControllers(o);
   c.out_dir = o.out_dir.empty() ? (fs::path("runs") / ("compare-" + c.scenario.name)).string() : o.out_dir;
-  fs::create_directories(c.out_dir);
-  const auto names = labels(o.controllers);
+  prepareOutputFolder(c.out_dir, "compare", newRunId(), o.force);
+  const auto names = controllerLabels(o.controllers);
   for (std::size_t i = 0; i < o.controllers.size(); ++i)
-    c.runs.push_back({names[i], o.controllers[i], o.sets, (fs::path(c.out_dir) / names[i]).string(), {}});
+    c.runs.push_back({names[i], o.controllers[i], o.sets, (fs::path(c.out_dir) / names[i]).string(), {}, {}});
   runChildRuns(c.runs, o);
   return c;
 }
@@ -232,13 +259,13 @@ SweepResult sweep(const BatchOptions& o) {
   for (const auto& point : s.grid) loadScenario(o.scenario, pointSets(s, axes, point));
   checkControllers(o);
   s.out_dir = o.out_dir.empty() ? (fs::path("runs") / ("sweep-" + s.scenario.name)).string() : o.out_dir;
-  fs::create_directories(s.out_dir);
+  prepareOutputFolder(s.out_dir, "sweep", newRunId(), o.force);
   for (const auto& point : s.grid) s.amplitude.push_back(amplitudeOf(s.values[0][point[0]]));
-  const auto names = labels(o.controllers);
+  const auto names = controllerLabels(o.controllers);
   for (std::size_t c = 0; c < o.controllers.size(); ++c)
     for (std::size_t p = 0; p < s.grid.size(); ++p) {
       const std::string dir = (fs::path(s.out_dir) / names[c] / ("run" + std::to_string(p))).string();
-      s.runs.push_back({names[c], o.controllers[c], pointSets(s, axes, s.grid[p]), dir, {}});
+      s.runs.push_back({names[c], o.controllers[c], pointSets(s, axes, s.grid[p]), dir, {}, {}});
       s.point_of.push_back(p);
     }
   runChildRuns(s.runs, o);

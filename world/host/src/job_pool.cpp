@@ -2,11 +2,14 @@
 
 #include <fcntl.h>
 #include <limits.h>
+#include <pthread.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 
@@ -16,7 +19,9 @@ namespace pb::host {
 
 namespace {
 
-pid_t spawn(const std::string& exe, const ChildJob& job) {
+using Clock = std::chrono::steady_clock;
+
+pid_t spawn(const std::string& exe, const ChildJob& job, const sigset_t& child_mask) {
   std::vector<char*> argv;
   const std::string argv0 = "pushbench";
   argv.push_back(const_cast<char*>(argv0.c_str()));
@@ -27,6 +32,7 @@ pid_t spawn(const std::string& exe, const ChildJob& job) {
   const pid_t pid = fork();
   if (pid < 0) throw HostError(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    pthread_sigmask(SIG_SETMASK, &child_mask, nullptr);
     const int fd = ::open(job.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
@@ -39,7 +45,32 @@ pid_t spawn(const std::string& exe, const ChildJob& job) {
   return pid;
 }
 
+// One running child.
+struct Slot {
+  pid_t pid = -1;
+  Clock::time_point deadline = Clock::time_point::max();
+  bool killed = false;
+};
+
+// Blocks the watched signals for the pool's lifetime and restores the mask.
+class SignalScope {
+ public:
+  SignalScope() {
+    sigemptyset(&watched_);
+    for (int s : {SIGCHLD, SIGINT, SIGTERM, SIGHUP}) sigaddset(&watched_, s);
+    pthread_sigmask(SIG_BLOCK, &watched_, &old_);
+  }
+  ~SignalScope() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  const sigset_t& watched() const { return watched_; }
+  const sigset_t& old() const { return old_; }
+
+ private:
+  sigset_t watched_, old_;
+};
+
 }  // namespace
+
+Interrupted::Interrupted(int sig) : std::runtime_error("interrupted by " + signalName(sig)), signal(sig) {}
 
 std::string selfExecutable() {
   char b[PATH_MAX];
@@ -52,29 +83,78 @@ std::string selfExecutable() {
 void runChildren(std::vector<ChildJob>& jobs, int parallel,
                  const std::function<void(std::size_t, std::size_t, const ChildJob&)>& on_done) {
   const std::string exe = selfExecutable();
-  std::vector<pid_t> pids(jobs.size(), -1);
+  const SignalScope signals;
+  std::vector<Slot> slots(jobs.size());
   std::size_t next = 0, running = 0, done = 0;
+  int interrupted = 0;
+  auto limitOf = [](const ChildJob& j) {
+    return std::isnan(j.time_limit_s) ? Clock::time_point::max()
+                                      : Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                           std::chrono::duration<double>(j.time_limit_s));
+  };
   while (done < jobs.size()) {
-    while (running < static_cast<std::size_t>(parallel) && next < jobs.size()) {
-      pids[next] = spawn(exe, jobs[next]);
+    while (!interrupted && running < static_cast<std::size_t>(std::max(parallel, 1)) && next < jobs.size()) {
+      jobs[next].timed_out = false;
+      slots[next].deadline = limitOf(jobs[next]);
+      slots[next].pid = spawn(exe, jobs[next], signals.old());
       ++next;
       ++running;
     }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      throw HostError(std::string("waitpid: ") + std::strerror(errno));
-    }
-    for (std::size_t i = 0; i < jobs.size(); ++i)
-      if (pids[i] == pid) {
-        jobs[i].status = status;
-        pids[i] = -1;
-        --running;
-        ++done;
-        if (on_done) on_done(done, jobs.size(), jobs[i]);
+    if (running == 0) break;  // interrupted before the rest started
+    // Reap whatever has ended.
+    bool reaped = false;
+    for (;;) {
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, WNOHANG);
+      if (pid == 0) break;
+      if (pid < 0) {
+        if (errno == EINTR) continue;
+        if (errno == ECHILD) break;
+        throw HostError(std::string("waitpid: ") + std::strerror(errno));
       }
+      for (std::size_t i = 0; i < jobs.size(); ++i)
+        if (slots[i].pid == pid) {
+          jobs[i].status = status;
+          slots[i].pid = -1;
+          --running;
+          ++done;
+          reaped = true;
+          if (on_done) on_done(done, jobs.size(), jobs[i]);
+        }
+    }
+    if (reaped) continue;
+    // Kill the overdue; sleep until a child ends, a signal comes or the next deadline.
+    const auto now = Clock::now();
+    auto wake = now + std::chrono::milliseconds(200);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      Slot& s = slots[i];
+      if (s.pid < 0) continue;
+      if (now >= s.deadline && !s.killed) {
+        ::kill(s.pid, SIGKILL);
+        s.killed = true;
+        jobs[i].timed_out = !interrupted;
+      }
+      if (!s.killed) wake = std::min(wake, s.deadline);
+    }
+    const auto wait = std::max(wake - now, Clock::duration(std::chrono::milliseconds(1)));
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count();
+    timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
+    siginfo_t info{};
+    const int sig = sigtimedwait(&signals.watched(), &info, &ts);
+    if (sig == SIGINT || sig == SIGTERM || sig == SIGHUP) {
+      if (!interrupted) {
+        interrupted = sig;
+        const auto grace = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(kInterruptGrace));
+        for (Slot& s : slots)
+          if (s.pid > 0) {
+            ::kill(s.pid, sig);
+            s.deadline = std::min(s.deadline, grace);
+          }
+      }
+    }
   }
+  if (interrupted) throw Interrupted(interrupted);
 }
 
 std::string signalName(int s) {
@@ -86,6 +166,9 @@ std::string signalName(int s) {
     case SIGABRT: return "SIGABRT";
     case SIGKILL: return "SIGKILL";
     case SIGTERM: return "SIGTERM";
+    case SIGINT: return "SIGINT";
+    case SIGHUP: return "SIGHUP";
+    case SIGXCPU: return "SIGXCPU";
     default: return "signal " + std::to_string(s);
   }
 }

@@ -1,7 +1,12 @@
 // summary.json: the one definition of its keys (run_record.hpp).
 #include "pushbench/host/run_record.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -132,6 +137,7 @@ long RunResult::clampsTotal() const {
 void to_json(Json& j, const RunResult& r) {
   j = Json::object();
   j["schema_version"] = kRunRecordSchemaVersion;
+  j["run_id"] = r.run_id;
   j["scenario"] = {{"name", r.scenario.name},
                    {"file", r.scenario.file},
                    {"robot", r.scenario.robot},
@@ -153,6 +159,12 @@ void to_json(Json& j, const RunResult& r) {
   j["clamps_total"] = r.clampsTotal();
   j["solver_messages"] = r.solver_messages;
   j["last_solver_message"] = r.last_solver_message;
+  j["limits"] = {{"wall_clock_s", num(r.limits.wall_clock_s)},
+                 {"tick_s", num(r.limits.tick_s)},
+                 {"memory_mib", num(r.limits.memory_mib)}};
+  j["slow_ticks"] = r.slow_ticks;
+  j["step_allocations"] = r.step_allocations >= 0 ? Json(r.step_allocations) : Json(nullptr);
+  j["warnings"] = r.warnings;
   j["metrics"] = metricsJson(r);
 }
 
@@ -161,6 +173,7 @@ void from_json(const Json& j, RunResult& r) {
   if (version != kRunRecordSchemaVersion)
     throw HostError("schema_version: " + std::to_string(version) + ", this pushbench reads " +
                     std::to_string(kRunRecordSchemaVersion));
+  r.run_id = getStr(j, "run_id");
   const Json& sc = at(j, "scenario", "");
   r.scenario.name = getStr(sc, "name", "scenario");
   r.scenario.file = getStr(sc, "file", "scenario");
@@ -191,16 +204,50 @@ void from_json(const Json& j, RunResult& r) {
   if (getInt(j, "clamps_total") != r.clampsTotal()) throw HostError("clamps_total: is not the sum of clamps");
   r.solver_messages = getInt(j, "solver_messages");
   r.last_solver_message = getStr(j, "last_solver_message");
+  const Json& lim = at(j, "limits", "");
+  r.limits.wall_clock_s = getNum(lim, "wall_clock_s", "limits");
+  r.limits.tick_s = getNum(lim, "tick_s", "limits");
+  r.limits.memory_mib = getNum(lim, "memory_mib", "limits");
+  r.slow_ticks = getInt(j, "slow_ticks");
+  r.step_allocations = at(j, "step_allocations", "").is_null() ? -1 : getInt(j, "step_allocations");
+  r.warnings.clear();
+  for (const auto& w : at(j, "warnings", "")) {
+    if (!w.is_string()) throw HostError("warnings: must hold strings");
+    r.warnings.push_back(w.get<std::string>());
+  }
   metricsFromJson(at(j, "metrics", ""), r);
 }
 
 std::string summaryJson(const RunResult& r) { return Json(r).dump(2) + "\n"; }
 
-void writeRunRecord(const std::string& file, const RunResult& r) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw HostError(file + ": cannot write");
-  out << summaryJson(r);
+void writeFileAtomically(const std::string& file, const std::string& text) {
+  const std::string tmp = file + ".tmp";
+  auto fail = [&](const char* what) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw HostError(file + ": cannot " + what + ": " + reason);
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("write");
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = ENOSPC;
+      ::close(fd);
+      fail("write");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    ::close(fd);
+    fail("flush");
+  }
+  if (::close(fd) != 0) fail("close");
+  if (::rename(tmp.c_str(), file.c_str()) != 0) fail("rename");
 }
+
+void writeRunRecord(const std::string& file, const RunResult& r) { writeFileAtomically(file, summaryJson(r)); }
 
 RunResult readRunRecord(const std::string& file) {
   std::ifstream in(file, std::ios::binary);

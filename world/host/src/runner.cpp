@@ -13,6 +13,7 @@
 
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/plugin.hpp"
+#include "pushbench/host/run_folder.hpp"
 #include "pushbench/host/run_log.hpp"
 #include "pushbench/host/termination.hpp"
 #include "pushbench/world/world.hpp"
@@ -25,6 +26,29 @@ namespace {
 
 std::atomic<double> g_run_time{NAN};
 static_assert(std::atomic<double>::is_always_lock_free, "the crash handler reads the run time");
+AllocationCounter g_alloc_counter;
+
+// Doubles after the last torque of the command buffer, checked after every
+// step: a plugin writing past tau[num_joints] fails its run instead of
+// corrupting the host's heap.
+constexpr std::size_t kTauCanaries = 8;
+constexpr double kTauCanary = -7.7e307;
+
+// Inside a catch block: what the plugin threw, as one line.
+std::string thrownBy(const std::string& where) {
+  try {
+    throw;
+  } catch (const std::bad_alloc&) {
+    return where + " threw std::bad_alloc (out of memory: see --memory-limit)";
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    for (char& ch : what)
+      if (ch == '\n') ch = ' ';
+    return where + " threw an exception: " + what;
+  } catch (...) {
+    return where + " threw an exception that is not a std::exception";
+  }
+}
 
 void writeFile(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -142,7 +166,7 @@ struct TickData {
   Eigen::VectorXd tau_vec;
 
   TickData(const Scenario& sc, std::size_t nj, std::size_t ncontacts, std::size_t ntelemetry)
-      : q(nj), qd(nj), tau_cmd(nj), tau(nj), telemetry(ntelemetry), contacts(ncontacts),
+      : q(nj), qd(nj), tau_cmd(nj + kTauCanaries, kTauCanary), tau(nj), telemetry(ntelemetry), contacts(ncontacts),
         wrenches(sc.disturbances.size()), tau_vec(static_cast<Eigen::Index>(nj)) {
     st.struct_size = sizeof(st);
     st.num_joints = static_cast<uint32_t>(nj);
@@ -208,8 +232,10 @@ void declareColumns(RunLog& log, TickData& d, const std::vector<std::string>& jo
 class RunLoop {
  public:
   RunLoop(const Scenario& sc, pb::world::World& world, Controller& ctrl, RunResult& r, const fs::path& out,
-          const std::vector<std::string>& contact_bodies, double disturbance_end)
-      : sc_(sc), world_(world), ctrl_(ctrl), r_(r), out_(out), contact_bodies_(contact_bodies),
+          const std::vector<std::string>& contact_bodies, double disturbance_end, RunGuard& guard,
+          const RunOptions& opt)
+      : sc_(sc), world_(world), ctrl_(ctrl), r_(r), out_(out), contact_bodies_(contact_bodies), guard_(guard), opt_(opt),
+        tick_limit_us_(std::isnan(r.limits.tick_s) ? INFINITY : r.limits.tick_s * 1e6),
         disturbance_end_(disturbance_end), effort_(world.effortLimits()),
         data_(sc, world.jointNames().size(), contact_bodies.size(), ctrl.telemetryNames().size()),
         detector_(sc, world, contact_bodies),
@@ -225,7 +251,11 @@ class RunLoop {
     pb::world::RobotState rs = world_.state();
     data_.readState(rs);
     g_run_time.store(rs.time);
-    if (ctrl_.reset(data_.st) != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + ctrl_.lastError());
+    try {
+      if (ctrl_.reset(data_.st) != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + ctrl_.lastError());
+    } catch (...) {
+      return finish(outcome::kFailed, thrownBy("controller reset"));
+    }
     std::string fall;
     const auto wall0 = std::chrono::steady_clock::now();
     for (long k = 0; k < sc_.ticks(); ++k) {
@@ -247,7 +277,9 @@ class RunLoop {
   }
 
   RunResult finish(const std::string& outcome, const std::string& reason) {
+    guard_.disarm();
     timings(tick_us_, r_);
+    addWarnings();
     r_.outcome = outcome;
     r_.reason = reason;
     r_.end_time = world_.time();
@@ -262,11 +294,24 @@ class RunLoop {
     const double t = data_.st.time;
     g_run_time.store(t);
     // NaN first: a joint the plugin forgets to write is caught as non-finite.
-    std::fill(data_.tau_cmd.begin(), data_.tau_cmd.end(), NAN);
-    const auto c0 = std::chrono::steady_clock::now();
-    const int32_t rc = ctrl_.step(data_.st, data_.cmd);
-    tick_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
+    std::fill(data_.tau_cmd.begin(), data_.tau_cmd.begin() + static_cast<std::ptrdiff_t>(data_.tau.size()), NAN);
     auto at = [t] { return " at t=" + formatNumber(t, "%.3f"); };  // built on failure only: no allocation per tick
+    int32_t rc = PB_OK;
+    if (g_alloc_counter.start) g_alloc_counter.start();
+    const auto c0 = std::chrono::steady_clock::now();
+    try {
+      rc = ctrl_.step(data_.st, data_.cmd);
+    } catch (...) {
+      if (g_alloc_counter.stop) g_alloc_counter.stop();
+      return thrownBy("controller step") + at();
+    }
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count();
+    if (g_alloc_counter.stop) countAllocations(g_alloc_counter.stop(), t);
+    tick_us_.push_back(us);
+    if (us > tick_limit_us_) slowTick(us, t);
+    for (std::size_t i = data_.tau.size(); i < data_.tau_cmd.size(); ++i)
+      if (std::memcmp(&data_.tau_cmd[i], &kTauCanary, sizeof(double)) != 0)
+        return "controller wrote past the end of tau (num_joints = " + std::to_string(data_.tau.size()) + ")" + at();
     if (rc != PB_OK) return "controller step failed" + at() + ": " + ctrl_.lastError();
     const std::vector<std::string>& joints = world_.jointNames();
     for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -279,7 +324,11 @@ class RunLoop {
       }
       data_.tau_vec[static_cast<Eigen::Index>(j)] = data_.tau[j];
     }
-    telemetry_ = ctrl_.telemetryValues();
+    try {
+      telemetry_ = ctrl_.telemetryValues();
+    } catch (...) {
+      return thrownBy("controller telemetry") + at();
+    }
     if (!data_.telemetry.empty()) {
       if (telemetry_ == nullptr) return "controller telemetry() failed or changed its channel count" + at();
       std::memcpy(data_.telemetry.data(), telemetry_, data_.telemetry.size() * sizeof(double));
@@ -324,12 +373,47 @@ class RunLoop {
     samples_.push(t, data_.com, com_des_.read(telemetry_), est_force_.read(telemetry_), true_force);
   }
 
+  // Rare events: the first of each kind is reported at once, all are counted.
+  void slowTick(double us, double t) {
+    if (r_.slow_ticks++ == 0) {
+      first_slow_t_ = t;
+      first_slow_us_ = us;
+      if (opt_.on_warning)
+        opt_.on_warning("controller step took " + formatNumber(us / 1e3, "%.1f") + " ms at t=" + formatNumber(t, "%.3f") +
+                        " s, over the per-tick limit of " + formatNumber(r_.limits.tick_s * 1e3, "%g") + " ms (--tick-limit)");
+    }
+  }
+  void countAllocations(long n, double t) {
+    if (r_.step_allocations < 0) r_.step_allocations = 0;
+    if (n > 0 && r_.step_allocations == 0) {
+      first_alloc_t_ = t;
+      if (opt_.on_warning)
+        opt_.on_warning("controller step allocated on the heap at t=" + formatNumber(t, "%.3f") +
+                        " s (" + std::to_string(n) + " allocations; the ABI asks step() not to allocate)");
+    }
+    r_.step_allocations += n;
+  }
+  void addWarnings() {
+    if (r_.slow_ticks > 0)
+      r_.warnings.push_back(std::to_string(r_.slow_ticks) + " controller steps over the per-tick limit of " +
+                            formatNumber(r_.limits.tick_s * 1e3, "%g") + " ms; the first at t=" +
+                            formatNumber(first_slow_t_, "%.3f") + " s took " + formatNumber(first_slow_us_ / 1e3, "%.1f") + " ms");
+    if (r_.step_allocations > 0)
+      r_.warnings.push_back("controller step made " + std::to_string(r_.step_allocations) +
+                            " heap allocations; the first at t=" + formatNumber(first_alloc_t_, "%.3f") +
+                            " s (the ABI asks step() not to allocate)");
+  }
+
   const Scenario& sc_;
   pb::world::World& world_;
   Controller& ctrl_;
   RunResult& r_;
   fs::path out_;
   const std::vector<std::string>& contact_bodies_;
+  RunGuard& guard_;
+  const RunOptions& opt_;
+  double tick_limit_us_;
+  double first_slow_t_ = NAN, first_slow_us_ = NAN, first_alloc_t_ = NAN;
   double disturbance_end_;
   Eigen::VectorXd effort_;
   TickData data_;
@@ -353,11 +437,10 @@ RunResult newRecord(const Scenario& sc, const Plugin& plugin, const std::vector<
 }
 
 // The run folder with its inputs and a placeholder summary that survives a crash of the run.
-fs::path prepareFolder(const Scenario& sc, const ControllerConfig& config, RunResult& r, const std::string& out_dir) {
-  r.out_dir = out_dir.empty() ? defaultRunFolder(sc, r.controller_name) : out_dir;
-  std::error_code ec;
-  fs::create_directories(r.out_dir, ec);
-  if (ec) throw HostError(r.out_dir + ": cannot create the output folder: " + ec.message());
+fs::path prepareFolder(const Scenario& sc, const ControllerConfig& config, RunResult& r, const RunOptions& opt) {
+  r.out_dir = opt.out_dir.empty() ? defaultRunFolder(sc, r.controller_name) : opt.out_dir;
+  r.run_id = opt.run_id.empty() ? newRunId() : opt.run_id;
+  prepareOutputFolder(r.out_dir, "run", r.run_id, opt.force);
   const fs::path out(r.out_dir);
   writeFile(out / "scenario.yaml", sc.effective_yaml);
   writeFile(out / "controller.yaml", config.text);
@@ -371,8 +454,14 @@ fs::path prepareFolder(const Scenario& sc, const ControllerConfig& config, RunRe
 
 double currentRunTime() { return g_run_time.load(std::memory_order_relaxed); }
 
+void setStepAllocationCounter(AllocationCounter counter) { g_alloc_counter = counter; }
+
+double estimatedLogBytes(long ticks, std::size_t columns) {
+  return static_cast<double>(ticks) * static_cast<double>(columns) * kLogBytesPerCell;
+}
+
 std::string defaultRunFolder(const Scenario& sc, const std::string& controller_name) {
-  return "runs/" + sc.name + "-" + controller_name;
+  return "runs/" + safeFolderName(sc.name + "-" + controller_name);
 }
 
 RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
@@ -385,7 +474,15 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   const FallDetector link_check(sc, world, contact_bodies);  // bad termination links fail before anything is written
   const double disturbance_end = disturbanceEnd(sc, world);
   const ControllerConfig& config = sc.configFor(r.controller_name);
-  const fs::path out = prepareFolder(sc, config, r, opt.out_dir);
+  // The columns before the controller's telemetry (declareColumns).
+  const std::size_t columns = 23 + 4 * world.jointNames().size() + 14 * contact_bodies.size() + 6 * sc.disturbances.size();
+  if (const double bytes = estimatedLogBytes(sc.ticks(), columns); bytes > kMaxLogBytes && !opt.force)
+    throw ScenarioError(sc.file + ": duration: the log would hold about " + formatNumber(bytes / 1e9, "%.3g") + " GB (" +
+                        std::to_string(sc.ticks()) + " ticks x " + std::to_string(columns) + " columns), over the limit of " +
+                        formatNumber(kMaxLogBytes / 1e9, "%.3g") + " GB; shorten the run or pass --force");
+  r.limits = resolveLimits(opt.limits, sc.duration);
+  const fs::path out = prepareFolder(sc, config, r, opt);
+  RunGuard guard(r.limits.wall_clock_s, r, (out / "summary.json").string(), opt.on_guard_fail);
 
   // The controller. From here on, its failures are a result.
   CreateInfo create;
@@ -393,14 +490,23 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<Controller> ctrl;
   try {
     ctrl = std::make_unique<Controller>(plugin, create.info);
-  } catch (const PluginError& e) {
+  } catch (...) {
+    std::string reason;
+    try {
+      throw;
+    } catch (const PluginError& e) {
+      reason = sc.attributeConfigError(config, e.what());
+    } catch (...) {
+      reason = thrownBy("controller create");
+    }
+    guard.disarm();
     r.outcome = outcome::kFailed;
-    r.reason = sc.attributeConfigError(config, e.what());
+    r.reason = reason;
     r.end_time = world.time();
     writeRunRecord((out / "summary.json").string(), r);
     return r;
   }
-  RunLoop loop(sc, world, *ctrl, r, out, contact_bodies, disturbance_end);
+  RunLoop loop(sc, world, *ctrl, r, out, contact_bodies, disturbance_end, guard, opt);
   return loop.run();
 }
 

@@ -4,6 +4,7 @@
 #include "pushbench/host/scenario.hpp"
 
 #include "pushbench/host/format.hpp"
+#include "pushbench/host/scenario_limits.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -296,12 +297,10 @@ ControllerConfig composeConfig(const Ctx& c, const YAML::Node& root, const YAML:
   YAML::Node config(YAML::NodeType::Map);
   if (!file_node.IsScalar() || file_node.Scalar().empty()) c.fail(file_node, place, "must be a file path, got " + typeName(file_node));
   out.path = resolve(base_dir, file_node.Scalar());
-  std::ifstream in(out.path);
-  if (!in) c.fail(file_node, place, "cannot read '" + out.path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string config_text, problem;
+  if (!readInputFile(out.path, config_text, problem)) c.fail(file_node, place, "cannot read '" + out.path + "': " + problem);
   try {
-    config = YAML::Load(ss.str());
+    config = YAML::Load(config_text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(out.path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
   }
@@ -544,6 +543,23 @@ std::string Scenario::attributeConfigError(const ControllerConfig& config, const
   return message;
 }
 
+namespace {
+
+// The node at a dotted key ("disturbances.0.force"), undefined if absent.
+// Only const access: yaml-cpp's non-const operator[] would insert the key.
+YAML::Node nodeAt(const YAML::Node& n, const std::string& key) {
+  if (key.empty() || !n.IsDefined()) return n;
+  const std::size_t dot = key.find('.');
+  const std::string part = key.substr(0, dot);
+  const std::string rest = dot == std::string::npos ? "" : key.substr(dot + 1);
+  if (n.IsMap()) return nodeAt(n[part], rest);
+  const bool index = !part.empty() && part.size() < 9 && part.find_first_not_of("0123456789") == std::string::npos;
+  if (n.IsSequence() && index && std::stoul(part) < n.size()) return nodeAt(n[std::stoul(part)], rest);
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+}  // namespace
+
 Scenario parseScenario(const std::string& text_in, const std::string& file, const std::string& base_dir,
                        const std::vector<std::string>& overrides) {
   YAML::Node root;
@@ -588,6 +604,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
   parseDisturbances(c, root, s);
   parseTermination(c, root, s);
   parseMetrics(c, root, s);
+  checkScenarioLimits(s, [&](const std::string& key) { return c.where(nodeAt(root, key), key); });
 
   YAML::Emitter e;
   e << root;
@@ -596,13 +613,11 @@ Scenario parseScenario(const std::string& text_in, const std::string& file, cons
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot read the scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text, problem;
+  if (!readInputFile(path, text, problem)) throw ScenarioError(path + ": cannot read the scenario file: " + problem);
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
-  return parseScenario(ss.str(), path, dir.string(), overrides);
+  return parseScenario(text, path, dir.string(), overrides);
 }
 
 }  // namespace pb::host

@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "pushbench/world/input_file.hpp"
 #include "pushbench/world/world.hpp"
 
 namespace pb::world::detail {
@@ -372,11 +373,10 @@ SimModel loadSimModel(const std::string& path, bool skip_mesh_collisions) {
   model.path = path;
   const std::string& file = path;
 
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(file, "urdf", "cannot open file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  model.text = buf.str();
+  std::string problem;
+  if (!readInputFile(path, model.text, problem)) fail(file, "urdf", "cannot read the file: " + problem);
+  if (const std::size_t line = xmlDepthBeyond(model.text, kMaxXmlDepth))
+    fail(file, "line " + std::to_string(line), "XML nested deeper than " + std::to_string(kMaxXmlDepth) + " elements");
 
   // 1. XML and raw numbers (tinyxml keeps document order and the attribute text).
   TiXmlDocument doc;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/run_guard.hpp"
 #include "pushbench/host/run_record.hpp"
 #include "pushbench/host/scenario.hpp"
 
@@ -22,6 +23,8 @@ struct BatchOptions {
   std::vector<std::string> sets;         // --set KEY=VALUE (sweep: KEY=V1,V2,...)
   std::string out_dir;                   // "" -> runs/compare-<scenario> / runs/sweep-<scenario>
   int parallel = 2;                      // child runs at once
+  RunLimits limits;                      // passed on to every child run
+  bool force = false;                    // --force: a foreign non-empty out_dir is written into
   // Called as each child run ends (done, total, label).
   std::function<void(std::size_t, std::size_t, const std::string&)> on_run_done;
 };
@@ -33,6 +36,7 @@ struct ChildRun {
   std::vector<std::string> sets;    // the --set it ran with
   std::string dir;                  // its run folder
   RunResult result;                 // its summary.json (outcome "crashed" if it died from a signal)
+  std::string run_id;               // given to the child; a summary.json without it is not this run's
   bool failed() const { return result.outcome == outcome::kFailed || result.outcome == outcome::kCrashed; }
 };
 
@@ -46,10 +50,17 @@ struct CompareResult {
 // Runs each of `runs` (label, controller, sets and dir filled in) as a child
 // `pushbench run options.scenario ...`, at most options.parallel at once, and
 // reads back its record (threshold searches place their own points this way).
+// Each folder is made fresh and given a new run id; a record is only read
+// back if it carries that id, otherwise the run is failed with the child's
+// last line. A child past its wall-clock limit (plus kBatchKillGrace) is
+// killed and failed. Throws Interrupted (job_pool.hpp) on SIGINT/SIGTERM.
 void runChildRuns(std::vector<ChildRun>& runs, const BatchOptions& options);
 
 // Folder-safe label of one controller argument: "joint_pd", "/x/my.so" -> "my".
 std::string controllerLabel(const std::string& controller);
+// The labels of a list of controllers, each unique: a repeated one gets
+// "_2", "_3", ..., never a label another argument already has.
+std::vector<std::string> controllerLabels(const std::vector<std::string>& controllers);
 
 // Throws ScenarioError / PluginError / HostError for bad input, checked once
 // before any child starts.

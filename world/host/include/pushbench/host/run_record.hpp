@@ -15,7 +15,7 @@
 
 namespace pb::host {
 
-constexpr int kRunRecordSchemaVersion = 1;
+constexpr int kRunRecordSchemaVersion = 2;
 
 // What a run ended as. "crashed" is only ever written by the parent of a child
 // run (compare/sweep) that died from a signal.
@@ -34,7 +34,15 @@ struct RunScenarioInfo {
   MetricsSettings metrics;      // the windows the metrics were computed over
 };
 
+// The limits a run ran under (docs/reliability.md); NaN / 0: none.
+struct AppliedLimits {
+  double wall_clock_s = NAN;  // [s] the run is stopped and failed beyond this
+  double tick_s = NAN;        // [s] a controller step longer than this is counted and warned about
+  double memory_mib = NAN;    // [MiB] address-space limit of the run process (NaN: none)
+};
+
 struct RunResult {
+  std::string run_id;  // unique per run; compare/sweep only read back a record carrying the id they gave
   RunScenarioInfo scenario;
   std::string outcome;     // outcome::k*
   std::string reason;      // why it fell, failed or crashed ("" if completed)
@@ -48,6 +56,10 @@ struct RunResult {
   std::vector<long> clamps;  // per joint: ticks whose torque was clamped
   long solver_messages = 0;  // ODE warnings during the run (e.g. LCP internal error)
   std::string last_solver_message;
+  AppliedLimits limits;
+  long slow_ticks = 0;              // controller steps longer than limits.tick_s
+  long step_allocations = -1;       // heap allocations made inside step() (-1: not counted in this build)
+  std::vector<std::string> warnings;  // one line each: what the plugin author should know
   Metrics metrics;
 
   long clampsTotal() const;
@@ -61,7 +73,12 @@ void from_json(const nlohmann::ordered_json& j, RunResult& r);
 
 // summary.json text (two-space indent, trailing newline).
 std::string summaryJson(const RunResult& r);
+// Atomic: written to PATH.tmp, flushed, checked and renamed over PATH, so a
+// reader sees the old record or the new one, never a part. Throws HostError
+// with the errno text when any step fails.
 void writeRunRecord(const std::string& path, const RunResult& r);
+// The same, for any small text file the run folder holds.
+void writeFileAtomically(const std::string& path, const std::string& text);
 // Throws HostError "PATH: problem".
 RunResult readRunRecord(const std::string& path);
 

@@ -1,4 +1,6 @@
-#include "alloc_counter.hpp"
+// The heap-allocation counter (alloc_counter.hpp): malloc and friends
+// defined in the executable interpose glibc's for the whole process.
+#include "pushbench/host/alloc_counter.hpp"
 
 #include <cstdlib>
 
@@ -9,6 +11,7 @@ void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
 }
 
+#ifndef PB_ALLOC_COUNTER_DISABLED
 namespace {
 thread_local bool g_counting = false;
 thread_local std::size_t g_count = 0;
@@ -45,7 +48,8 @@ __attribute__((visibility("default"))) int posix_memalign(void** out, std::size_
 }
 }
 
-namespace pbtest {
+namespace pb::host {
+bool allocationsCounted() { return true; }
 void startCountingAllocations() {
   g_count = 0;
   g_counting = true;
@@ -54,4 +58,12 @@ std::size_t stopCountingAllocations() {
   g_counting = false;
   return g_count;
 }
-}  // namespace pbtest
+}  // namespace pb::host
+#else
+// Under AddressSanitizer its own allocator must see every allocation.
+namespace pb::host {
+bool allocationsCounted() { return false; }
+void startCountingAllocations() {}
+std::size_t stopCountingAllocations() { return 0; }
+}  // namespace pb::host
+#endif

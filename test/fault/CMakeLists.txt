@@ -1,0 +1,31 @@
+# Fault injection: purpose-built faulty plugins (plugins/fault_plugin.cpp),
+# run through the pushbench executable and through compare/sweep; the tests
+# assert exit codes, messages, kept data and bounded wall-clock time.
+set(PB_FAULT_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+set(_pb_fault_kinds loop sleep leak exit0 throw throw_create tau_overflow alloc stack)
+foreach(kind ${_pb_fault_kinds})
+  set(target fault_${kind})
+  add_library(${target} MODULE plugins/fault_plugin.cpp)
+  string(TOUPPER ${kind} KIND)
+  target_compile_definitions(${target} PRIVATE PB_FAULT_${KIND} PB_FAULT_NAME="fault_${kind}")
+  target_link_libraries(${target} PRIVATE pushbench_abi)
+  # -O0 keeps the endless recursion and the endless loop what they say.
+  target_compile_options(${target} PRIVATE -O0 -Wno-infinite-recursion)
+  set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so" LIBRARY_OUTPUT_DIRECTORY ${PB_FAULT_PLUGIN_DIR})
+  list(APPEND _pb_fault_targets ${target})
+endforeach()
+add_custom_target(pb_fault_plugins DEPENDS ${_pb_fault_targets})
+
+add_executable(test_fault test_fault.cpp)
+target_link_libraries(test_fault PRIVATE pb_host GTest::gtest_main)
+target_compile_definitions(test_fault PRIVATE
+  PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PB_FAULT_PLUGIN_DIR="${PB_FAULT_PLUGIN_DIR}"
+  PB_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
+  PB_FAULT_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+  PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_fault pushbench joint_pd pb_fault_plugins)
+if(TARGET pb_test_plugins)
+  add_dependencies(test_fault pb_test_plugins)
+endif()
+gtest_discover_tests(test_fault DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

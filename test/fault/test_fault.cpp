@@ -1,0 +1,486 @@
+// Fault injection: every way a plugin can misbehave ends as a result with the
+// right exit code, a message naming the fault, the log rows before it kept,
+// and a summary.json that says what happened; compare/sweep around such
+// plugins finish in bounded time and never report a stale or foreign record.
+// Also the bounds on scenarios and input files (docs/reliability.md).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "pushbench/host/compare.hpp"
+#include "pushbench/host/run_folder.hpp"
+#include "pushbench/host/run_record.hpp"
+#include "pushbench/host/runner.hpp"
+#include "pushbench/host/scenario.hpp"
+#include "pushbench/world/input_file.hpp"
+#include "pushbench/world/world.hpp"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const std::string kHang = std::string(PB_SOURCE_DIR) + "/scenarios/draco2_hang.yaml";
+
+fs::path workDir() { return fs::path(PB_FAULT_WORK_DIR) / std::to_string(::getpid()); }
+
+fs::path outDir(const std::string& name) {
+  const fs::path p = workDir() / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+// The work folder goes when every test passed (kept to debug a failure).
+class CleanUp : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(workDir());
+  }
+};
+const auto* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
+
+std::string fault(const std::string& kind) { return std::string(PB_FAULT_PLUGIN_DIR) + "/fault_" + kind + ".so"; }
+std::string testPlugin(const std::string& kind) { return std::string(PB_TEST_PLUGIN_DIR) + "/pbtest_" + kind + ".so"; }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t logRows(const fs::path& csv) {
+  const std::string s = slurp(csv);
+  std::size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n == 0 ? 0 : n - 1;  // the header
+}
+
+struct Proc {
+  pid_t pid = -1;
+  int status = -1;
+  double seconds = 0;
+  std::string err;
+  fs::path err_file;
+  Clock::time_point t0;
+  int code() const { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+};
+
+// Starts `pushbench ARGS...` without a shell; stdout to /dev/null, stderr to a file.
+Proc start(const std::vector<std::string>& args, const std::string& name) {
+  Proc p;
+  p.err_file = outDir(name + ".stderr");
+  p.t0 = Clock::now();
+  p.pid = fork();
+  if (p.pid == 0) {
+    const rlimit no_core{0, 0};  // a crash test must not leave a core file behind
+    setrlimit(RLIMIT_CORE, &no_core);
+    const int err = ::open(p.err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(err, STDERR_FILENO);
+    dup2(null, STDOUT_FILENO);
+    std::vector<char*> argv{const_cast<char*>(PB_PUSHBENCH)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(PB_PUSHBENCH, argv.data());
+    _exit(127);
+  }
+  return p;
+}
+
+// Waits at most `limit` s (then kills it: the test fails on the time anyway).
+void finish(Proc& p, double limit = 60) {
+  while (true) {
+    const pid_t r = waitpid(p.pid, &p.status, WNOHANG);
+    if (r == p.pid) break;
+    if (std::chrono::duration<double>(Clock::now() - p.t0).count() > limit) {
+      ::kill(p.pid, SIGKILL);
+      waitpid(p.pid, &p.status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  p.seconds = std::chrono::duration<double>(Clock::now() - p.t0).count();
+  p.err = slurp(p.err_file);
+}
+
+Proc pushbench(const std::vector<std::string>& args, const std::string& name, double limit = 60) {
+  Proc p = start(args, name);
+  finish(p, limit);
+  return p;
+}
+
+std::vector<std::string> runArgs(const std::string& controller, const fs::path& out, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a = {"run", kHang, "--controller", controller, "--out", out.string(), "--quiet",
+                                "--set", "duration=0.05"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+pb::host::RunResult record(const fs::path& out) { return pb::host::readRunRecord((out / "summary.json").string()); }
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// Processes whose command line mentions `needle` (to find leftover children).
+int processesMentioning(const std::string& needle) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = slurp(e.path() / "cmdline");
+    for (char& c : cmd)
+      if (c == '\0') c = ' ';
+    if (contains(cmd, needle) && std::to_string(::getpid()) != pid) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+// ---- D3: runs that never end, or end too slowly -------------------------
+
+TEST(Fault, EndlessStepEndsAtTheWallClockLimitWithItsLogAndSummary) {
+  const fs::path out = outDir("loop");
+  const Proc p = pushbench(runArgs(fault("loop"), out, {"--time-limit", "1"}), "loop");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_LT(p.seconds, 15.0);
+  EXPECT_TRUE(contains(p.err, "pushbench: run failed: wall-clock limit of 1 s exceeded (--time-limit) at t=0.010 s")) << p.err;
+  const auto r = record(out);
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_TRUE(contains(r.reason, "wall-clock limit of 1 s exceeded")) << r.reason;
+  EXPECT_EQ(r.limits.wall_clock_s, 1.0);
+  EXPECT_EQ(logRows(out / "log.csv"), 10u);  // ticks 0..9 before the step that never returned
+}
+
+TEST(Fault, TheDefaultWallClockLimitFollowsTheDuration) {
+  const auto a = pb::host::resolveLimits({}, 0.5);
+  EXPECT_EQ(a.wall_clock_s, 60.0);
+  EXPECT_EQ(pb::host::resolveLimits({}, 10.0).wall_clock_s, 500.0);
+  EXPECT_TRUE(std::isnan(pb::host::resolveLimits({0.0, NAN, NAN}, 10.0).wall_clock_s));  // 0: none
+  EXPECT_EQ(a.tick_s, pb::host::kDefaultTickLimit);
+}
+
+TEST(Fault, SlowStepsAreWarnedAboutAndCounted) {
+  const fs::path out = outDir("sleep");
+  const Proc p = pushbench(runArgs(fault("sleep"), out, {"--set", "duration=0.015", "--tick-limit", "0.03"}), "sleep");
+  EXPECT_EQ(p.code(), 0) << p.err;
+  EXPECT_TRUE(contains(p.err, "pushbench: warning: controller step took ")) << p.err;
+  EXPECT_TRUE(contains(p.err, " ms at t=0.010 s, over the per-tick limit of 30 ms (--tick-limit)")) << p.err;
+  const auto r = record(out);
+  EXPECT_EQ(r.outcome, "completed");
+  EXPECT_EQ(r.slow_ticks, 5);  // ticks 10..14
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_TRUE(contains(r.warnings[0], "5 controller steps over the per-tick limit of 30 ms")) << r.warnings[0];
+}
+
+TEST(Fault, ALeakEndsAtTheMemoryLimitAsAFailure) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "no memory limit under AddressSanitizer";
+#endif
+  const fs::path out = outDir("leak");
+  const Proc p = pushbench(runArgs(fault("leak"), out, {"--set", "duration=2", "--memory-limit", "160"}), "leak");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  const auto r = record(out);
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_TRUE(contains(r.reason, "controller step threw std::bad_alloc (out of memory: see --memory-limit) at t=")) << r.reason;
+  EXPECT_EQ(r.limits.memory_mib, 160.0);
+  EXPECT_GT(logRows(out / "log.csv"), 10u);
+  EXPECT_LT(r.end_time, 0.05);  // 8 MiB a tick: the limit is reached within ~20 ticks of the fault
+}
+
+// ---- D5-D8: plugin faults ------------------------------------------------
+
+TEST(Fault, AnExceptionFromStepIsAControllerFailure) {
+  const fs::path out = outDir("throw");
+  const Proc p = pushbench(runArgs(fault("throw"), out), "throw");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  const std::string why = "controller step threw an exception: fault_plugin: step throws on purpose at t=0.010";
+  EXPECT_TRUE(contains(p.err, why)) << p.err;
+  EXPECT_EQ(record(out).reason, why);
+  EXPECT_EQ(logRows(out / "log.csv"), 10u);
+}
+
+TEST(Fault, AnExceptionFromCreateIsAControllerFailure) {
+  const fs::path out = outDir("throw_create");
+  const Proc p = pushbench(runArgs(fault("throw_create"), out), "throw_create");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_EQ(record(out).reason, "controller create threw an exception: fault_plugin: create throws on purpose");
+}
+
+TEST(Fault, ExitInsideThePluginIsAFailureNotASuccess) {
+  const fs::path out = outDir("exit0");
+  const Proc p = pushbench(runArgs(fault("exit0"), out), "exit0");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_TRUE(contains(p.err, "pushbench: run failed: the controller called exit() during the run at t=0.010 s")) << p.err;
+  EXPECT_EQ(record(out).outcome, "failed");
+  EXPECT_EQ(logRows(out / "log.csv"), 10u);
+}
+
+TEST(Fault, WritingPastTauFailsTheRunNamingIt) {
+  const fs::path out = outDir("tau");
+  const Proc p = pushbench(runArgs(fault("tau_overflow"), out), "tau");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_TRUE(contains(record(out).reason, "controller wrote past the end of tau (num_joints = ")) << record(out).reason;
+}
+
+TEST(Fault, StackOverflowGetsTheCrashMessage) {
+  const fs::path out = outDir("stack");
+  const Proc p = pushbench(runArgs(fault("stack"), out), "stack");
+  ASSERT_TRUE(WIFSIGNALED(p.status)) << p.status << " " << p.err;
+  EXPECT_EQ(WTERMSIG(p.status), SIGSEGV);
+  EXPECT_EQ(p.err, "pushbench: run crashed with SIGSEGV at t=0.010 s; log kept in " + out.string() + "\n");
+  EXPECT_EQ(logRows(out / "log.csv"), 10u);
+}
+
+TEST(Fault, AllocationInStepIsCountedAndWarnedAbout) {
+  const fs::path out = outDir("alloc");
+  const Proc p = pushbench(runArgs(fault("alloc"), out, {"--set", "duration=0.02"}), "alloc");
+  EXPECT_EQ(p.code(), 0) << p.err;
+  const auto r = record(out);
+  if (r.step_allocations < 0) GTEST_SKIP() << "this build does not count allocations (sanitizer)";
+  EXPECT_EQ(r.step_allocations, 10);  // one vector per tick from tick 10
+  EXPECT_TRUE(contains(p.err, "pushbench: warning: controller step allocated on the heap at t=0.010 s (1 allocations")) << p.err;
+  ASSERT_EQ(r.warnings.size(), 1u);
+  // A correct plugin allocates nothing in step.
+  const fs::path good = outDir("alloc_good");
+  EXPECT_EQ(pushbench(runArgs("joint_pd", good), "alloc_good").code(), 0);
+  EXPECT_EQ(record(good).step_allocations, 0);
+  EXPECT_TRUE(record(good).warnings.empty());
+}
+
+// ---- compare / sweep around faulty plugins ------------------------------
+
+TEST(Fault, CompareFinishesInBoundedTimeAndReportsEachFault) {
+  const fs::path out = outDir("compare");
+  const Proc p = pushbench({"compare", kHang, "--controller", "joint_pd", "--controller", fault("loop"), "--controller",
+                            fault("exit0"), "--controller", fault("throw"), "--controller", fault("stack"), "--set",
+                            "duration=0.05", "--time-limit", "1", "-j", "2", "--out", out.string()},
+                           "compare");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_LT(p.seconds, 30.0);
+  const std::string csv = slurp(out / "compare.csv");
+  EXPECT_TRUE(contains(csv, "\njoint_pd,completed,")) << csv;
+  EXPECT_TRUE(contains(csv, "\nfault_loop,failed,0.01,")) << csv;
+  EXPECT_TRUE(contains(csv, "wall-clock limit of 1 s exceeded")) << csv;
+  EXPECT_TRUE(contains(csv, "\nfault_exit0,failed,0.01,")) << csv;
+  EXPECT_TRUE(contains(csv, "\nfault_throw,failed,")) << csv;
+  EXPECT_TRUE(contains(csv, "\nfault_stack,crashed,0.01,")) << csv;
+  EXPECT_EQ(logRows(out / "fault_loop" / "log.csv"), 10u);
+}
+
+TEST(Fault, SweepWithAnEndlessPluginFinishes) {
+  const fs::path out = outDir("sweep");
+  const Proc p = pushbench({"sweep", kHang, "--controller", fault("loop"), "--set", "duration=0.03,0.04", "--time-limit",
+                            "1", "-j", "2", "--out", out.string()},
+                           "sweep");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_LT(p.seconds, 20.0);
+  EXPECT_TRUE(contains(slurp(out / "sweep.csv"), "wall-clock limit")) << slurp(out / "sweep.csv");
+}
+
+// SIGTERM to compare reaches the hung children; compare ends by the signal
+// and leaves no process behind.
+TEST(Fault, SigtermToCompareStopsAndReapsItsChildren) {
+  const fs::path out = outDir("sigterm");
+  Proc p = start({"compare", kHang, "--controller", fault("loop"), "--controller", fault("loop"), "--set", "duration=0.05",
+                  "--time-limit", "0", "--out", out.string()},
+                 "sigterm");
+  // Both children are inside the endless step once their logs hold 10 rows.
+  for (int i = 0; i < 500; ++i) {
+    if (logRows(out / "fault_loop" / "log.csv") == 10 && logRows(out / "fault_loop_2" / "log.csv") == 10) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(processesMentioning(out.string()), 3);  // compare and its two runs
+  ::kill(p.pid, SIGTERM);
+  finish(p, 30);
+  ASSERT_TRUE(WIFSIGNALED(p.status)) << p.status << " " << p.err;
+  EXPECT_EQ(WTERMSIG(p.status), SIGTERM);
+  EXPECT_LT(p.seconds, 20.0);
+  EXPECT_TRUE(contains(p.err, "interrupted by SIGTERM; the child runs were stopped")) << p.err;
+  EXPECT_EQ(processesMentioning(out.string()), 0);
+}
+
+// ---- D1, D13, D15, D17: fresh folders, run ids, unique and safe names -----
+
+// A child that fails before writing its summary must not be reported with the
+// summary an earlier compare left in the same folder.
+TEST(Fault, CompareNeverReadsAStaleSummary) {
+  const fs::path out = outDir("stale");
+  const std::vector<std::string> base = {"compare", kHang, "--controller", "joint_pd", "--set", "duration=0.05", "--out",
+                                         out.string()};
+  ASSERT_EQ(pushbench(base, "stale1").code(), 0);
+  ASSERT_TRUE(fs::exists(out / "joint_pd" / "summary.json"));
+  auto bad = base;
+  bad.insert(bad.end(), {"--set", "initial.q.no_such_joint=0.1"});  // found by the child only, before any summary
+  const Proc p = pushbench(bad, "stale2");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  const std::string csv = slurp(out / "compare.csv");
+  EXPECT_TRUE(contains(csv, "\njoint_pd,failed,")) << csv;
+  EXPECT_TRUE(contains(csv, "initial.q.no_such_joint: no actuated joint")) << csv;
+  EXPECT_FALSE(fs::exists(out / "joint_pd" / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "joint_pd" / "log.csv"));
+}
+
+// The id a batch gives its child is the one the record carries; a folder
+// prepared for one id is left alone by the run with that id only.
+TEST(Fault, TheRunIdIsRecordedAndOwnsItsFolder) {
+  const fs::path out = outDir("run_id");
+  pb::host::prepareOutputFolder(out.string(), "run", "id-one", false);
+  std::ofstream(out / "run.log") << "captured by the batch\n";
+  ASSERT_EQ(pushbench(runArgs("joint_pd", out, {"--run-id", "id-one"}), "run_id1").code(), 0);
+  EXPECT_EQ(record(out).run_id, "id-one");
+  EXPECT_TRUE(fs::exists(out / "run.log"));  // the batch's capture of this very run stays
+  ASSERT_EQ(pushbench(runArgs("joint_pd", out), "run_id2").code(), 0);
+  EXPECT_NE(record(out).run_id, "id-one");
+  EXPECT_FALSE(fs::exists(out / "run.log"));  // another run: everything stale goes
+  EXPECT_EQ(pb::host::folderRunId(out.string()), record(out).run_id);
+}
+
+TEST(Fault, StaleFilesOfAnEarlierRunAreRemoved) {
+  const fs::path out = outDir("stale_files");
+  ASSERT_EQ(pushbench(runArgs("joint_pd", out), "stale_files1").code(), 0);
+  ASSERT_TRUE(fs::exists(out / "log.csv"));
+  const Proc p = pushbench(runArgs(testPlugin("create_fails"), out), "stale_files2");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_EQ(record(out).outcome, "failed");
+  EXPECT_FALSE(fs::exists(out / "log.csv"));  // not the first run's log next to the second run's summary
+}
+
+TEST(Fault, AForeignNonEmptyFolderIsRefusedUnlessForced) {
+  const fs::path out = outDir("foreign");
+  fs::create_directories(out);
+  std::ofstream(out / "notes.txt") << "mine\n";
+  const Proc p = pushbench(runArgs("joint_pd", out), "foreign1");
+  EXPECT_EQ(p.code(), 2);
+  EXPECT_EQ(p.err, "pushbench: " + out.string() +
+                       ": the output folder holds files pushbench did not write; choose another --out, empty it, or pass "
+                       "--force (which replaces only pushbench's own files)\n");
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_EQ(pushbench(runArgs("joint_pd", out, {"--force"}), "foreign2").code(), 0);
+  EXPECT_EQ(slurp(out / "notes.txt"), "mine\n");
+  EXPECT_EQ(record(out).outcome, "completed");
+}
+
+TEST(Fault, SameNamedControllersGetTheirOwnFolders) {
+  EXPECT_EQ(pb::host::controllerLabels({"/x/a_2.so", "/y/a.so", "/z/a.so"}),
+            (std::vector<std::string>{"a_2", "a", "a_3"}));
+  EXPECT_EQ(pb::host::controllerLabels({"a", "a", "a"}), (std::vector<std::string>{"a", "a_2", "a_3"}));
+}
+
+TEST(Fault, APluginNameCannotLeaveTheRunsFolder) {
+  pb::host::Scenario sc;
+  sc.name = "hang";
+  const fs::path p = pb::host::defaultRunFolder(sc, "x/../../../pb_escape");
+  EXPECT_EQ(p, fs::path("runs/hang-x_.._.._.._pb_escape"));
+  EXPECT_EQ(pb::host::safeFolderName(".."), "_.");
+  EXPECT_EQ(pb::host::safeFolderName(""), "controller");
+}
+
+// ---- D4: bounds, named by key --------------------------------------------
+
+namespace {
+std::string scenarioError(const std::vector<std::string>& sets) {
+  try {
+    pb::host::loadScenario(kHang, sets);
+  } catch (const pb::host::ScenarioError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+}  // namespace
+
+TEST(Fault, ScenarioSizesAndPhysicalRangesAreBounded) {
+  EXPECT_EQ(scenarioError({"duration=1e6"}),
+            kHang + ": --set duration: 1e+06 s at physics.control_period 0.001 s is 1e+09 ticks, beyond the limit of 5000000");
+  EXPECT_TRUE(contains(scenarioError({"physics.control_period=1e-9"}),
+                       ": duration: 5 s at physics.control_period 1e-09 s is 5e+09 ticks, beyond the limit of 5000000"))
+      << scenarioError({"physics.control_period=1e-9"});
+  EXPECT_EQ(scenarioError({"physics.gravity=[0,0,-1e308]"}),
+            kHang + ": --set physics.gravity: |-1e+308| m/s^2 is beyond the limit of 100 m/s^2");
+  EXPECT_EQ(scenarioError({"harness.stiffness=1e308"}),
+            kHang + ": --set harness.stiffness: |1e+308| N/m is beyond the limit of 1e+09 N/m");
+  EXPECT_EQ(scenarioError({"initial.base_position=[1e308,0,1]"}),
+            kHang + ": --set initial.base_position: |1e+308| m is beyond the limit of 10000 m");
+  EXPECT_EQ(scenarioError({"disturbances=[{link: Torso, point: [1e308, 0, 0], force: [1, 0, 0], start: 0, duration: 1}]"}),
+            kHang + ": --set disturbances.0.point: |1e+308| m is beyond the limit of 100 m");
+  std::string many = "disturbances=[";
+  for (int i = 0; i < 1001; ++i) many += std::string(i ? "," : "") + "{link: Torso, force: [1, 0, 0], start: 0, duration: 1}";
+  EXPECT_EQ(scenarioError({many + "]"}), kHang + ": --set disturbances: 1001 disturbances, beyond the limit of 1000");
+}
+
+TEST(Fault, TheLineOfABadValueInTheFileIsNamed) {
+  const fs::path dir = outDir("line");
+  fs::create_directories(dir);
+  const fs::path sc = dir / "s.yaml";
+  std::ofstream(sc) << "robot: " << PB_SOURCE_DIR << "/robots/draco2/draco2.urdf\nduration: 1\nphysics:\n  gravity: [0, 0, 1e300]\n";
+  try {
+    pb::host::loadScenario(sc.string());
+    FAIL() << "accepted";
+  } catch (const pb::host::ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), sc.string() + ":4: physics.gravity: |1e+300| m/s^2 is beyond the limit of 100 m/s^2");
+  }
+}
+
+TEST(Fault, ALogOverTheSizeLimitIsRefusedBeforeTheRun) {
+  const pb::host::Scenario sc = pb::host::loadScenario(kHang, {"duration=4000"});
+  pb::host::RunOptions o;
+  o.controller = "joint_pd";
+  o.out_dir = outDir("huge").string();
+  try {
+    pb::host::runScenario(sc, o);
+    FAIL() << "accepted";
+  } catch (const pb::host::ScenarioError& e) {
+    EXPECT_TRUE(contains(e.what(), kHang + ": duration: the log would hold about ")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "over the limit of 2.15 GB; shorten the run or pass --force")) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.out_dir));
+}
+
+TEST(Fault, OnlyRegularFilesAreRead) {
+  const fs::path dir = outDir("fifo");
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "robot.urdf";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  // A FIFO as robot: refused at once instead of waiting for a writer.
+  const Proc p = pushbench(runArgs("joint_pd", dir / "out", {"--set", "robot=" + fifo.string()}), "fifo", 20);
+  EXPECT_EQ(p.code(), 2) << p.err;
+  EXPECT_TRUE(contains(p.err, fifo.string() + ": urdf: cannot read the file: not a regular file (a device, FIFO or socket)")) << p.err;
+  // /dev/zero as a controller configuration: refused instead of read for ever.
+  EXPECT_TRUE(contains(scenarioError({"controller_config=/dev/zero"}),
+                       "--set controller_config: cannot read '/dev/zero': not a regular file (a device, FIFO or socket)"))
+      << scenarioError({"controller_config=/dev/zero"});
+  EXPECT_TRUE(contains(scenarioError({"controller_config=/"}), "cannot read '/': a folder, not a file"));
+}
+
+TEST(Fault, DeeplyNestedXmlIsRefusedNotACrash) {
+  const fs::path dir = outDir("deep");
+  fs::create_directories(dir);
+  const fs::path urdf = dir / "deep.urdf";
+  {
+    std::ofstream f(urdf);
+    f << "<robot name=\"r\">\n<link name=\"a\">";
+    for (int i = 0; i < 40000; ++i) f << "<x>";
+    for (int i = 0; i < 40000; ++i) f << "</x>";
+    f << "</link>\n</robot>\n";
+  }
+  try {
+    pb::world::World w(urdf.string(), pb::world::PhysicsSettings{}, pb::world::HarnessSettings{});
+    FAIL() << "accepted";
+  } catch (const pb::world::WorldError& e) {
+    EXPECT_EQ(std::string(e.what()), urdf.string() + ": line 2: XML nested deeper than 32 elements");
+  }
+  EXPECT_EQ(pb::world::xmlDepthBeyond("<a><!-- <b><c> --><d x='<e>'/><![CDATA[<f><g>]]></a>", 1), 0u);
+  EXPECT_EQ(pb::world::xmlDepthBeyond("<a>\n<b>\n<c/></b></a>", 1), 2u);
+}
