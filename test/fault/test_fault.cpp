@@ -484,3 +484,21 @@ TEST(Fault, DeeplyNestedXmlIsRefusedNotACrash) {
   EXPECT_EQ(pb::world::xmlDepthBeyond("<a><!-- <b><c> --><d x='<e>'/><![CDATA[<f><g>]]></a>", 1), 0u);
   EXPECT_EQ(pb::world::xmlDepthBeyond("<a>\n<b>\n<c/></b></a>", 1), 2u);
 }
+
+// Joint and link names become log.csv headers: a comma or newline is refused.
+TEST(Fault, NamesThatWouldBreakTheLogHeaderAreRefused) {
+  const fs::path dir = outDir("names");
+  fs::create_directories(dir);
+  const fs::path urdf = dir / "comma.urdf";
+  std::ofstream(urdf) << "<robot name=\"r\"><link name=\"base\"><inertial><mass value=\"1\"/>"
+                         "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
+                         "<link name=\"a,b\"><inertial><mass value=\"1\"/>"
+                         "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link></robot>\n";
+  try {
+    pb::world::World w(urdf.string(), pb::world::PhysicsSettings{}, pb::world::HarnessSettings{});
+    FAIL() << "accepted";
+  } catch (const pb::world::WorldError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              urdf.string() + ": link 'a,b': a name may not hold a comma, a quote or a control character");
+  }
+}

@@ -161,6 +161,14 @@ int SimModel::findLink(const std::string& name) const {
 // The steps of loadSimModel, in order; each reads what the previous ones built.
 namespace {
 
+// Names become log.csv column headers and JSON keys: a comma, a quote or a
+// control character (a newline) would break the header, so they are refused.
+void checkName(const std::string& file, const char* what, const std::string& n) {
+  for (char ch : n)
+    if (ch == ',' || ch == '"' || static_cast<unsigned char>(ch) < 0x20)
+      fail(file, std::string(what) + " '" + n + "'", "a name may not hold a comma, a quote or a control character");
+}
+
 // 1a. <link> elements: names in document order and their raw inertials.
 std::map<std::string, RawInertial> readLinks(const std::string& file, const TiXmlElement* robot, SimModel& model) {
   std::map<std::string, RawInertial> inertials;
@@ -168,10 +176,13 @@ std::map<std::string, RawInertial> readLinks(const std::string& file, const TiXm
     const char* n = el->Attribute("name");
     if (n == nullptr || *n == '\0') fail(file, "link", "a <link> has no name");
     if (inertials.count(n)) fail(file, std::string("link '") + n + "'", "defined twice");
+    checkName(file, "link", n);
     inertials[n] = readInertial(file, n, el);
     model.link_names.emplace_back(n);
   }
   if (model.link_names.empty()) fail(file, "urdf", "no <link>");
+  if (model.link_names.size() > kMaxLinks)
+    fail(file, "urdf", std::to_string(model.link_names.size()) + " links, beyond the limit of " + std::to_string(kMaxLinks));
 
   return inertials;
 }
@@ -186,6 +197,7 @@ std::vector<RawJoint> readJoints(const std::string& file, const TiXmlElement* ro
     const char* n = el->Attribute("name");
     if (n == nullptr || *n == '\0') fail(file, "joint", "a <joint> has no name");
     j.name = n;
+    checkName(file, "joint", j.name);
     const std::string place = "joint '" + j.name + "'";
     const char* t = el->Attribute("type");
     j.type = t ? t : "";

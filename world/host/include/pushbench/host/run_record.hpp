@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pushbench/host/metrics.hpp"
+#include "pushbench/host/walking_metrics.hpp"
 
 namespace pb::host {
 
@@ -61,6 +62,7 @@ struct RunResult {
   long step_allocations = -1;       // heap allocations made inside step() (-1: not counted in this build)
   std::vector<std::string> warnings;  // one line each: what the plugin author should know
   Metrics metrics;
+  WalkingMetrics walking;  // written as "walking" only when available (the controller walks)
 
   long clampsTotal() const;
 };

@@ -19,6 +19,9 @@ constexpr std::size_t kMaxInputFileBytes = 64u << 20;
 // A URDF nests 3 deep (robot, link, inertial, origin); the XML parsers recurse
 // per level, so a deeper document is refused before it is parsed.
 constexpr std::size_t kMaxXmlDepth = 32;
+// The world steps a model of this many links in well under a second per tick
+// (Valkyrie has 37); a longer chain is refused rather than left to stall or fail inside ODE.
+constexpr std::size_t kMaxLinks = 256;
 
 // The contents of `path`; false with `problem` set ("not a regular file
 // ...", "N bytes, beyond the limit of ...", or the errno text).
