@@ -34,7 +34,7 @@ std::string twoLinks(const std::string& child_inertial, const std::string& child
 
 }  // namespace
 
-TEST(WorldUrdf, MissingFile) { expectError(::testing::TempDir() + "does_not_exist.urdf", {"cannot open"}); }
+TEST(WorldUrdf, MissingFile) { expectError(::testing::TempDir() + "does_not_exist.urdf", {"cannot read the file"}); }
 
 TEST(WorldUrdf, BadXml) {
   expectError(writeUrdf("badxml", "<robot name=\"t\"><link name=\"a\"></robot>"), {"XML error"});

@@ -41,6 +41,18 @@ std::string readMarker(const fs::path& dir) {
   return kind + " " + id;
 }
 
+// A folder an earlier pushbench wrote: marked, or holding only pushbench's
+// file names and such folders (a compare or sweep of a version without markers).
+bool ownedByPushbench(const fs::path& dir, int depth = 0) {
+  std::error_code ec;
+  if (!readMarker(dir).empty()) return true;
+  if (depth > 3) return false;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.is_directory() ? !ownedByPushbench(e.path(), depth + 1) : !writtenByPushbench(e.path())) return false;
+  }
+  return !ec;
+}
+
 }  // namespace
 
 std::string newRunId() {
@@ -74,7 +86,7 @@ void prepareOutputFolder(const std::string& dir, const std::string& kind, const 
       bool all_ours = true, empty = true;
       for (const auto& e : fs::directory_iterator(d, ec)) {
         empty = false;
-        if (e.is_directory() || !writtenByPushbench(e.path())) all_ours = false;
+        if (e.is_directory() ? !ownedByPushbench(e.path(), 1) : !writtenByPushbench(e.path())) all_ours = false;
       }
       if (!empty && marker.empty() && !all_ours && !force)
         throw UsageError(dir + ": the output folder holds files pushbench did not write; choose another --out, " +
