@@ -7,6 +7,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(pb_host_core STATIC
   src/plugin.cpp
   src/scenario.cpp
+  src/scenario_limits.cpp
   src/scenario_contacts.cpp
   src/scenario_controller.cpp
   src/scenario_disturbances.cpp
@@ -24,6 +25,7 @@ add_library(pb_host_core STATIC
   src/run_log_files.cpp
   src/scenario_log.cpp
   src/run_record.cpp
+  src/run_folder.cpp
   src/log_table.cpp
   src/log_reader.cpp
   src/json.cpp
@@ -50,6 +52,7 @@ add_library(pb_host STATIC
   src/runner.cpp
   src/termination.cpp
   src/job_pool.cpp
+  src/run_guard.cpp
   src/compare.cpp
   src/reports.cpp
   src/walking_report.cpp
@@ -58,3 +61,11 @@ add_library(pb_host STATIC
   src/campaign_report.cpp
   src/model_mismatch.cpp)
 target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads PRIVATE PkgConfig::TINYXML)
+
+# The process-wide heap-allocation counter (alloc_counter.hpp): an OBJECT
+# library, so that its malloc definitions land in the executable itself.
+add_library(pb_alloc_counter OBJECT src/alloc_counter.cpp)
+target_include_directories(pb_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+if(PUSHBENCH_SANITIZE)
+  target_compile_definitions(pb_alloc_counter PRIVATE PB_ALLOC_COUNTER_DISABLED)
+endif()

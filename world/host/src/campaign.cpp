@@ -1,6 +1,7 @@
 // Campaign files (docs/campaigns.md): parsing, expansion into samples and
 // runs, the run identity (hash) and reading a finished run folder back.
 #include "pushbench/host/campaign.hpp"
+#include "pushbench/host/run_guard.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -308,13 +309,12 @@ std::string readRunOutcome(const std::string& dir, RunResult& result) {
     result.reason = e.what();
   }
   if (WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
-    // The child arms SIGALRM with the campaign's timeout (`pushbench run --timeout`).
-    result.reason = sig == SIGALRM ? "timeout: the run did not end within the campaign's timeout"
-                                   : "killed by " + signalName(sig);
-    return sig == SIGALRM ? "timeout" : outcome::kCrashed;
+    result.reason = "killed by " + signalName(WTERMSIG(status));
+    return outcome::kCrashed;
   }
   if (result.outcome.empty()) return outcome::kFailed;
+  // The run stopped itself at the campaign's timeout (`pushbench run --time-limit`).
+  if (result.outcome == outcome::kFailed && result.reason.rfind(kTimeLimitReason, 0) == 0) return "timeout";
   return result.outcome;
 }
 
@@ -384,7 +384,7 @@ Campaign planCampaign(const CampaignSpec& spec) {
                             " and an earlier one run the same scenario with " + ctrl.label +
                             " (an axis that changes nothing, or repetitions without keys)");
       run.args = {"run", spec.scenario, "--controller", ctrl.plugin, "--out", run.dir, "--quiet",
-                  "--timeout", formatNumber(spec.timeout, "%.10g")};
+                  "--time-limit", formatNumber(spec.timeout, "%.10g")};
       for (const auto& set : sets) run.args.insert(run.args.end(), {"--set", set});
       run.outcome = readRunOutcome(run.dir, run.result);
       run.reused = !run.outcome.empty();

@@ -158,6 +158,12 @@ Controller::Controller(std::shared_ptr<Plugin> plugin, const pb_create_info& inf
       plugin_->api().destroy(handle_);
       throw PluginError(plugin_->path() + ": telemetry(): channel " + std::to_string(i) + " has no name");
     }
+    for (const char* ch = t.names[i]; *ch; ++ch)
+      if (*ch == ',' || *ch == '"' || static_cast<unsigned char>(*ch) < 0x20) {
+        plugin_->api().destroy(handle_);
+        throw PluginError(plugin_->path() + ": telemetry(): channel '" + t.names[i] +
+                          "' holds a comma, a quote or a control character (it names a log.csv column)");
+      }
     telemetry_names_.emplace_back(t.names[i]);
   }
 }

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "pushbench/host/text_file.hpp"
+#include "pushbench/host/scenario_limits.hpp"
 #include "scenario_contacts.hpp"
 #include "scenario_controller.hpp"
 #include "scenario_disturbances.hpp"
@@ -71,6 +71,19 @@ std::string Scenario::attributeConfigError(const ControllerConfig& config, const
 
 namespace {
 
+// The node at a dotted key ("disturbances.0.force"), undefined if absent.
+// Only const access: yaml-cpp's non-const operator[] would insert the key.
+YAML::Node nodeAt(const YAML::Node& n, const std::string& key) {
+  if (key.empty() || !n.IsDefined()) return n;
+  const std::size_t dot = key.find('.');
+  const std::string part = key.substr(0, dot);
+  const std::string rest = dot == std::string::npos ? "" : key.substr(dot + 1);
+  if (n.IsMap()) return nodeAt(n[part], rest);
+  const bool index = !part.empty() && part.size() < 9 && part.find_first_not_of("0123456789") == std::string::npos;
+  if (n.IsSequence() && index && std::stoul(part) < n.size()) return nodeAt(n[std::stoul(part)], rest);
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
 // The document after the --set overrides, and the keys they replaced.
 YAML::Node withOverrides(const std::string& text, const std::string& file, const std::vector<std::string>& overrides,
                          std::set<std::string>& overridden) {
@@ -121,6 +134,8 @@ Scenario parseDocument(YAML::Node& doc, const pb::config::Source& src, const std
   if (doc["controller_config"].IsDefined()) doc["controller_config"] = s.controller_configs.at("default").path;
   if (YAML::Node m = doc["controller_configs"]; m.IsDefined())
     for (auto kv : m) kv.second = s.controller_configs.at(kv.first.Scalar()).path;
+  const YAML::Node& const_doc = doc;
+  checkScenarioLimits(s, [&](const std::string& key) { return src.where(nodeAt(const_doc, key), key); });
   s.effective_yaml = emit(doc);
   return s;
 }
@@ -144,12 +159,8 @@ Scenario parseScenario(const std::string& text, const std::string& file, const s
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::string text;
-  try {
-    text = readTextFile(path);
-  } catch (const HostError&) {
-    throw ScenarioError(path + ": cannot read the scenario file");
-  }
+  std::string text, problem;
+  if (!readInputFile(path, text, problem)) throw ScenarioError(path + ": cannot read the scenario file: " + problem);
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
   return parseScenario(text, path, dir.string(), overrides);

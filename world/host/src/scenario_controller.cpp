@@ -1,6 +1,7 @@
 #include "scenario_controller.hpp"
 
-#include <filesystem>
+#include "pushbench/host/errors.hpp"
+#include "pushbench/host/scenario_limits.hpp"
 
 namespace pb::host {
 
@@ -25,7 +26,8 @@ ControllerConfig compose(const Value& file, const YAML::Node& overlay, const std
     file.fail("must be a file path, got " + pb::config::describe(file.node()));
   ControllerConfig out;
   out.path = pb::config::resolvePath(base_dir, file.text());
-  if (!std::filesystem::is_regular_file(out.path)) file.fail("cannot read '" + out.path + "'");
+  std::string text, problem;
+  if (!readInputFile(out.path, text, problem)) file.fail("cannot read '" + out.path + "': " + problem);
   out.text = pb::config::emit(overlaid(pb::config::loadComposed(out.path), overlay));
   return out;
 }
