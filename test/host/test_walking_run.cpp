@@ -90,12 +90,16 @@ TEST(WalkingRun, ValkyrieWalkMetricsMatchTheLog) {
   EXPECT_GT(w.com_iae, 0.0);
   EXPECT_EQ(w.swings_ended, static_cast<int>(last_step));
 
-  // Foot figures where published: a landed contact frame (the sole) is at the ground.
+  // Foot figures where published: every swing lands, after its planned touchdown, and the world's
+  // contact frame lands at the height the controller's model planned it (the COP frames sit 9.5 mm
+  // above the ground in this model), so world and plan name the same frame.
   if (w.feet_available) {
-    for (const auto& st : w.steps)
-      if (std::isfinite(st.landed_time)) {
-        EXPECT_NEAR(st.landed.z(), 0.0, 0.005) << "step " << st.index;
-      }
+    EXPECT_EQ(w.steps_completed, 6);
+    for (const auto& st : w.steps) {
+      EXPECT_GE(st.landed_time, st.touchdown_time) << "step " << st.index;
+      EXPECT_NEAR(st.landed.z(), st.planned.z(), 0.005) << "step " << st.index;
+      EXPECT_GT(st.planned.z(), 0.005) << "step " << st.index;
+    }
   } else {
     EXPECT_EQ(w.unchecked.size(), 4u);
   }
