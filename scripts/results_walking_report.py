@@ -139,13 +139,14 @@ def report(runs, out_md, results_md):
         return any(x and x.get("walking", {}).get("feet_available") for x in found)
     if any(th.values()):
         w("**Largest survived walking push** (`pushbench threshold ... --survive walk`, bisection to "
-          "2.5 N in (0, 300] N; a run survives when its walk completes"
-          + ("" if feet_in("threshold-neg") else "; these runs had no per-foot channels, so without the "
-             "placement and slip checks") + "):")
+          "2.5 N in (0, 300] N; a run survives when its walk completes; \"no foot checks\": runs made before "
+          "the plugins published the per-foot channels, judged without the placement and slip checks):")
         w("")
         w("| push from | controller | survived [N] | fell [N] | runs | monotonic |")
         w("|---|---|---|---|---|---|")
         for side, label in (("neg", "left (world -y)"), ("pos", "right (world +y)")):
+            if not feet_in("threshold-" + side):
+                label += ", no foot checks"
             for c in CONTROLLERS:
                 t = th[side].get(c)
                 if t is None:
@@ -178,7 +179,8 @@ def report(runs, out_md, results_md):
         for r in sw:
             s = summary(os.path.join(runs, "sweep-neg", r["controller"], r["run"]))
             cells.setdefault(float(r["amplitude"]), {})[r["controller"]] = cell(s)
-            points.setdefault(r["controller"], []).append((float(r["amplitude"]), survived(s), s and s["end_time"]))
+            if feet_in("sweep-neg") == feet_in("threshold-neg"):  # one criterion for the cross-check
+                points.setdefault(r["controller"], []).append((float(r["amplitude"]), survived(s), s and s["end_time"]))
         for a in sorted(cells):
             w(f"| {num(a, '{:g}')} | {cells[a].get('wblc_fixed', 'not run')} | {cells[a].get('wblc_adaptive', 'not run')} |")
         w("")
@@ -200,7 +202,8 @@ def report(runs, out_md, results_md):
     if "wblc_fixed" in tn and "wblc_adaptive" in tn:
         d = tn["wblc_adaptive"]["survived"] - tn["wblc_fixed"]["survived"]
         w(f"The bisection puts the adaptive controller's largest survived push from the left "
-          f"{num(abs(d), '{:.3g}')} N {'above' if d > 0 else 'below' if d < 0 else 'level with'} the fixed one's.")
+          f"{num(abs(d), '{:.3g}')} N {'above' if d > 0 else 'below' if d < 0 else 'level with'} the fixed one's"
+          + (" (one bisection step: not a separation)." if abs(d) <= 2.5 * 1.01 else "."))
     # Monotonicity over every -y run (bisection and sweep together).
     for c in CONTROLLERS:
         pts = sorted(points.get(c, []))
