@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "pushbench/host/log_reader.hpp"
 #include "pushbench/host/compare.hpp"
 #include "pushbench/host/run_folder.hpp"
 #include "pushbench/host/run_record.hpp"
@@ -61,11 +62,13 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-std::size_t logRows(const fs::path& csv) {
-  const std::string s = slurp(csv);
-  std::size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n == 0 ? 0 : n - 1;  // the header
+// Rows of the run folder's log (0 if it has none or it cannot be read).
+std::size_t logRows(const fs::path& run_dir) {
+  try {
+    return pb::host::openRunLog(run_dir)->rows();
+  } catch (const std::exception&) {
+    return 0;
+  }
 }
 
 struct Proc {
@@ -161,7 +164,7 @@ TEST(Fault, EndlessStepEndsAtTheWallClockLimitWithItsLogAndSummary) {
   EXPECT_EQ(r.outcome, "failed");
   EXPECT_TRUE(contains(r.reason, "wall-clock limit of 1 s exceeded")) << r.reason;
   EXPECT_EQ(r.limits.wall_clock_s, 1.0);
-  EXPECT_EQ(logRows(out / "log.csv"), 10u);  // ticks 0..9 before the step that never returned
+  EXPECT_EQ(logRows(out), 10u);  // ticks 0..9 before the step that never returned
 }
 
 TEST(Fault, TheDefaultWallClockLimitFollowsTheDuration) {
@@ -196,7 +199,7 @@ TEST(Fault, ALeakEndsAtTheMemoryLimitAsAFailure) {
   EXPECT_EQ(r.outcome, "failed");
   EXPECT_TRUE(contains(r.reason, "controller step threw std::bad_alloc (out of memory: see --memory-limit) at t=")) << r.reason;
   EXPECT_EQ(r.limits.memory_mib, 160.0);
-  EXPECT_GT(logRows(out / "log.csv"), 10u);
+  EXPECT_GT(logRows(out), 10u);
   EXPECT_LT(r.end_time, 0.05);  // 8 MiB a tick: the limit is reached within ~20 ticks of the fault
 }
 
@@ -209,7 +212,7 @@ TEST(Fault, AnExceptionFromStepIsAControllerFailure) {
   const std::string why = "controller step threw an exception: fault_plugin: step throws on purpose at t=0.010";
   EXPECT_TRUE(contains(p.err, why)) << p.err;
   EXPECT_EQ(record(out).reason, why);
-  EXPECT_EQ(logRows(out / "log.csv"), 10u);
+  EXPECT_EQ(logRows(out), 10u);
 }
 
 TEST(Fault, AnExceptionFromCreateIsAControllerFailure) {
@@ -225,7 +228,7 @@ TEST(Fault, ExitInsideThePluginIsAFailureNotASuccess) {
   EXPECT_EQ(p.code(), 1) << p.err;
   EXPECT_TRUE(contains(p.err, "pushbench: run failed: the controller called exit() during the run at t=0.010 s")) << p.err;
   EXPECT_EQ(record(out).outcome, "failed");
-  EXPECT_EQ(logRows(out / "log.csv"), 10u);
+  EXPECT_EQ(logRows(out), 10u);
 }
 
 TEST(Fault, WritingPastTauFailsTheRunNamingIt) {
@@ -241,7 +244,7 @@ TEST(Fault, StackOverflowGetsTheCrashMessage) {
   ASSERT_TRUE(WIFSIGNALED(p.status)) << p.status << " " << p.err;
   EXPECT_EQ(WTERMSIG(p.status), SIGSEGV);
   EXPECT_EQ(p.err, "pushbench: run crashed with SIGSEGV at t=0.010 s; log kept in " + out.string() + "\n");
-  EXPECT_EQ(logRows(out / "log.csv"), 10u);
+  EXPECT_EQ(logRows(out), 10u);
 }
 
 TEST(Fault, AllocationInStepIsCountedAndWarnedAbout) {
@@ -277,7 +280,7 @@ TEST(Fault, CompareFinishesInBoundedTimeAndReportsEachFault) {
   EXPECT_TRUE(contains(csv, "\nfault_exit0,failed,0.01,")) << csv;
   EXPECT_TRUE(contains(csv, "\nfault_throw,failed,")) << csv;
   EXPECT_TRUE(contains(csv, "\nfault_stack,crashed,0.01,")) << csv;
-  EXPECT_EQ(logRows(out / "fault_loop" / "log.csv"), 10u);
+  EXPECT_EQ(logRows(out / "fault_loop"), 10u);
 }
 
 TEST(Fault, SweepWithAnEndlessPluginFinishes) {
@@ -299,7 +302,7 @@ TEST(Fault, SigtermToCompareStopsAndReapsItsChildren) {
                  "sigterm");
   // Both children are inside the endless step once their logs hold 10 rows.
   for (int i = 0; i < 500; ++i) {
-    if (logRows(out / "fault_loop" / "log.csv") == 10 && logRows(out / "fault_loop_2" / "log.csv") == 10) break;
+    if (logRows(out / "fault_loop") == 10 && logRows(out / "fault_loop_2") == 10) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_EQ(processesMentioning(out.string()), 3);  // compare and its two runs
@@ -330,7 +333,7 @@ TEST(Fault, CompareNeverReadsAStaleSummary) {
   EXPECT_TRUE(contains(csv, "\njoint_pd,failed,")) << csv;
   EXPECT_TRUE(contains(csv, "initial.q.no_such_joint: no actuated joint")) << csv;
   EXPECT_FALSE(fs::exists(out / "joint_pd" / "summary.json"));
-  EXPECT_FALSE(fs::exists(out / "joint_pd" / "log.csv"));
+  EXPECT_FALSE(fs::exists(out / "joint_pd" / "log.h5"));
 }
 
 // The id a batch gives its child is the one the record carries; a folder
@@ -351,11 +354,11 @@ TEST(Fault, TheRunIdIsRecordedAndOwnsItsFolder) {
 TEST(Fault, StaleFilesOfAnEarlierRunAreRemoved) {
   const fs::path out = outDir("stale_files");
   ASSERT_EQ(pushbench(runArgs("joint_pd", out), "stale_files1").code(), 0);
-  ASSERT_TRUE(fs::exists(out / "log.csv"));
+  ASSERT_TRUE(fs::exists(out / "log.h5"));
   const Proc p = pushbench(runArgs(testPlugin("create_fails"), out), "stale_files2");
   EXPECT_EQ(p.code(), 1) << p.err;
   EXPECT_EQ(record(out).outcome, "failed");
-  EXPECT_FALSE(fs::exists(out / "log.csv"));  // not the first run's log next to the second run's summary
+  EXPECT_FALSE(fs::exists(out / "log.h5"));  // not the first run's log next to the second run's summary
 }
 
 TEST(Fault, AForeignNonEmptyFolderIsRefusedUnlessForced) {

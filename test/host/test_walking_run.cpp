@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "pushbench/host/log_reader.hpp"
 #include "pushbench/host/runner.hpp"
 
 namespace fs = std::filesystem;
@@ -29,19 +30,14 @@ struct Csv {
   }
 };
 
-Csv readCsv(const fs::path& p) {
+// The run's log (either format) as rows.
+Csv readRunLog(const fs::path& run_dir) {
+  const auto log = pb::host::openRunLog(run_dir);
   Csv c;
-  std::ifstream in(p);
-  std::string line, cell;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  while (std::getline(hs, cell, ',')) c.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::vector<double> row;
-    while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    c.rows.push_back(row);
-  }
+  c.header = log->channels();
+  c.rows.assign(log->rows(), std::vector<double>(c.header.size()));
+  for (std::size_t k = 0; k < c.header.size(); ++k)
+    for (std::size_t r = 0; r < log->rows(); ++r) c.rows[r][k] = log->column(k)[r];
   return c;
 }
 
@@ -72,8 +68,8 @@ TEST(WalkingRun, ValkyrieWalkMetricsMatchTheLog) {
   // The walk starts at the configuration's start_time (2.5 s): the first transfer tick.
   EXPECT_NEAR(w.walk_t0, 2.5, 1.5 * sc.physics.control_period);
 
-  // The CoM IAE and swing count again, from log.csv: true CoM against tm.com.des.
-  const Csv log = readCsv(out / "log.csv");
+  // The CoM IAE and swing count again, from the log: true CoM against tm.com.des.
+  const Csv log = readRunLog(out);
   const std::size_t t = log.col("time"), phase = log.col("tm.walk.phase"), step = log.col("tm.walk.step");
   const std::size_t com[3] = {log.col("com.x"), log.col("com.y"), log.col("com.z")};
   const std::size_t des[3] = {log.col("tm.com.des.x"), log.col("tm.com.des.y"), log.col("tm.com.des.z")};

@@ -29,6 +29,8 @@
 #include <string>
 #include <vector>
 
+#include "pushbench/host/log_reader.hpp"
+
 namespace {
 
 namespace pl = pb::locomotion;
@@ -44,26 +46,14 @@ struct Log {
   }
 };
 
-Log readLog(const std::string& path) {
+// The run's log (either format, read by the host's reader) as rows.
+Log readLog(const std::string& run_dir) {
+  const auto in = pb::host::openRunLog(run_dir);
   Log log;
-  std::ifstream f(path);
-  std::string line;
-  if (!std::getline(f, line)) return log;
-  std::stringstream h(line);
-  std::string name;
-  for (std::size_t i = 0; std::getline(h, name, ','); ++i) log.col[name] = i;
-  while (std::getline(f, line)) {
-    std::vector<double> row;
-    row.reserve(log.col.size());
-    const char* p = line.c_str();
-    while (*p) {
-      char* end = nullptr;
-      row.push_back(std::strtod(p, &end));
-      p = end;
-      if (*p == ',') ++p;
-    }
-    log.rows.push_back(std::move(row));
-  }
+  for (std::size_t k = 0; k < in->channels().size(); ++k) log.col[in->channels()[k]] = k;
+  log.rows.assign(in->rows(), std::vector<double>(in->channels().size()));
+  for (std::size_t k = 0; k < in->channels().size(); ++k)
+    for (std::size_t r = 0; r < in->rows(); ++r) log.rows[r][k] = in->column(k)[r];
   return log;
 }
 
@@ -125,7 +115,7 @@ void walks(const std::string& controller, const std::string& tag) {
   EXPECT_NE(summary.find("\"unchecked\": []", walking), std::string::npos) << out << "/summary.json: walking checks missing";
 
   const pl::WalkingConfig cfg = pl::parseWalkingConfig(YAML::LoadFile(scenario)["controller"]["walking"], scenario);
-  const Log log = readLog(out + "/log.csv");
+  const Log log = readLog(out);
   ASSERT_GT(log.rows.size(), 100u);
   FootKinematics kin(std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf", log);
 

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -105,7 +107,7 @@ void prepareOutputFolder(const std::string& dir, const std::string& kind, const 
   }
   std::ofstream m(d / kFolderMarker, std::ios::trunc);
   m << "pushbench " << kind << " " << run_id << "\n";
-  if (!m.flush()) throw HostError(dir + ": cannot write " + kFolderMarker);
+  if (!m.flush()) throw HostError(dir + ": cannot write " + kFolderMarker + ": " + std::strerror(errno));
 }
 
 std::string safeFolderName(const std::string& name) {

@@ -13,6 +13,7 @@
 
 #include "pushbench/host/errors.hpp"
 #include "pushbench/host/format.hpp"
+#include "pushbench/host/run_log.hpp"
 #include "pushbench/host/runner.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -115,6 +116,8 @@ void RunGuard::failNow(const std::string& reason) {
   record_.reason = reason + (std::isnan(t) ? std::string() : " at t=" + formatNumber(t, "%.3f") + " s");
   record_.end_time = t;
   record_.ticks = std::isnan(t) ? 0 : std::lround(t / record_.scenario.control_period);
+  // The rows the log still buffers: the stepping thread is inside the plugin, not in the log.
+  saveRunLogAfterCrash();
   try {
     writeRunRecord(summary_path_, record_);
   } catch (const std::exception& e) {

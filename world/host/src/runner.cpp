@@ -344,7 +344,12 @@ class RunLoop {
     }
     r_.end_time = world_.time();
     g_run_time.store(NAN);
-    writeRunRecord((out_ / "summary.json").string(), r_);
+    try {
+      writeRunRecord((out_ / "summary.json").string(), r_);
+    } catch (const HostError& e) {  // the result is still returned (and printed), as failed
+      r_.outcome = outcome::kFailed;
+      r_.reason = r_.reason.empty() ? e.what() : r_.reason + "; " + e.what();
+    }
     return r_;
   }
 
