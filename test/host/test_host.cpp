@@ -327,7 +327,8 @@ TEST(Compare, SweepFindsTheLargestAmplitudeSurvived) {
   const std::string md = slurp(out / "sweep.md");
   EXPECT_NE(md.find("| joint_pd | 20 | 2/3 |"), std::string::npos) << md;
   const std::string csv = slurp(out / "sweep.csv");
-  EXPECT_NE(csv.find("joint_pd,run2,\"[0,0,-3000]\",3000,fell,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("joint_pd,force_0_0_-3000,\"[0,0,-3000]\",3000,fell,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(out / "joint_pd" / "force_0_0_-3000" / "summary.json"));
   // Plots over the amplitude: the end time (the fall at 3000 N ends that run
   // early); joint_pd publishes no CoM reference, so there is no peak-deviation
   // data and no (empty) plot of it.
@@ -335,6 +336,58 @@ TEST(Compare, SweepFindsTheLargestAmplitudeSurvived) {
   EXPECT_NE(md.find("(sweep_end_time.svg)"), std::string::npos) << md;
   EXPECT_FALSE(fs::exists(out / "sweep_peak_deviation.svg"));
   EXPECT_EQ(md.find("sweep_peak_deviation.svg"), std::string::npos) << md;
+}
+
+// On a 2-D grid the threshold is per value of the other axis: a 3000 N push
+// for 0.15 s knocks the hanging robot down, one of 5 ms does not, so the
+// largest amplitude survived is 20 at the long push and 3000 at the short one
+// (the best over both axes would say 3000 for both). Progress lines name the
+// point and how it ended. A smaller re-sweep into the same folder leaves none
+// of the earlier run folders behind.
+TEST(Compare, SweepThresholdIsPerValueOfTheOtherAxis) {
+  const fs::path out = outDir("sweep2d");
+  const std::string base = "sweep " + kHang +
+                           " --controller joint_pd --set duration=0.25 --set termination.min_base_height=1.05"
+                           " --set 'disturbances=[{link: Torso, force: [0, 0, 0], start: 0.05, duration: 0.15}]' -j 2"
+                           " --out " + out.string();
+  const Proc p = shell(base + " --set 'disturbances.0.force=[0,0,0],[0,0,-20],[0,0,-3000]'"
+                              " --set disturbances.0.duration=0.15,0.005",
+                       "sweep2d");
+  EXPECT_EQ(WEXITSTATUS(p.status), 0) << p.err;
+  const std::string md = slurp(out / "sweep.md");
+  EXPECT_NE(md.find("| joint_pd | `disturbances.0.duration=0.15` | 20 | 2/3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| joint_pd | `disturbances.0.duration=0.005` | 3000 | 3/3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("never the best over them"), std::string::npos) << md;
+  EXPECT_NE(p.err.find("] joint_pd disturbances.0.force=[0,0,-3000] disturbances.0.duration=0.15: fell at t="),
+            std::string::npos)
+      << p.err;
+  EXPECT_NE(p.err.find("] joint_pd disturbances.0.force=[0,0,-3000] disturbances.0.duration=0.005: completed at t=0.250 s"),
+            std::string::npos)
+      << p.err;
+  EXPECT_TRUE(fs::exists(out / "joint_pd" / "force_0_0_-3000__duration_0.15" / "summary.json"));
+  const Proc again = shell(base + " --set 'disturbances.0.force=[0,0,0],[0,0,-20]'", "sweep2d_again");
+  EXPECT_EQ(WEXITSTATUS(again.status), 0) << again.err;
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(out / "joint_pd")) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"force_0_0_-20", "force_0_0_0"}));
+  EXPECT_EQ(slurp(out / "sweep.csv").find("duration"), std::string::npos);
+}
+
+// Run folder names show the values, are safe (no separator, no leading dot)
+// and unique even when two values sanitise alike.
+TEST(Compare, SweepPointNamesAreReadableSafeAndUnique) {
+  const std::vector<std::string> keys = {"disturbances.0.force", "controller_config.kp"};
+  const std::vector<std::vector<std::string>> values = {{"[0,-10,0]", "[0, -10, 0]", "../etc/x"}, {"1.5"}};
+  const std::vector<std::vector<std::size_t>> grid = {{0, 0}, {1, 0}, {2, 0}};
+  const auto names = pb::host::sweepPointNames(keys, values, grid);
+  ASSERT_EQ(names.size(), 3u);
+  EXPECT_EQ(names[0], "force_0_-10_0__kp_1.5");
+  EXPECT_EQ(names[1], "force_0_-10_0__kp_1.5_2");
+  EXPECT_EQ(names[2], "force_.._etc_x__kp_1.5");
+  const std::string long_value(200, '7');
+  const auto cut = pb::host::sweepPointNames({"a"}, {{long_value}}, {{0}});
+  EXPECT_EQ(cut[0].size(), 80u);
 }
 
 // Newton through the whole pipeline: a free robot (no gravity, no ground, no

@@ -1,4 +1,6 @@
 // `pushbench sweep SCENARIO --set KEY=V1,V2,... --controller A ...` (docs/cli.md "sweep").
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -12,12 +14,30 @@ namespace pb::cli {
 namespace {
 
 void printBest(const pb::host::SweepResult& s) {
-  std::printf("%-16s %28s %14s\n", "controller", "largest amplitude survived", "runs survived");
+  int at_width = 0;  // the "at" column: only on a grid of more than one axis
+  if (s.keys.size() > 1)
+    for (const auto& b : s.best) at_width = std::max(at_width, static_cast<int>(b.at.size()) + 2);
+  std::printf("%-16s %-*s%28s %14s\n", "controller", at_width, at_width ? "at" : "", "largest amplitude survived",
+              "runs survived");
   for (const auto& b : s.best) {
-    const std::string runs = std::to_string(b.completed) + "/" + std::to_string(s.grid.size());
-    std::printf("%-16s %28s %14s\n", b.label.c_str(), pb::host::formatOrNa(b.amplitude).c_str(), runs.c_str());
+    const std::string runs = std::to_string(b.completed) + "/" + std::to_string(b.run_of.size());
+    std::printf("%-16s %-*s%28s %14s\n", b.label.c_str(), at_width, b.at.c_str(), pb::host::formatOrNa(b.amplitude).c_str(),
+                runs.c_str());
   }
   std::printf("written: %s/{sweep.md, sweep.csv}\n", s.out_dir.c_str());
+}
+
+// "[3/6] joint_pd disturbances.0.force=[0,0,-20]: fell at t=0.312 s (...)": the
+// swept values of the point (the last n_axes of its --set) and how it ended.
+void printProgress(std::size_t done, std::size_t total, const pb::host::ChildRun& run, std::size_t n_axes) {
+  std::string values;
+  for (std::size_t i = run.sets.size() - std::min(n_axes, run.sets.size()); i < run.sets.size(); ++i)
+    values += (values.empty() ? "" : " ") + run.sets[i];
+  const pb::host::RunResult& r = run.result;
+  std::string how = r.outcome;
+  if (!std::isnan(r.end_time)) how += " at t=" + pb::host::formatNumber(r.end_time, "%.3f") + " s";
+  if (!r.reason.empty()) how += " (" + r.reason + ")";
+  std::fprintf(stderr, "  [%zu/%zu] %s %s: %s\n", done, total, run.label.c_str(), values.c_str(), how.c_str());
 }
 
 }  // namespace
@@ -31,8 +51,9 @@ void registerSweep(CLI::App& app, int& exit_code) {
   cmd->footer(
       "Runs the grid (every combination of the listed values, per controller) in parallel child\n"
       "processes. The first swept key is the amplitude: per controller, the largest |value| (norm,\n"
-      "for a vector) whose run completed is reported. Writes DIR (default runs/sweep-<scenario>/):\n"
-      "sweep.csv, sweep.md.\n"
+      "for a vector) whose run completed is reported, separately for every combination of the\n"
+      "other swept values. Writes DIR (default runs/sweep-<scenario>/): sweep.csv, sweep.md, and\n"
+      "one run folder per point, <controller>/<values> (e.g. force_0_-10_0).\n"
       "\n"
       "examples:\n"
       "  pushbench sweep scenarios/draco2_push_stand.yaml --set disturbances.0.force=[0,-10,0],[0,-14,0] "
@@ -42,8 +63,10 @@ void registerSweep(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] {
     pb::host::BatchOptions opts = *o;
     std::fprintf(stderr, "sweep: %zu runs, %d at once\n", pb::host::sweepRunCount(opts), opts.parallel);
-    opts.on_run_done = [](std::size_t done, std::size_t total, const std::string& label) {
-      std::fprintf(stderr, "  [%zu/%zu] %s done\n", done, total, label.c_str());
+    std::size_t n_axes = 0;
+    for (const auto& set : opts.sets) n_axes += pb::host::splitValues(set.substr(set.find('=') + 1)).size() > 1;
+    opts.on_run_done = [n_axes](std::size_t done, std::size_t total, const pb::host::ChildRun& run) {
+      printProgress(done, total, run, n_axes);
     };
     const pb::host::SweepResult s = pb::host::sweep(opts);
     pb::host::writeSweepReport(s);

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -89,10 +90,12 @@ void runChildRuns(std::vector<ChildRun>& runs, const BatchOptions& o) {
     j.time_limit_s = limit + kBatchKillGrace;
     jobs.push_back(j);
   }
+  // Each record is read as its child ends, so the progress line can say how it ended.
   runChildren(jobs, o.parallel, [&](std::size_t done, std::size_t total, const ChildJob& j) {
-    if (o.on_run_done) o.on_run_done(done, total, runs[static_cast<std::size_t>(&j - jobs.data())].label);
+    ChildRun& run = runs[static_cast<std::size_t>(&j - jobs.data())];
+    collect(run, j);
+    if (o.on_run_done) o.on_run_done(done, total, run);
   });
-  for (std::size_t i = 0; i < runs.size(); ++i) collect(runs[i], jobs[i]);
 }
 
 std::string controllerLabel(const std::string& controller) {
@@ -185,11 +188,21 @@ std::vector<std::string> pointSets(const SweepResult& s, const SweepAxes& a, con
   return sets;
 }
 
+// "key=value, ..." of the axes after the amplitude at one grid point.
+std::string otherAxesAt(const SweepResult& s, const std::vector<std::size_t>& point) {
+  std::string at;
+  for (std::size_t k = 1; k < s.keys.size(); ++k) at += (k > 1 ? ", " : "") + s.keys[k] + "=" + s.values[k][point[k]];
+  return at;
+}
+
 void rankBest(SweepResult& s) {
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     const ChildRun& r = s.runs[i];
-    auto it = std::find_if(s.best.begin(), s.best.end(), [&](const SweepResult::Best& b) { return b.label == r.label; });
-    if (it == s.best.end()) it = s.best.insert(s.best.end(), SweepResult::Best{r.label});
+    const std::string at = otherAxesAt(s, s.grid[s.point_of[i]]);
+    auto it = std::find_if(s.best.begin(), s.best.end(),
+                           [&](const SweepResult::Best& b) { return b.label == r.label && b.at == at; });
+    if (it == s.best.end()) it = s.best.insert(s.best.end(), SweepResult::Best{r.label, at, NAN, 0, {}});
+    it->run_of.push_back(i);
     if (r.result.outcome != outcome::kCompleted) continue;
     const double a = s.amplitude[s.point_of[i]];
     it->amplitude = std::isnan(it->amplitude) ? a : std::max(it->amplitude, a);
@@ -202,6 +215,60 @@ bool anyFailedRun(const std::vector<ChildRun>& runs) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every run of characters outside [A-Za-z0-9.-] becomes one '_'; none at the ends.
+std::string folderWord(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-';
+    if (keep)
+      out += ch;
+    else if (!out.empty() && out.back() != '_')
+      out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
+
+// "disturbances.0.force" -> "force": the last component that is not a list index.
+std::string keyWord(const std::string& key) {
+  std::string last;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t dot = key.find('.', from);
+    const std::string part = key.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (!part.empty() && part.find_first_not_of("0123456789") != std::string::npos) last = part;
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  return folderWord(last.empty() ? key : last);
+}
+
+}  // namespace
+
+std::vector<std::string> sweepPointNames(const std::vector<std::string>& keys,
+                                         const std::vector<std::vector<std::string>>& values,
+                                         const std::vector<std::vector<std::size_t>>& grid) {
+  constexpr std::size_t kMaxName = 80;
+  std::vector<std::string> names;
+  std::set<std::string> taken;
+  for (const auto& point : grid) {
+    std::string name;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      const std::string v = folderWord(values[k][point[k]]);
+      name += (k ? "__" : "") + keyWord(keys[k]) + "_" + (v.empty() ? "v" : v);
+    }
+    if (name.size() > kMaxName) name.resize(kMaxName);
+    if (name.empty() || name[0] == '.' || name[0] == '-') name = "p" + name;
+    std::string unique = name;
+    for (int n = 2; taken.count(unique); ++n) unique = name + "_" + std::to_string(n);
+    taken.insert(unique);
+    names.push_back(unique);
+  }
+  return names;
+}
 
 std::vector<std::string> splitValues(const std::string& list) {
   std::vector<std::string> out;
@@ -261,10 +328,11 @@ SweepResult sweep(const BatchOptions& o) {
   s.out_dir = o.out_dir.empty() ? (fs::path("runs") / ("sweep-" + s.scenario.name)).string() : o.out_dir;
   prepareOutputFolder(s.out_dir, "sweep", newRunId(), o.force);
   for (const auto& point : s.grid) s.amplitude.push_back(amplitudeOf(s.values[0][point[0]]));
+  s.point_name = sweepPointNames(s.keys, s.values, s.grid);
   const auto names = controllerLabels(o.controllers);
   for (std::size_t c = 0; c < o.controllers.size(); ++c)
     for (std::size_t p = 0; p < s.grid.size(); ++p) {
-      const std::string dir = (fs::path(s.out_dir) / names[c] / ("run" + std::to_string(p))).string();
+      const std::string dir = (fs::path(s.out_dir) / names[c] / s.point_name[p]).string();
       s.runs.push_back({names[c], o.controllers[c], pointSets(s, axes, s.grid[p]), dir, {}, {}});
       s.point_of.push_back(p);
     }

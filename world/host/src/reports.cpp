@@ -159,7 +159,7 @@ std::string sweepCsv(const SweepResult& s) {
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     const RunResult& r = s.runs[i].result;
     const std::size_t p = s.point_of[i];
-    csv += csvCell(s.runs[i].label) + ",run" + std::to_string(p);
+    csv += csvCell(s.runs[i].label) + "," + csvCell(s.point_name[p]);
     for (std::size_t k = 0; k < s.keys.size(); ++k) csv += "," + csvCell(s.values[k][s.grid[p][k]]);
     csv += "," + exact(s.amplitude[p]) + "," + r.outcome + "," + exact(r.end_time) + "," + exact(r.metrics.iae) + "," +
            exact(r.metrics.d_max) + "," + exact(r.metrics.peak_deviation) + "," + exact(r.metrics.settling_time) + "," +
@@ -172,9 +172,16 @@ std::string sweepCsv(const SweepResult& s) {
 std::string sweepMarkdown(const SweepResult& s) {
   std::string md = "# sweep of " + s.scenario.name + "\n\nSwept: ";
   for (std::size_t k = 0; k < s.keys.size(); ++k) md += (k ? ", " : "") + std::string("`") + s.keys[k] + "`";
-  md += " (amplitude = |" + s.keys[0] + "|).\n\n| controller | largest amplitude survived | runs survived |\n|---|---|---|\n";
+  md += " (amplitude = |" + s.keys[0] + "|).\n\n";
+  const bool per_axis = s.keys.size() > 1;
+  if (per_axis)
+    md += "Largest amplitude survived: per controller and per combination of the other swept values, the largest "
+          "amplitude whose run completed at those values (never the best over them).\n\n";
+  md += std::string("| controller |") + (per_axis ? " at |" : "") + " largest amplitude survived | runs survived |\n|---|" +
+        (per_axis ? "---|" : "") + "---|---|\n";
   for (const auto& b : s.best)
-    md += "| " + b.label + " | " + na(b.amplitude) + " | " + std::to_string(b.completed) + "/" + std::to_string(s.grid.size()) + " |\n";
+    md += "| " + b.label + " |" + (per_axis ? " `" + b.at + "` |" : "") + " " + na(b.amplitude) + " | " +
+          std::to_string(b.completed) + "/" + std::to_string(b.run_of.size()) + " |\n";
   md += "\n| controller | run |";
   for (const auto& k : s.keys) md += " " + k + " |";
   md += " outcome | end [s] | IAE [m s] | d_max [m] | settling [s] | reason |\n|---|---|";
@@ -182,7 +189,7 @@ std::string sweepMarkdown(const SweepResult& s) {
   md += "---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     const RunResult& r = s.runs[i].result;
-    md += "| " + s.runs[i].label + " | run" + std::to_string(s.point_of[i]) + " |";
+    md += "| " + s.runs[i].label + " | " + s.point_name[s.point_of[i]] + " |";
     for (std::size_t k = 0; k < s.keys.size(); ++k) md += " `" + s.values[k][s.grid[s.point_of[i]][k]] + "` |";
     md += " " + r.outcome + " | " + formatOrNa(r.end_time, "%.3f") + " | " + na(r.metrics.iae) + " | " + na(r.metrics.d_max) +
           " | " + na(r.metrics.settling_time) + " | " + r.reason + " |\n";
@@ -190,7 +197,7 @@ std::string sweepMarkdown(const SweepResult& s) {
   return md;
 }
 
-// Over the amplitude, per controller: the peak CoM deviation and the end time
+// Over the amplitude, per controller (and combination of the other axes): the peak CoM deviation and the end time
 // (a fall ends the run early), one marker per run.
 std::string sweepPlots(const SweepResult& s) {
   std::string md = "\n";
@@ -201,13 +208,12 @@ std::string sweepPlots(const SweepResult& s) {
     std::vector<Series> ss;
     for (const auto& b : s.best) {
       std::vector<std::pair<double, double>> pts;
-      for (std::size_t i = 0; i < s.runs.size(); ++i)
-        if (s.runs[i].label == b.label) {
-          const RunResult& r = s.runs[i].result;
-          pts.push_back({s.amplitude[s.point_of[i]], end_time ? r.end_time : r.metrics.peak_deviation});
-        }
+      for (const std::size_t i : b.run_of) {
+        const RunResult& r = s.runs[i].result;
+        pts.push_back({s.amplitude[s.point_of[i]], end_time ? r.end_time : r.metrics.peak_deviation});
+      }
       std::sort(pts.begin(), pts.end());
-      Series series{b.label, {}, {}, false, true};
+      Series series{b.at.empty() ? b.label : b.label + " " + b.at, {}, {}, false, true};
       for (const auto& p : pts) {
         series.x.push_back(p.first);
         series.y.push_back(p.second);
@@ -243,7 +249,7 @@ void writeCompareReport(const CompareResult& c) {
 void writeSweepReport(const SweepResult& s) {
   writeText(fs::path(s.out_dir) / "sweep.csv", sweepCsv(s));
   std::vector<std::string> rows;
-  for (std::size_t i = 0; i < s.runs.size(); ++i) rows.push_back(s.runs[i].label + " run" + std::to_string(s.point_of[i]));
+  for (std::size_t i = 0; i < s.runs.size(); ++i) rows.push_back(s.runs[i].label + " " + s.point_name[s.point_of[i]]);
   writeText(fs::path(s.out_dir) / "sweep.md", sweepMarkdown(s) + walkingMarkdown(s.runs, rows) + sweepPlots(s));
   if (anyWalks(s.runs)) writeText(fs::path(s.out_dir) / "walking.csv", walkingCsv(s.runs));
 }

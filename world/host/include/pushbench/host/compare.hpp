@@ -17,6 +17,8 @@
 
 namespace pb::host {
 
+struct ChildRun;
+
 struct BatchOptions {
   std::string scenario;                  // scenario file
   std::vector<std::string> controllers;  // names or .so paths, in table order
@@ -25,8 +27,8 @@ struct BatchOptions {
   int parallel = 2;                      // child runs at once
   RunLimits limits;                      // passed on to every child run
   bool force = false;                    // --force: a foreign non-empty out_dir is written into
-  // Called as each child run ends (done, total, label).
-  std::function<void(std::size_t, std::size_t, const std::string&)> on_run_done;
+  // Called as each child run ends and its record has been read (done, total, run).
+  std::function<void(std::size_t, std::size_t, const ChildRun&)> on_run_done;
 };
 
 // One child run and what it left behind.
@@ -75,12 +77,18 @@ struct SweepResult {
   std::vector<ChildRun> runs;                    // every point, per controller
   std::vector<std::size_t> point_of;             // runs[i] ran grid point point_of[i]
   std::vector<double> amplitude;                 // per grid point: |value of keys[0]| (norm for a list)
+  std::vector<std::string> point_name;           // per grid point: its run folder name (sweepPointNames)
+  // One row of the "largest amplitude survived" table: one controller at one
+  // combination of the other axes' values (keys[1..]); the amplitude axis is
+  // the only one maximised over.
   struct Best {
     std::string label;
-    double amplitude = NAN;  // largest amplitude whose run completed (NaN: none)
-    int completed = 0;       // runs that completed
+    std::string at;          // "key=value, ..." of keys[1..]; "" for a 1-D sweep
+    double amplitude = NAN;  // largest amplitude whose run completed at `at` (NaN: none)
+    int completed = 0;       // runs that completed at `at`
+    std::vector<std::size_t> run_of;  // the runs at `at` (indices into runs), one per amplitude value
   };
-  std::vector<Best> best;  // per controller, in the order given
+  std::vector<Best> best;  // per controller (in the order given), per combination of keys[1..] (grid order)
   bool anyFailed() const;
 };
 
@@ -90,6 +98,15 @@ SweepResult sweep(const BatchOptions& options);
 
 // The number of runs sweep() will start (for a progress line).
 std::size_t sweepRunCount(const BatchOptions& options);
+
+// Folder names of grid points, one per point, unique and safe on any file
+// system: per swept key its last non-numeric component and the value with
+// every run of other characters than [A-Za-z0-9.-] made one '_', axes joined
+// by "__" ({"disturbances.0.force"}, {"[0,-10,0]"} -> "force_0_-10_0"); a
+// name longer than 80 characters is cut, and a repeated name gets "_2", "_3".
+std::vector<std::string> sweepPointNames(const std::vector<std::string>& keys,
+                                         const std::vector<std::vector<std::string>>& values,
+                                         const std::vector<std::vector<std::size_t>>& grid);
 
 // "a,[1,2],{b: 3}" -> {"a", "[1,2]", "{b: 3}"}: commas inside brackets, braces
 // or quotes do not split.
