@@ -19,4 +19,4 @@ target_include_directories(pb_wblc PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pb_wblc PUBLIC pb_model pb_qp pb_locomotion pushbench_abi Eigen3::Eigen PRIVATE yaml-cpp)
 
-# The wblc_fixed plugin is built by plugin/controllers/wblc_fixed (added after this folder).
+# The wblc_fixed plugin itself is built by plugin/controllers/wblc_fixed.
