@@ -104,3 +104,9 @@ TEST(WblcConfig, ErrorsNameFileKeyAndProblem) {
   EXPECT_EQ(errorOf(std::string(kMinimal) + "joint_pd: {kd: {lAnkle: 1}}\n"),
             "x.yaml: joint_pd.kd: a per-joint gain map needs a 'default'");
 }
+
+// An input the config fuzzer found: a null key in a per-joint gain map escaped as YAML::InvalidNode.
+TEST(WblcConfig, NullKeyInAGainMapIsAnError) {
+  const std::string e = errorOf(std::string(kMinimal) + "joint_pd:\n  kp: 100\n  kd: {default: 20, , x: 1}\n");
+  EXPECT_NE(e.find("x.yaml: joint_pd.kd: a per-joint gain map's keys are joint names"), std::string::npos) << e;
+}

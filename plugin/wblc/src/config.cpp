@@ -54,6 +54,8 @@ struct Node {
     if (!n.IsMap()) fail("expected a number or a map {default: x, <joint>: y}");
     if (!has("default")) fail("a per-joint gain map needs a 'default'");
     for (const auto& kv : n) {
+      // A null or composite key ("{default: 1, , x: 2}") has no joint name to look up.
+      if (!kv.first.IsScalar()) fail("a per-joint gain map's keys are joint names");
       const std::string k = kv.first.as<std::string>();
       const double v = child(k).number(lo, hi);
       if (k == "default")
