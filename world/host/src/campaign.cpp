@@ -386,6 +386,9 @@ Campaign planCampaign(const CampaignSpec& spec) {
       run.args = {"run", spec.scenario, "--controller", ctrl.plugin, "--out", run.dir, "--quiet",
                   "--time-limit", formatNumber(spec.timeout, "%.10g")};
       for (const auto& set : sets) run.args.insert(run.args.end(), {"--set", set});
+      // `keep: summary` needs no log: not writing one saves its time and disk (not part of the hash:
+      // the run's data does not depend on it).
+      if (!spec.keep_log) run.args.insert(run.args.end(), {"--set", "log.format=none"});
       run.outcome = readRunOutcome(run.dir, run.result);
       run.reused = !run.outcome.empty();
       c.runs.push_back(run);

@@ -29,16 +29,25 @@ namespace pb::host {
 
 namespace {
 
+// Written whole or not at all (temp file + rename): a campaign killed mid-write
+// must not leave an empty status that marks the run as finished.
 void writeStatus(const std::string& dir, int status) {
-  std::ofstream out(fs::path(dir) / "exit_status", std::ios::trunc);
-  out << status << "\n";
+  const fs::path tmp = fs::path(dir) / "exit_status.tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << status << "\n";
+    if (!out.flush()) throw HostError(tmp.string() + ": cannot write: " + std::strerror(errno));
+  }
+  std::error_code ec;
+  fs::rename(tmp, fs::path(dir) / "exit_status", ec);
+  if (ec) throw HostError(tmp.string() + ": cannot rename: " + ec.message());
 }
 
-// After a child run ended: its status, and the log dropped unless kept.
+// After a child run ended: its status, and the logs dropped unless kept.
 void finishRun(const std::string& dir, int status, bool keep_log) {
   if (!keep_log) {
     std::error_code ec;
-    fs::remove(fs::path(dir) / "log.csv", ec);
+    for (const char* f : {"log.h5", "log.csv", "timing.h5", "timing.csv"}) fs::remove(fs::path(dir) / f, ec);
   }
   writeStatus(dir, status);
 }
