@@ -76,9 +76,17 @@ TEST(Campaign, ResumeAfterKillRunsOnlyTheMissingRuns) {
   const auto t0 = std::chrono::steady_clock::now();
   while (finished() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // Stopped first, so that no child starts between listing its children and the kill.
+  kill(pid, SIGSTOP);
+  while (processState(pid) != 'T' && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const std::vector<pid_t> orphans = childrenOf(pid);
   kill(pid, SIGKILL);
   waitpid(pid, nullptr, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // an orphaned child run ends by itself
+  // An orphaned child run ends by itself; the resume must not share its folder with it.
+  for (const pid_t o : orphans)
+    while (processState(o) != '\0' && processState(o) != 'Z' && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(90))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const std::size_t before = finished();
   ASSERT_GE(before, 3u);
   ASSERT_LT(before, 12u);
@@ -108,11 +116,10 @@ TEST(Campaign, RunStoppedByAnInterruptRunsAgainOnResume) {
         if (e.path().filename() == "run.log") n += fs::exists(e.path().parent_path() / "exit_status") == finished;
     return n;
   };
-  const auto t0 = std::chrono::steady_clock::now();
-  while ((count(true) < 3 || count(false) < 1) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  kill(pid, SIGINT);
+  const pid_t stopped = interruptDuringAChildRun(pid, [&] { return count(true) >= 3; });
+  if (stopped < 0) kill(pid, SIGKILL);
   waitpid(pid, nullptr, 0);
+  ASSERT_GT(stopped, 0) << "no child run seen in progress after 3 finished";
   EXPECT_GE(count(false), 1u);
   std::string log;
   ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
@@ -256,12 +263,10 @@ TEST(Sweep, ResumeAfterInterruptRunsOnlyTheMissingPoints) {
                       : fs::exists(e.path() / "run.log") && !fs::exists(e.path() / "exit_status");
     return n;
   };
-  const auto t0 = std::chrono::steady_clock::now();
-  while ((count(true) < 3 || count(false) < 1) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const pid_t stopped = interruptDuringAChildRun(pid, [&] { return count(true) >= 3; });
+  if (stopped < 0) kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  ASSERT_GT(stopped, 0) << "no child run seen in progress after 3 finished";
   const std::size_t before = count(true);
   ASSERT_GE(before, 3u);
   ASSERT_LT(before, 8u);
