@@ -178,8 +178,8 @@ TEST(Fault, SlowStepsAreWarnedAboutAndCounted) {
 }
 
 TEST(Fault, ALeakEndsAtTheMemoryLimitAsAFailure) {
-#if PB_HAVE_ASAN
-  GTEST_SKIP() << "no memory limit under AddressSanitizer";
+#if PB_HAVE_SHADOW_MEMORY
+  GTEST_SKIP() << "no memory limit under AddressSanitizer or ThreadSanitizer";
 #endif
   const fs::path out = outDir("leak");
   const Proc p = pushbench(runArgs(fault("leak"), out, {"--set", "duration=2", "--memory-limit", "160"}), "leak");
@@ -557,7 +557,7 @@ TEST(Fault, ABadFileOnThePluginPathIsListedAsBroken) {
       << p.out;
   const std::string segv = line("fault_load_segv");
   EXPECT_TRUE(contains(segv, "(broken) " + (dir / "fault_load_segv.so").string() + ": ")) << p.out;
-#if !PB_HAVE_ASAN  // AddressSanitizer reports the crash itself and exits 1
+#if !PB_HAVE_SHADOW_MEMORY  // the sanitizer reports the crash itself and exits 1
   EXPECT_TRUE(contains(segv, "crashed with SIGSEGV while loading")) << p.out;
 #endif
   EXPECT_TRUE(contains(line("fault_load_hang"), "(broken) " + (dir / "fault_load_hang.so").string() +

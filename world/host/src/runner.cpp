@@ -315,7 +315,12 @@ class RunLoop {
     data_.readState(rs);
     g_run_time.store(rs.time);
     try {
-      if (ctrl_.reset(sensors_.measure(data_.st, 0)) != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + ctrl_.lastError());
+      int32_t rc = PB_OK;
+      {
+        const RunGuard::ControllerCall call(guard_);
+        rc = ctrl_.reset(sensors_.measure(data_.st, 0));
+      }
+      if (rc != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + ctrl_.lastError());
     } catch (...) {
       return finish(outcome::kFailed, thrownBy("controller reset"));
     }
@@ -375,6 +380,7 @@ class RunLoop {
     if (g_alloc_counter.start) g_alloc_counter.start();
     const auto c0 = std::chrono::steady_clock::now();
     try {
+      const RunGuard::ControllerCall call(guard_);
       rc = ctrl_.step(sensors_.measure(data_.st, std::lround(t / sc_.physics.control_period)), data_.cmd);
     } catch (...) {
       if (g_alloc_counter.stop) g_alloc_counter.stop();

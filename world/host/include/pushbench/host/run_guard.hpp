@@ -4,6 +4,7 @@
 // limit of the run process.
 #pragma once
 
+#include <atomic>
 #include <cmath>
 #include <condition_variable>
 #include <functional>
@@ -40,7 +41,7 @@ AppliedLimits resolveLimits(const RunLimits& limits, double duration);
 std::vector<std::string> limitArgs(const RunLimits& limits);
 
 // Sets RLIMIT_AS of this process; a no-op for NaN, and in a build with
-// AddressSanitizer (whose shadow memory needs terabytes of address space).
+// AddressSanitizer or ThreadSanitizer (whose shadow memory needs terabytes of address space).
 // Throws HostError if setrlimit fails.
 void applyMemoryLimit(double memory_mib);
 
@@ -52,7 +53,10 @@ constexpr const char* kTimeLimitReason = "wall-clock limit of ";
 // through exit() while a plugin is running: writes `record` (outcome failed,
 // with the reason and the simulation time reached) atomically to
 // `summary_path`, reports the reason through `on_fail` and ends the process
-// with exit code 1. The log rows already written stay on disk.
+// with exit code 1. The log keeps every row of the ticks before, those it
+// still buffered too (stored while the run's thread is held inside the
+// controller, see ControllerCall); a run stuck outside the controller (in the
+// world's step) keeps only the rows already handed to the log's writer.
 class RunGuard {
  public:
   RunGuard(double wall_clock_s, RunResult record, std::string summary_path,
@@ -70,8 +74,26 @@ class RunGuard {
   // The guard of the run in progress, if any (for the exit() hook).
   static RunGuard* active();
 
+  // Held by the run's thread around each call into the controller. The guard
+  // stores the log's buffered rows only while the run's thread is inside such
+  // a call (where it does not touch the log), and then keeps it there until
+  // the process ends: otherwise the guard's thread and the run's would write
+  // the log at once. Without allocation (it is in the tick).
+  class ControllerCall {
+   public:
+    explicit ControllerCall(RunGuard& g) noexcept;
+    ~ControllerCall();
+    ControllerCall(const ControllerCall&) = delete;
+    ControllerCall& operator=(const ControllerCall&) = delete;
+
+   private:
+    RunGuard& guard_;
+  };
+
  private:
   void watch();
+  bool takeLog() noexcept;  // true once the run's thread is held inside the controller
+  void fail(const std::string& reason, bool save_log);
 
   double limit_s_;
   RunResult record_;
@@ -80,6 +102,9 @@ class RunGuard {
   std::mutex mutex_;
   std::condition_variable wake_;
   bool disarmed_ = false;
+  // kInHost (the run's thread may write the log), kInController, kLogTaken (by the guard).
+  std::atomic<int> phase_{0};
+  std::thread::id run_thread_;  // the run's thread (the guard is made on it)
   std::thread thread_;
 };
 
