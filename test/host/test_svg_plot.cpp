@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
+#include <sstream>
 #include <string>
 
 #include "pushbench/host/svg_plot.hpp"
@@ -28,15 +28,20 @@ Series impactSeries(std::size_t n, std::size_t at, double peak) {
   return s;
 }
 
-// The smallest and largest y pixel of the polylines of an SVG.
+// The smallest and largest y pixel of the polylines of an SVG. Scanned by
+// hand: libstdc++'s std::regex recurses once per character it matches, and
+// the points of a 30,000-sample series overflowed the stack under
+// AddressSanitizer (whose frames are larger).
 std::pair<double, double> polylineYRange(const std::string& svg) {
   double lo = INFINITY, hi = -INFINITY;
-  const std::regex poly("<polyline[^>]*points=\"([^\"]*)\"");
-  const std::regex pt("([-0-9.e]+),([-0-9.e]+)");
-  for (std::sregex_iterator it(svg.begin(), svg.end(), poly), end; it != end; ++it) {
-    const std::string pts = (*it)[1];
-    for (std::sregex_iterator p(pts.begin(), pts.end(), pt); p != end; ++p) {
-      const double y = std::stod((*p)[2]);
+  const std::string key = "points=\"";
+  for (std::size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) {
+    const std::size_t attr = svg.find(key, at), tag_end = svg.find('>', at);
+    if (attr == std::string::npos || attr > tag_end) continue;
+    const std::size_t from = attr + key.size();
+    std::istringstream pts(svg.substr(from, svg.find('"', from) - from));
+    for (std::string xy; pts >> xy;) {  // "x,y"
+      const double y = std::stod(xy.substr(xy.find(',') + 1));
       lo = std::min(lo, y);
       hi = std::max(hi, y);
     }

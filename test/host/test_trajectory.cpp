@@ -70,13 +70,12 @@ FakeLog makeLog(std::size_t n) {
   std::vector<double> t(n), com(n), q(n), qd(n), d0(n), d1(n);
   for (std::size_t k = 0; k < n; ++k) {
     t[k] = 0.001 * static_cast<double>(k);
-    com[k] = 0.1 + 1e-3 * std::sin(t[k]);
+    com[k] = k == 437 ? -1496.0 : 0.1 + 1e-3 * std::sin(t[k]);
     q[k] = 0.5 * t[k];
     qd[k] = 0.5;
     d0[k] = (k >= 200 && k < 300) ? -12.0 : 0.0;
     d1[k] = (k == 437) ? -700.0 : 0.0;
   }
-  com[437] = -1496.0;
   log.add("time", t);
   log.add("com.y", com);
   log.add("q.knee", q);
