@@ -756,6 +756,7 @@ TEST(AdaptationConfig, RejectsBadInputWithOneLineMessages) {
 }
 
 TEST(AdaptGains, AllocationCounterSeesAllocations) {
+  PBTEST_SKIP_UNLESS_ALLOCATIONS_COUNTED();
   pbtest::startCountingAllocations();
   VectorXd x = VectorXd::Zero(100);
   auto p = std::make_unique<int>(3);

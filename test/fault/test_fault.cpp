@@ -563,8 +563,10 @@ TEST(Fault, ABadFileOnThePluginPathIsListedAsBroken) {
   EXPECT_TRUE(contains(line("fault_load_hang"), "(broken) " + (dir / "fault_load_hang.so").string() +
                                                   ": loading did not finish within 5 s"))
       << p.out;
-  EXPECT_TRUE(contains(line("fault_load_exit"), "(broken) " + (dir / "fault_load_exit.so").string() +
-                                                  ": the process exited with code 3 while loading"))
+  // ThreadSanitizer ends a process that exits inside dlopen with its own code (66,
+  // "main thread finished with ignores enabled"): there, only "broken" is checked.
+  const std::string exit_reason = PB_HAVE_TSAN ? ": the process exited with code " : ": the process exited with code 3 while loading";
+  EXPECT_TRUE(contains(line("fault_load_exit"), "(broken) " + (dir / "fault_load_exit.so").string() + exit_reason))
       << p.out;
   // The build's own plugins are still listed.
   EXPECT_TRUE(contains(p.out, "  joint_pd         1.0.0    joint-space PD")) << p.out;

@@ -312,7 +312,9 @@ TEST(Sweep, ResumeAfterInterruptRunsOnlyTheMissingPoints) {
   std::size_t folders = 0;
   for (const auto& e : fs::directory_iterator(out / "joint_pd")) folders += e.is_directory();
   EXPECT_EQ(folders, 6u);
-  EXPECT_EQ(slurp(out / "sweep.csv").find("32000"), std::string::npos);
+  // The dropped point's axis cell (a bare "32000" may also occur inside a printed number).
+  EXPECT_EQ(slurp(out / "sweep.csv").find(",32000,"), std::string::npos);
+  EXPECT_NE(slurp(out / "sweep.csv").find(",30000,"), std::string::npos);
   // A changed fixed override changes every run's identity: all run again.
   std::vector<std::string> longer = args(out, "harness.stiffness=20000,22000", {"--resume"});
   longer[5] = "duration=0.25";

@@ -54,6 +54,7 @@ TEST(ModelNoAlloc, AlgorithmsDoNotAllocate) {
 }
 
 TEST(ModelNoAlloc, CounterSeesNewAndEigen) {
+  PBTEST_SKIP_UNLESS_ALLOCATIONS_COUNTED();
   pbtest::startCountingAllocations();
   void* raw = ::operator new(16);  // an explicit call: not elidable
   ::operator delete(raw);

@@ -13,6 +13,7 @@ namespace pb::qp {
 namespace {
 
 TEST(QpAllocation, CounterSeesEigenAndNew) {
+  PBTEST_SKIP_UNLESS_ALLOCATIONS_COUNTED();
   // The counter itself must work, or the test below proves nothing.
   pbtest::startCountingAllocations();
   Eigen::VectorXd v(100);

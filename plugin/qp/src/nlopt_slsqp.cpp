@@ -87,8 +87,10 @@ Status NloptSlsqpSolver::solve(const Problem& p, Result& result) {
   Transformed cb;
   const auto L = llt.matrixL();
   cb.c = L.solve(p.c);
-  cb.A_eq = L.solve(p.A_eq.transpose()).transpose();
-  cb.A_in = L.solve(p.A_in.transpose()).transpose();
+  // No rows, no solve: Eigen's triangular solve takes a reference to element (0, 0)
+  // of an empty right-hand side (undefined behaviour).
+  cb.A_eq = m_eq > 0 ? Eigen::MatrixXd(L.solve(p.A_eq.transpose()).transpose()) : Eigen::MatrixXd(0, n);
+  cb.A_in = m_in > 0 ? Eigen::MatrixXd(L.solve(p.A_in.transpose()).transpose()) : Eigen::MatrixXd(0, n);
   cb.b_eq = p.b_eq;
   cb.b_in = p.b_in;
   OptGuard guard{nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n))};

@@ -40,7 +40,7 @@ bool faulty(const pb_state* s) { return s->time >= 0.01 - 1e-12; }
 // Not a tail call: the frame holds a buffer the call after it reads.
 __attribute__((noinline)) double recurse(volatile double depth) {
   volatile char frame[4096];
-  frame[0] = static_cast<char>(depth);
+  frame[0] = static_cast<char>(static_cast<long long>(depth) % 128);  // a double over 127 is no char (UB)
   return recurse(depth + 1) + frame[0];
 }
 #endif
