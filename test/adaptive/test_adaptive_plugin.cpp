@@ -143,10 +143,15 @@ struct WorldRun {
     cmd.struct_size = sizeof cmd;
     cmd.num_joints = s.num_joints;
     cmd.tau = tau.data();
-    pbtest::startCountingAllocations();
+    // Counted only where the build counts: pbtest::startCountingAllocations() would mark
+    // every closed-loop test of this fixture skipped under the sanitizers, though it ran.
+    const bool counted = pb::host::allocationsCounted();
+    if (counted) pbtest::startCountingAllocations();
     const int32_t rc = api->step(ctrl, &s, &cmd);
-    if (ticks >= 3) allocs += pbtest::stopCountingAllocations();
-    else pbtest::stopCountingAllocations();
+    if (counted) {
+      const std::size_t n = pbtest::stopCountingAllocations();
+      if (ticks >= 3) allocs += n;
+    }
     if (rc != PB_OK) throw std::runtime_error(api->last_error(ctrl));
     pb_telemetry tel{};
     api->telemetry(ctrl, &tel);
@@ -306,7 +311,9 @@ TEST(AdaptivePlugin, AdaptationAddsNoAllocationAndPublishesTheChannels) {
   Plugin pa("wblc_adaptive"), pf("wblc_fixed");
   WorldRun r(pa.api, "wblc_adaptive"), rf(pf.api, "wblc");
   for (int k = 0; k < 100; ++k) r.tick(), rf.tick();
-  EXPECT_LE(r.allocs, rf.allocs);
+  if (pb::host::allocationsCounted()) {  // else no counts: the channels are still checked
+    EXPECT_LE(r.allocs, rf.allocs);
+  }
   std::printf("[ info ] heap allocations in 97 steps: wblc_adaptive %zu, wblc_fixed %zu\n", r.allocs, rf.allocs);
   for (const char* must : {"est.force.x", "est.force.y", "est.force.z", "est.torque.x", "est.torque.y",
                            "est.torque.z", "est.filt.force.y", "adapt.zp.lKnee", "adapt.zd.lKnee", "adapt.ep.rAnkle",
