@@ -669,6 +669,8 @@ law: stiffness
 stiffness_length: 0.1
 clamp_inside_sqrt: true
 support_weight: on
+support_lift: 0.002
+support_scope: foot
 )");
   const Config c = adaptation::parseConfig(n, "x.yaml");
   EXPECT_EQ(c.disturbance_frame, "torso");
@@ -686,6 +688,11 @@ support_weight: on
   EXPECT_EQ(c.law, Config::Law::Stiffness);
   EXPECT_DOUBLE_EQ(c.stiffness_length, 0.1);
   EXPECT_TRUE(c.support_weight);
+  EXPECT_DOUBLE_EQ(c.support_lift, 0.002);
+  EXPECT_EQ(c.support_scope, Config::SupportScope::Foot);
+  const Config off = adaptation::parseConfig(YAML::Load("{support_weight: on, support_lift: off, support_scope: robot}"), "x.yaml");
+  EXPECT_EQ(off.support_lift, 0.0);
+  EXPECT_EQ(off.support_scope, Config::SupportScope::Robot);
   for (const auto& [name, law] : {std::pair{"paper", Config::Law::Paper}, std::pair{"invariant", Config::Law::Invariant},
                                   std::pair{"coupling", Config::Law::Coupling}})
     EXPECT_EQ(adaptation::parseConfig(YAML::Load(std::string("law: ") + name), "x.yaml").law, law) << name;
@@ -701,6 +708,8 @@ support_weight: on
   EXPECT_DOUBLE_EQ(d.eps_d_max, 60);
   EXPECT_DOUBLE_EQ(d.damping_ratio, 1.5);
   EXPECT_TRUE(!d.sigma_a && d.z_terms && !d.clamp_inside_sqrt && !d.support_weight);
+  EXPECT_EQ(d.support_lift, 0.0);
+  EXPECT_EQ(d.support_scope, Config::SupportScope::Robot);
   EXPECT_EQ(d.law, Config::Law::Paper);  // the paper reproduction's law
   const AdaptationModel ad(tinyModel(), d, 1e-3);
   EXPECT_DOUBLE_EQ(ad.eta_f, 2000.0);
@@ -717,7 +726,7 @@ TEST(AdaptationConfig, RejectsBadInputWithOneLineMessages) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key (allowed: clamp_inside_sqrt, damping_ratio, disturbance_frame, disturbance_offset, eps_d_bounds, eps_p_bounds, estimate_filter_window, eta, eta_tau, gate_condition1, gate_condition2, law, sigma_a, stiffness_length, support_weight, wn_squared, xi, xi_tau, z_filter_window, z_terms, zero_eps_d_joints)");
+  EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key (allowed: clamp_inside_sqrt, damping_ratio, disturbance_frame, disturbance_offset, eps_d_bounds, eps_p_bounds, estimate_filter_window, eta, eta_tau, gate_condition1, gate_condition2, law, sigma_a, stiffness_length, support_lift, support_scope, support_weight, wn_squared, xi, xi_tau, z_filter_window, z_terms, zero_eps_d_joints)");
   EXPECT_EQ(msg("eps_p_bounds: [3, 1]"), "cfg.yaml: adaptation.eps_p_bounds: min > max");
   EXPECT_EQ(msg("eps_d_bounds: 3"), "cfg.yaml: adaptation.eps_d_bounds: must be a list of 2 numbers, got '3'");
   EXPECT_EQ(msg("damping_ratio: -1"), "cfg.yaml: adaptation.damping_ratio: must be > 0, got -1");
@@ -726,6 +735,11 @@ TEST(AdaptationConfig, RejectsBadInputWithOneLineMessages) {
   EXPECT_EQ(msg("[1, 2]"), "cfg.yaml: adaptation: must be a map, got a list");
   EXPECT_EQ(msg("law: sideways"), "cfg.yaml: adaptation.law: must be paper, invariant, coupling or stiffness, got 'sideways'");
   EXPECT_EQ(msg("stiffness_length: 0"), "cfg.yaml: adaptation.stiffness_length: must be > 0, got 0");
+  EXPECT_EQ(msg("{support_weight: on, support_lift: 0}"), "cfg.yaml: adaptation.support_lift: must be > 0, got 0");
+  EXPECT_EQ(msg("support_lift: 0.001"), "cfg.yaml: adaptation.support_lift: needs support_weight: on");
+  EXPECT_EQ(msg("support_scope: foot"), "cfg.yaml: adaptation.support_scope: needs support_weight: on");
+  EXPECT_EQ(msg("{support_weight: on, support_scope: leg}"),
+            "cfg.yaml: adaptation.support_scope: must be robot or foot, got 'leg'");
   const model::Model m = tinyModel();
   Config c;
   c.disturbance_frame = "nope";
@@ -764,14 +778,19 @@ TEST(AdaptGains, AllocationCounterSeesAllocations) {
 }
 
 TEST(AdaptGains, DoesNotAllocate) {
-  for (int variant = 0; variant < 5; ++variant) {
-    // Every law, and (variant 4) the invariant law with the support weight.
-    const Config::Law law = variant == 4 ? Config::Law::Invariant : static_cast<Config::Law>(variant);
+  for (int variant = 0; variant < 6; ++variant) {
+    // Every law, and the invariant law with the support weight: (4) of the robot, (5) per foot
+    // with lifted contacts.
+    const Config::Law law = variant >= 4 ? Config::Law::Invariant : static_cast<Config::Law>(variant);
     GainFixture f;
     Config cfg = torsoConfig();
     cfg.z_filter_window = 0.01;
     cfg.law = law;
-    cfg.support_weight = variant == 4;
+    cfg.support_weight = variant >= 4;
+    if (variant == 5) {
+      cfg.support_scope = Config::SupportScope::Foot;
+      cfg.support_lift = 1e-3;
+    }
     AdaptationModel am(f.m, cfg, 1e-3, "adaptation", {{"l_foot"}, {"r_foot"}});
     AdaptationData ad(am);
     Snapshot s[2] = {Snapshot(f.m, am), Snapshot(f.m, am)};
@@ -845,6 +864,107 @@ TEST(SupportWeight, IsTheLoadWeightedCopMarginOfEachFoot) {
   EXPECT_EQ(adaptation::supportWeight(t.am, {}), 0.0);  // no plan yet
   Eigen::Matrix3Xd wrong = Eigen::Matrix3Xd::Zero(3, 3);
   EXPECT_THROW(adaptation::supportWeight(t.am, {&wrong, &wrong, nullptr}), adaptation::AdaptationError);
+}
+
+// support_lift: a contact higher than its foot's lowest one counts with its planned load scaled
+// by max(0, 1 - height / support_lift), measured from the points along the contact normal.
+TEST(SupportWeight, ALiftedContactCountsAsUnloaded) {
+  TwoLineFeet t;
+  t.cfg.support_lift = 1e-3;
+  const AdaptationModel am(t.m, t.cfg, 1e-3, "adaptation", {{"l_foot"}, {"l_foot"}, {"r_foot"}, {"r_foot"}});
+  Eigen::Matrix3Xd F = Eigen::Matrix3Xd::Zero(3, 4), P = Eigen::Matrix3Xd::Zero(3, 4);
+  F.row(2) << 30, 30, 20, 20;
+  P.row(0) << 0.08, -0.05, 0.08, -0.05;
+  P.row(1) << 0.1, 0.1, -0.1, -0.1;
+  VectorXd balanced(2), load(2);
+  auto weight = [&](double front_left_height) {
+    P(2, 0) = front_left_height;
+    return adaptation::supportWeight(am, {&F, &P, nullptr}, &balanced, &load);
+  };
+  EXPECT_DOUBLE_EQ(weight(0.0), 1.0);  // flat feet: the planned loads alone
+  EXPECT_DOUBLE_EQ(balanced[0], 60.0);
+  EXPECT_DOUBLE_EQ(load[0], 60.0);
+  EXPECT_DOUBLE_EQ(weight(2.5e-4), (2 * 22.5 + 2 * 20) / 100.0);  // the toe counts 3/4 of its 30 N
+  EXPECT_DOUBLE_EQ(balanced[0], 45.0);
+  EXPECT_DOUBLE_EQ(load[0], 60.0);  // the load is the plan's
+  EXPECT_DOUBLE_EQ(weight(1e-3), 0.4);  // on its heel: the left foot's balance is 0
+  EXPECT_DOUBLE_EQ(balanced[0], 0.0);
+  EXPECT_DOUBLE_EQ(balanced[1], 40.0);
+  EXPECT_DOUBLE_EQ(load[1], 40.0);
+  EXPECT_DOUBLE_EQ(weight(-1e-3), 0.4);  // the heel lifted instead (the toe is the lowest contact)
+  // A foot raised as a whole is flat, and the off option ignores heights.
+  P(2, 0) = P(2, 1) = 0.05;
+  EXPECT_DOUBLE_EQ(adaptation::supportWeight(am, {&F, &P, nullptr}), 1.0);
+  P(2, 0) = 0.01;
+  EXPECT_DOUBLE_EQ(adaptation::supportWeight(t.am, {&F, &P, nullptr}), 1.0);
+  // Heights along the contact normal: with normal +x the "height" is the x coordinate.
+  const AdaptationModel side(t.m, t.cfg, 1e-3, "adaptation", {{"l_foot", Vector3d(1, 0, 0)}, {"l_foot", Vector3d(1, 0, 0)}});
+  Eigen::Matrix3Xd Fs = Eigen::Matrix3Xd::Zero(3, 2), Ps = Eigen::Matrix3Xd::Zero(3, 2);
+  Fs.row(0) << 30, 30;
+  Ps.row(2) << 0.05, -0.08;  // apart along z, level along x
+  EXPECT_DOUBLE_EQ(adaptation::supportWeight(side, {&Fs, &Ps, nullptr}), 1.0);
+  Ps(0, 0) = 5e-4;
+  EXPECT_DOUBLE_EQ(adaptation::supportWeight(side, {&Fs, &Ps, nullptr}), 0.5);
+  // No plan: zeros; the lift needs the points; the per-foot outputs come in pairs of the feet's size.
+  balanced.setOnes(), load.setOnes();
+  EXPECT_EQ(adaptation::supportWeight(am, {}, &balanced, &load), 0.0);
+  EXPECT_EQ(balanced.norm() + load.norm(), 0.0);
+  EXPECT_THROW(adaptation::supportWeight(am, {&F, nullptr, nullptr}), adaptation::AdaptationError);
+  VectorXd wrong(3);
+  EXPECT_THROW(adaptation::supportWeight(am, {&F, &P, nullptr}, &wrong, &load), adaptation::AdaptationError);
+  EXPECT_THROW(adaptation::supportWeight(am, {&F, &P, nullptr}, &balanced, nullptr), adaptation::AdaptationError);
+}
+
+// support_scope foot: w_j = n_f min f_n / F_max + (1 - F_f / F_max) w. Equal loads: each leg
+// gets its own foot's balance; a lighter foot's leg is blended towards w, an unloaded foot's leg
+// and a joint above both feet (the waist) get w.
+TEST(AdaptGains, FootScopeWeighsEachLegByItsFoot) {
+  TwoLineFeet t;
+  Config plain = t.cfg;
+  plain.support_weight = false;
+  t.cfg.support_scope = Config::SupportScope::Foot;
+  const AdaptationModel am(t.m, t.cfg, 1e-3, "adaptation", {{"l_foot"}, {"l_foot"}, {"r_foot"}, {"r_foot"}});
+  const int lh = t.m.jointId("l_hip"), lk = t.m.jointId("l_knee"), rh = t.m.jointId("r_hip"), rk = t.m.jointId("r_knee");
+  const int waist = t.m.jointId("waist");
+  EXPECT_EQ(am.joint_foot[lh], 0);
+  EXPECT_EQ(am.joint_foot[lk], 0);
+  EXPECT_EQ(am.joint_foot[rh], 1);
+  EXPECT_EQ(am.joint_foot[rk], 1);
+  EXPECT_EQ(am.joint_foot[waist], -1);
+  AdaptationModel am_plain(t.m, plain, 1e-3);
+  AdaptationData ad(am), ad_plain(am_plain);
+  Snapshot s[2] = {Snapshot(t.m, am), Snapshot(t.m, am)};
+  VectorXd q, v;
+  genericState(t.m, q, v, 6);
+  const VectorXd q_des = model::integrate(t.m, q, 0.01 * VectorXd::Ones(t.m.nv), 1.0);
+  const VectorXd kp = VectorXd::Constant(t.m.nj, 100.0), kd = VectorXd::Constant(t.m.nj, 20.0);
+  const VectorXd kph = VectorXd::Constant(t.m.nj, 150.0), kdh = VectorXd::Constant(t.m.nj, 10.0);
+  Eigen::Matrix3Xd P = Eigen::Matrix3Xd::Zero(3, 4);
+  for (int k = 0; k < 8; ++k) {
+    // Left foot 30 / 10 N (balance 0.5), right 20 / 20 N (1): w = 0.75. Ticks 3-4: right 10 / 10 N,
+    // w = 40 / 60, the right leg 20 / 40 + (1 - 20 / 40) w = 5 / 6. From tick 5 the right foot is
+    // unloaded: its leg takes w = 0.5.
+    if (k < 3) t.F.row(2) << 30, 10, 20, 20;
+    else if (k < 5) t.F.row(2) << 30, 10, 10, 10;
+    else t.F.row(2) << 30, 10, 0, 0;
+    adaptation::evaluateSnapshot(t.m, am, s[k % 2], q, v);
+    adaptation::adaptGains(t.m, am, ad, s[(k + 1) % 2], s[k % 2], q_des, {&t.F, &P, nullptr}, kp, kd, kph, kdh);
+    adaptation::adaptGains(t.m, am_plain, ad_plain, s[(k + 1) % 2], s[k % 2], q_des, {&t.F, &P, nullptr}, kp, kd,
+                           kph, kdh);
+    model::integrateInPlace(t.m, q, v, 1e-3);
+    if (k == 0) continue;  // no previous sample: z = 0
+    const double w = k < 3 ? 0.75 : k < 5 ? 40.0 / 60.0 : 0.5, right = k < 3 ? 1.0 : k < 5 ? 5.0 / 6.0 : w;
+    EXPECT_DOUBLE_EQ(ad.support_weight, w);
+    EXPECT_EQ(ad.z_p, ad_plain.z_p);  // the law itself is unchanged
+    EXPECT_GT(ad.z_p.norm(), 0.0);
+    const double expect[] = {0.5, 0.5, right, right, w};
+    for (const auto& [j, weight] : {std::pair{lh, expect[0]}, std::pair{lk, expect[1]}, std::pair{rh, expect[2]},
+                                    std::pair{rk, expect[3]}, std::pair{waist, expect[4]}}) {
+      EXPECT_NEAR(ad.joint_support[j], weight, 1e-15) << "tick " << k << " joint " << j;
+      EXPECT_NEAR(ad.z_p_used[j], weight * ad_plain.z_p_used[j], 1e-12 * std::abs(ad_plain.z_p_used[j]));
+      EXPECT_NEAR(ad.z_d_used[j], weight * ad_plain.z_d_used[j], 1e-12 * std::abs(ad_plain.z_d_used[j]) + 1e-300);
+    }
+  }
 }
 
 // With the reference rule (W_n^d)^2 = k^_p the weighted update is eps = w eps(w = 1) for

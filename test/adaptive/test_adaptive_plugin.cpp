@@ -431,12 +431,18 @@ TEST(AdaptivePlugin, PaperAndStiffConfigurationsCarryTheirXi) {
 namespace {
 
 // robots/draco2/wblc_adaptive.yaml, composed, with `adaptation.law` set.
-// `law` is an adaptation.law value, or "support": law invariant with support_weight on.
+// `law` is an adaptation.law value, or "support": law invariant with support_weight on, or
+// "grounded": that with support_scope foot and support_lift 1 mm.
 std::string adaptiveConfigWithLaw(const std::string& law) {
   YAML::Node cfg = pb::config::loadComposed(kSrc + "/robots/draco2/wblc_adaptive.yaml");
   if (!cfg["adaptation"].IsMap()) throw std::runtime_error("wblc_adaptive.yaml: no adaptation section");
-  cfg["adaptation"]["law"] = law == "support" ? std::string("invariant") : law;
-  if (law == "support") cfg["adaptation"]["support_weight"] = true;
+  const bool support = law == "support" || law == "grounded";
+  cfg["adaptation"]["law"] = support ? std::string("invariant") : law;
+  if (support) cfg["adaptation"]["support_weight"] = true;
+  if (law == "grounded") {
+    cfg["adaptation"]["support_scope"] = "foot";
+    cfg["adaptation"]["support_lift"] = 0.001;
+  }
   return pb::config::emit(cfg);
 }
 
@@ -476,7 +482,7 @@ TEST(AdaptivePlugin, ReversedHipRollAxesChangeNothingUnderTheInvariantLaws) {
   }
   Plugin pa("wblc_adaptive");
   const int ticks = 700;
-  for (const char* law : {"paper", "invariant", "coupling", "stiffness", "support"}) {
+  for (const char* law : {"paper", "invariant", "coupling", "stiffness", "support", "grounded"}) {
     const std::string cfg = adaptiveConfigWithLaw(law);
     WorldRun a(pa.api, "wblc_adaptive", kUrdf, cfg), b(pa.api, "wblc_adaptive", flipped, cfg);
     for (int k = 0; k < ticks; ++k) a.tick(), b.tick();
@@ -619,7 +625,7 @@ TEST(AdaptivePlugin, MirroredPushOnASymmetricRobotGivesMirroredMotionAndGains) {
     std::printf("[ info ] wblc_fixed, symmetric Draco2, +-20 N: max rel mirror diff CoM %.2e\n", world_tol);
     EXPECT_LT(world_tol, 1e-9) << "the world itself is not mirror-symmetric";
   }
-  for (const char* law : {"paper", "invariant", "coupling", "stiffness", "support"}) {
+  for (const char* law : {"paper", "invariant", "coupling", "stiffness", "support", "grounded"}) {
     const std::string cfg = adaptiveConfigWithLaw(law);
     WorldRun a(pa.api, "wblc_adaptive", sym, cfg, Eigen::Vector3d(0, 20.0, 0));
     WorldRun b(pa.api, "wblc_adaptive", sym, cfg, Eigen::Vector3d(0, -20.0, 0));

@@ -4,7 +4,8 @@
 // Same physical inputs, reparametrised, must give the same physical gains.
 // The paper's law (20) fails both (its z_j flips sign with the joint's
 // convention); the `invariant`, `coupling` and `stiffness` laws, and the
-// invariant law with the support weight, must pass them exactly (to rounding).
+// invariant law with the support weight (robot or per foot, with lifting
+// contacts), must pass them exactly (to rounding).
 // docs/adaptation.md, "Laws".
 #include <gtest/gtest.h>
 
@@ -49,6 +50,7 @@ struct Record {
   std::vector<model::Vector6d> F_hat;
   std::vector<VectorXd> z_p, z_d, kp_h, kd_h;
   std::vector<double> support;  // support weight (1 with the option off)
+  std::vector<VectorXd> joint_support;  // per-joint weights (support_scope foot), in A's joint order
 };
 
 // Two robots (or one robot in two states) related by a map of the inputs:
@@ -66,11 +68,16 @@ struct Correspondence {
 // Run `ticks` adaptation ticks on robot A along a generic trajectory and on
 // robot B along its image, both with the same law.
 void runPair(const model::Model& ma, const model::Model& mb, const Correspondence& c, Law law, Record& ra,
-             Record& rb, double damping_ratio, bool support_weight, int ticks = 40) {
+             Record& rb, double damping_ratio, bool support_weight, bool grounded, int ticks = 40) {
   Config cfg;
   cfg.law = law;
   cfg.damping_ratio = damping_ratio;  // 0: `nominal`
   cfg.support_weight = support_weight;
+  if (grounded) {
+    // Per-foot weights of contacts that lift off by up to 1.2 mm (support_lift 1 mm).
+    cfg.support_scope = Config::SupportScope::Foot;
+    cfg.support_lift = 1e-3;
+  }
   cfg.disturbance_frame = "torso";
   cfg.disturbance_offset = Vector3d(0.05, 0.0, 0.2);  // on the symmetry plane for the mirror case
   cfg.eps_p_min = cfg.eps_d_min = -1e6;                // no clamp: compare the raw law
@@ -110,8 +117,11 @@ void runPair(const model::Model& ma, const model::Model& mb, const Correspondenc
       // Normal loads that shift between front and back (support weight well inside (0, 1)).
       Fa.col(l) = Vector3d(8.0 * std::sin(5 * t + l), 5.0 * std::cos(3 * t) - 3.0 * l,
                            60.0 + 10.0 * l + (l % 2 == 0 ? 50.0 : -50.0) * std::sin(60.0 * t + 0.3 * l));
+      // With `grounded` the front contacts are down half of the time and rise up to 1.2 mm above
+      // the back ones the other half.
+      const double lift = grounded && l % 2 == 0 ? std::max(0.0, 1.2e-3 * std::sin(90.0 * t + 1.3 * l)) : 0.0;
       Pa.col(l) = model::framePlacement(ma, sa[(k + 1) % 2].data, feet[l]).translation() +
-                  Vector3d(l % 2 == 0 ? 0.06 : -0.07, 0.0, 0.0);
+                  Vector3d(l % 2 == 0 ? 0.06 : -0.07, 0.0, lift);
       Fb.col(c.contact_to_b[l]) = c.world * Fa.col(l);
       Pb.col(c.contact_to_b[l]) = c.world * Pa.col(l);
     }
@@ -132,6 +142,9 @@ void runPair(const model::Model& ma, const model::Model& mb, const Correspondenc
     ra.kp_h.push_back(ada.kp_h), rb.kp_h.push_back(kph_b);
     ra.kd_h.push_back(ada.kd_h), rb.kd_h.push_back(kdh_b);
     ra.support.push_back(ada.support_weight), rb.support.push_back(adb.support_weight);
+    VectorXd js_b(nj);
+    for (int j = 0; j < nj; ++j) js_b[j] = adb.joint_support[c.joint_to_b[j]];
+    ra.joint_support.push_back(ada.joint_support), rb.joint_support.push_back(js_b);
     model::integrateInPlace(ma, q, v, dt);
     for (int i = 0; i < ma.nv; ++i) v[i] += dt * 3.0 * std::sin(i + 7.0 * t);
   }
@@ -141,6 +154,7 @@ struct Diffs {
   double F = 0, kp = 0, kd = 0, z = 0, z_scale = 0;
   double w = 0, w_min = 1, w_max = 0;  // support weight: max |w_A - w_B|, range of w_A
   double z_signed = 0;  // max |z_B - sign z_A|: the paper's predicted relation
+  double js = 0, js_spread = 0;  // per-joint weights: max |A - B|, max |weight_j - w| of A
 };
 
 Diffs compare(const Record& ra, const Record& rb, const std::vector<double>& sign) {
@@ -153,6 +167,8 @@ Diffs compare(const Record& ra, const Record& rb, const std::vector<double>& sig
     d.z_scale = std::max(d.z_scale, ra.z_p[k].cwiseAbs().maxCoeff());
     d.w = std::max(d.w, std::abs(ra.support[k] - rb.support[k]));
     d.w_min = std::min(d.w_min, ra.support[k]), d.w_max = std::max(d.w_max, ra.support[k]);
+    d.js = std::max(d.js, (ra.joint_support[k] - rb.joint_support[k]).cwiseAbs().maxCoeff());
+    d.js_spread = std::max(d.js_spread, (ra.joint_support[k].array() - ra.support[k]).abs().maxCoeff());
     VectorXd signed_za = ra.z_p[k];
     for (int j = 0; j < signed_za.size(); ++j) signed_za[j] *= sign[static_cast<std::size_t>(j)];
     d.z_signed = std::max(d.z_signed, relDiff(signed_za, rb.z_p[k]));
@@ -165,25 +181,34 @@ Diffs compare(const Record& ra, const Record& rb, const std::vector<double>& sig
 void expectInvariance(const model::Model& ma, const model::Model& mb, const Correspondence& c, const char* what) {
   // Every law with the reference damping ratio, the invariant law and the paper's with `nominal` (0),
   // and both with the support weight.
+  // `grounded`: the support weight per foot, of contacts that lift (support_scope foot, support_lift).
   struct Case {
     Law law;
     double damping_ratio;
     bool support_weight;
+    bool grounded;
   };
-  const Case cases[] = {{Law::Paper, 1.5, false},     {Law::Invariant, 1.5, false}, {Law::Coupling, 1.5, false},
-                        {Law::Stiffness, 1.5, false}, {Law::Invariant, 0.0, false}, {Law::Paper, 0.0, false},
-                        {Law::Invariant, 1.5, true},  {Law::Paper, 1.5, true}};
-  for (const auto& [law, damping_ratio, support_weight] : cases) {
+  const Case cases[] = {{Law::Paper, 1.5, false, false},     {Law::Invariant, 1.5, false, false},
+                        {Law::Coupling, 1.5, false, false},  {Law::Stiffness, 1.5, false, false},
+                        {Law::Invariant, 0.0, false, false}, {Law::Paper, 0.0, false, false},
+                        {Law::Invariant, 1.5, true, false},  {Law::Paper, 1.5, true, false},
+                        {Law::Invariant, 1.5, true, true},   {Law::Paper, 1.5, true, true}};
+  for (const auto& [law, damping_ratio, support_weight, grounded] : cases) {
     Record ra, rb;
-    runPair(ma, mb, c, law, ra, rb, damping_ratio, support_weight);
+    runPair(ma, mb, c, law, ra, rb, damping_ratio, support_weight, grounded);
     const Diffs d = compare(ra, rb, c.sign);
-    std::printf("[ info ] %s, law %s, damping_ratio %g, support_weight %d: max rel diff F^ %.1e, kp_h %.1e, kd_h %.1e, z %.1e "
-                "(|z| up to %.3g), w diff %.1e (w in [%.2f, %.2f])\n",
-                what, lawName(law), damping_ratio, support_weight, d.F, d.kp, d.kd, d.z, d.z_scale, d.w, d.w_min, d.w_max);
+    std::printf("[ info ] %s, law %s, damping_ratio %g, support_weight %d, grounded %d: max rel diff F^ %.1e, kp_h %.1e, "
+                "kd_h %.1e, z %.1e (|z| up to %.3g), w diff %.1e (w in [%.2f, %.2f]), joint weights diff %.1e (spread %.2f)\n",
+                what, lawName(law), damping_ratio, support_weight, grounded, d.F, d.kp, d.kd, d.z, d.z_scale, d.w, d.w_min,
+                d.w_max, d.js, d.js_spread);
     if (support_weight) {
       EXPECT_LT(d.w, 1e-12) << what;  // the weight itself is a physical quantity
       EXPECT_LT(d.w_min, 0.5) << what << ": degenerate test, the support weight hardly varies";
       EXPECT_GT(d.w_max, 0.8) << what;
+    }
+    if (grounded) {
+      EXPECT_LT(d.js, 1e-12) << what;  // so are the per-joint weights, carried to the mirror joints
+      EXPECT_GT(d.js_spread, 0.1) << what << ": degenerate test, the legs are weighted alike";
     }
     // The estimate is a physical quantity under every law. (15) divides CoM
     // differences by dt^2, so the rounding of a model evaluated in another

@@ -1,4 +1,5 @@
 // Algorithm 1 of the paper: estimate, linearise, adapt.
+#include <algorithm>
 #include <pushbench/adaptation/adaptation.hpp>
 
 namespace pb::adaptation {
@@ -56,9 +57,32 @@ void adaptGains(const model::Model& model, const AdaptationModel& am, Adaptation
   if (am.config.support_weight) {
     // The rigid-support linearisation holds in proportion to the support's margin;
     // updateGains blends the damping target with the same weight.
-    ad.support_weight = supportWeight(am, contacts);
-    ad.z_p_used *= ad.support_weight;
-    ad.z_d_used *= ad.support_weight;
+    if (am.config.support_scope == Config::SupportScope::Foot) {
+      // Each joint's loop rests on the foot its chain ends at, as far as that foot carries load
+      // (relative to the most loaded foot), and on the whole support the rest of the way; a
+      // joint above several feet rests on the whole support. Continuous as a foot unloads.
+      // A foot load at the QP's rounding level (a plan under zero caps is +-1e-14 N) is no load:
+      // its balance would be a ratio of rounding errors.
+      ad.support_weight = supportWeight(am, contacts, &ad.foot_balanced, &ad.foot_load);
+      const double no_load = 1e-9 * am.total_mass * am.gravity.norm();
+      double most = 0.0;
+      for (int f = 0; f < ad.foot_load.size(); ++f) {
+        if (ad.foot_load[f] <= no_load) ad.foot_load[f] = ad.foot_balanced[f] = 0.0;
+        most = std::max(most, ad.foot_load[f]);
+      }
+      for (int j = 0; j < am.nj; ++j) {
+        const int foot = am.joint_foot[static_cast<std::size_t>(j)];
+        ad.joint_support[j] = foot >= 0 && most > 0.0
+                                  ? ad.foot_balanced[foot] / most + (1.0 - ad.foot_load[foot] / most) * ad.support_weight
+                                  : ad.support_weight;
+      }
+      ad.z_p_used.array() *= ad.joint_support.array();
+      ad.z_d_used.array() *= ad.joint_support.array();
+    } else {
+      ad.support_weight = supportWeight(am, contacts);
+      ad.z_p_used *= ad.support_weight;
+      ad.z_d_used *= ad.support_weight;
+    }
   } else {
     ad.support_weight = 1.0;
   }

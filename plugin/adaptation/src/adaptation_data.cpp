@@ -29,6 +29,9 @@ AdaptationData::AdaptationData(const AdaptationModel& am)
       estimate_filter(6, am.estimate_filter_length),
       z_filter(2 * am.nj, am.z_filter_length),
       zz(Eigen::VectorXd::Zero(2 * am.nj)) {
+  foot_balanced = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(am.foot_size.size()));
+  foot_load = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(am.foot_size.size()));
+  joint_support = Eigen::VectorXd::Ones(am.nj);
   // Size the factorisation's storage now so that compute() never allocates.
   llt.compute(Eigen::MatrixXd::Identity(am.nv, am.nv));
 }
@@ -47,6 +50,9 @@ void AdaptationData::reset() {
   eps_d.setZero();
   condition1 = condition2 = condition3 = applied = false;
   support_weight = 1.0;
+  foot_balanced.setZero();
+  foot_load.setZero();
+  joint_support.setOnes();
   ticks = 0;
   estimate_filter.reset();
   z_filter.reset();

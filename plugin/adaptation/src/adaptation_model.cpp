@@ -49,6 +49,16 @@ AdaptationModel::AdaptationModel(const model::Model& model, const Config& cfg, d
       throw AdaptationError(source + ": contacts: '" + contacts[l].frame + "' has no usable normal");
     contact_normal.col(static_cast<Eigen::Index>(l)) = contacts[l].normal / n;
   }
+  // Per-foot scope: joint j moves body j + 1; it serves a foot if that body is on the foot
+  // body's chain to the root. A joint above several feet (a waist) takes the robot's weight.
+  joint_foot.assign(static_cast<std::size_t>(nj), -1);
+  for (int foot = 0; foot < static_cast<int>(foot_body.size()); ++foot) {
+    for (int b = foot_body[static_cast<std::size_t>(foot)]; b > 0; b = model.parent[static_cast<std::size_t>(b)]) {
+      int& jf = joint_foot[static_cast<std::size_t>(b - 1)];
+      jf = jf == -1 ? foot : -2;
+    }
+  }
+  for (int& jf : joint_foot) jf = std::max(jf, -1);
   if (cfg.support_weight && contacts.empty())
     throw AdaptationError(source + ": adaptation.support_weight: the controller has no point contacts to weigh");
 }

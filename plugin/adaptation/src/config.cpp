@@ -23,7 +23,8 @@ Config parseSection(const pc::Value& root) {
   root.allowKeys({"disturbance_frame", "disturbance_offset", "eta", "xi", "eta_tau", "xi_tau", "wn_squared",
                   "damping_ratio", "eps_p_bounds", "eps_d_bounds", "zero_eps_d_joints", "sigma_a", "z_terms",
                   "gate_condition1", "gate_condition2", "estimate_filter_window", "z_filter_window",
-                  "clamp_inside_sqrt", "law", "stiffness_length", "support_weight"});
+                  "clamp_inside_sqrt", "law", "stiffness_length", "support_weight", "support_lift",
+                  "support_scope"});
   for (const auto& [key, v] : root.entries()) {
     if (key == "law") {
       const std::string law = v.oneOf({"paper", "invariant", "coupling", "stiffness"});
@@ -64,6 +65,11 @@ Config parseSection(const pc::Value& root) {
       c.sigma_a = v.boolean();
     } else if (key == "support_weight") {
       c.support_weight = v.boolean();
+    } else if (key == "support_lift") {
+      // "off" (stored as 0) = the planned loads alone
+      c.support_lift = v.isScalar() && v.node().Scalar() == "off" ? 0.0 : v.number(pc::above(0.0));
+    } else if (key == "support_scope") {
+      c.support_scope = v.oneOf({"robot", "foot"}) == "foot" ? Config::SupportScope::Foot : Config::SupportScope::Robot;
     } else if (key == "z_terms") {
       c.z_terms = v.boolean();
     } else if (key == "gate_condition1") {
@@ -76,6 +82,9 @@ Config parseSection(const pc::Value& root) {
       c.z_filter_window = v.number(pc::atLeast(0.0));
     }
   }
+  if (c.support_lift > 0.0 && !c.support_weight) root["support_lift"].fail("needs support_weight: on");
+  if (c.support_scope != Config::SupportScope::Robot && !c.support_weight)
+    root["support_scope"].fail("needs support_weight: on");
   return c;
 }
 

@@ -99,6 +99,21 @@ struct Config {
   // rule (W_n^d)^2 = k^_p that is eps = w eps(unweighted); w = 0 gives the nominal
   // gains (docs/adaptation.md, "Support weight"). Needs point contacts.
   bool support_weight = false;
+  // With the support weight: the height [m] of a contact above the lowest contact of its foot
+  // (along its normal) at which it counts as off the ground; its planned load counts in the
+  // foot's balance by max(0, 1 - height / support_lift). 0 (`off`): the planned loads alone.
+  // A value above what the sole and ground deflect between two contacts of one foot
+  // (docs/adaptation.md, "Grounded contacts").
+  double support_lift = 0.0;
+  // With the support weight, which support each joint's loop (34) is taken to rest on:
+  //   Robot  every joint gets the robot's weight w (sum over the feet);
+  //   Foot   a joint on the chain from the root to exactly one foot f rests on that foot as
+  //          far as f carries load: w_j = n_f min f_n / F_max + (1 - F_f / F_max) w, F_f the
+  //          foot's planned normal load, F_max the largest of them; the most loaded foot gives
+  //          its own balance, an unloaded foot's leg w; joints above several feet get w
+  //          (docs/adaptation.md, "Per-foot support").
+  enum class SupportScope { Robot, Foot };
+  SupportScope support_scope = SupportScope::Robot;
   // Algorithm 1 applies eps only if these conditions hold (else nominal gains).
   bool gate_condition1 = true;
   bool gate_condition2 = true;
@@ -140,6 +155,7 @@ struct AdaptationModel {
   // Support weight: per contact its foot (index into foot_size) and world normal.
   std::vector<int> contact_foot;   // [nc]
   std::vector<int> foot_size;      // contacts per foot
+  std::vector<int> joint_foot;     // [nj] the one foot whose chain holds joint j, -1 if none or several
   Eigen::Matrix3Xd contact_normal;  // [3 x nc], unit
 };
 
@@ -211,6 +227,9 @@ struct AdaptationData {
   bool condition1 = false, condition2 = false, condition3 = false;  // 3: no clamp was active
   bool applied = false;                // eps entered the gains this tick
   double support_weight = 1.0;         // w of the support weight (1 with the option off)
+  Eigen::VectorXd foot_balanced;       // [feet] n min f_n of each foot (supportWeight) [N]
+  Eigen::VectorXd foot_load;           // [feet] sum f_n of each foot [N]
+  Eigen::VectorXd joint_support;       // [nj] the weight of each joint (support_scope)
   int ticks = 0;                       // adaptGains calls since reset
 
   // scratch
@@ -247,8 +266,14 @@ void stiffnessTerms(const AdaptationModel& amodel, AdaptationData& adata, const 
 // f_n,l = max(normal_l . f_l, 0). 1 when every foot shares its load equally among
 // its contacts, 0 when every loaded foot has an unloaded contact (its CoP at an edge);
 // for a two-point line foot n min / sum = 1 - |CoP - middle| / (half length).
+// With config.support_lift > 0 a contact's f_n,l in the min is scaled by
+// max(0, 1 - h_l / support_lift), h_l its height above the lowest contact of its foot
+// along normal_l, from contacts.points (then required).
 // No planned forces (first tick) or no normal load: 0. Allocation-free.
-double supportWeight(const AdaptationModel& amodel, const PlannedContacts& contacts);
+// `foot_balanced` and `foot_load` (optional, both or neither, sized to the feet) receive each
+// foot's n min f_n (with the same lift scaling) and sum f_n; 0 without a plan.
+double supportWeight(const AdaptationModel& amodel, const PlannedContacts& contacts,
+                     Eigen::VectorXd* foot_balanced = nullptr, Eigen::VectorXd* foot_load = nullptr);
 
 // (35), Conditions 1-3 and the update k^h = k^h_nom + eps, from adata.z_p_used,
 // z_d_used. Gains are per actuated joint in model joint order [nj].
