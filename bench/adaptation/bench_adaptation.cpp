@@ -4,7 +4,8 @@
 //   BM_TickAdaptive   the wblc_adaptive controller's step (pb_wblc + Algorithm 1)
 //   BM_TickAdaptivePerTick  the same step timed call by call (thread CPU and wall time): median and
 //                     p99 as counters, for `law: invariant` with `damping_ratio: nominal` (arg 1)
-//                     the paper's law (arg 0), and `law: invariant` with `support_weight: on` (arg 2)
+//                     the paper's law (arg 0), `law: invariant` with `support_weight: on` (arg 2), and
+//                     that with `support_scope: foot` and `support_lift: 0.001` (arg 3)
 // The adaptive benchmarks take the law as their argument: 0 paper, 1 invariant, 2 coupling, 3 stiffness.
 // Standing pose of robot-facts A6 with the contact points on the ground and a
 // small base motion, stepping forward in time.
@@ -115,6 +116,8 @@ void BM_TickAdaptivePerTick(benchmark::State& state) {
     ctx.config_text.replace(at, key.size(), "damping_ratio: nominal");
   } else if (state.range(0) == 2) {
     ctx.config_text += "  law: invariant\n  support_weight: true\n";
+  } else if (state.range(0) == 3) {
+    ctx.config_text += "  law: invariant\n  support_weight: true\n  support_scope: foot\n  support_lift: 0.001\n";
   }
   pb::wblc_adaptive::AdaptiveController c(ctx);
   pb::wblc::RobotInput in = standInput(c.model());
@@ -179,5 +182,5 @@ void BM_Adaptation(benchmark::State& state) {
 BENCHMARK(BM_Adaptation)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TickFixed)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TickAdaptive)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_TickAdaptivePerTick)->DenseRange(0, 2)->Iterations(20000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TickAdaptivePerTick)->DenseRange(0, 3)->Iterations(20000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
