@@ -1,6 +1,6 @@
 # pb_adaptation: the paper's disturbance estimate and online gain adaptation
 # (Section 3, Algorithm 1), a pure library on top of pb_model.
-add_library(pb_adaptation STATIC
+pb_add_core_library(pb_adaptation
   src/config.cpp
   src/adaptation_model.cpp
   src/snapshot.cpp
@@ -13,7 +13,4 @@ add_library(pb_adaptation STATIC
   src/support_weight.cpp
   src/gain_update.cpp
   src/adapt_gains.cpp)
-target_include_directories(pb_adaptation PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pb_adaptation PUBLIC pb_model Eigen3::Eigen PRIVATE pushbench_abi yaml-cpp)

@@ -2,7 +2,7 @@
 # (footstep plan, DCM planner of eqs. 37-38, swing feet, contact transitions of
 # eq. 39 and their state machine). Pure maths on Eigen; the WBLC tasks consume
 # its per-tick output (docs/locomotion.md).
-add_library(pb_locomotion STATIC
+pb_add_core_library(pb_locomotion
   src/config.cpp
   src/orientation.cpp
   src/footstep_plan.cpp
@@ -12,9 +12,6 @@ add_library(pb_locomotion STATIC
   src/contact_transition.cpp
   src/walking_generator.cpp
   src/telemetry.cpp)
-target_include_directories(pb_locomotion PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pb_locomotion PUBLIC Eigen3::Eigen PRIVATE pushbench_abi yaml-cpp)
 
 # Prints the plan of a `walking:` configuration (docs/locomotion.md, "Example").

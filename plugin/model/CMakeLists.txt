@@ -1,5 +1,5 @@
 # pb_model: the controller's rigid-body library (docs/model.md).
-add_library(pb_model STATIC
+pb_add_core_library(pb_model
   src/model.cpp
   src/parse_urdf.cpp
   src/configuration.cpp
@@ -9,8 +9,4 @@ add_library(pb_model STATIC
   src/jacobian.cpp
   src/center_of_mass.cpp
   src/centroidal.cpp)
-target_include_directories(pb_model PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pb_model PUBLIC Eigen3::Eigen PRIVATE pushbench_abi pb_urdf PkgConfig::URDFDOM)
-set_target_properties(pb_model PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,6 @@
 # pb_wblc: the WBLC core (config, tasks, kinematic + dynamic WBC, plugin glue).
 
-add_library(pb_wblc STATIC
+pb_add_core_library(pb_wblc
   src/config.cpp
   src/contact_wrench_cone.cpp
   src/pseudo_inverse.cpp
@@ -14,9 +14,6 @@ add_library(pb_wblc STATIC
   src/kinematic_wbc.cpp
   src/dynamic_wbc.cpp
   src/wblc.cpp)
-target_include_directories(pb_wblc PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pb_wblc PUBLIC pb_model pb_qp pb_locomotion pushbench_abi Eigen3::Eigen PRIVATE yaml-cpp)
 
 # The wblc_fixed plugin itself is built by plugin/controllers/wblc_fixed.

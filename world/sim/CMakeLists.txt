@@ -7,4 +7,3 @@ target_include_directories(pb_world_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pb_world_sim PUBLIC Eigen3::Eigen pushbench_abi
                                    PRIVATE pb_urdf PkgConfig::ODE PkgConfig::URDFDOM)
-set_target_properties(pb_world_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
