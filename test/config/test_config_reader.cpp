@@ -3,6 +3,7 @@
 // deep merge, the --set applier and the path resolver.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <functional>
 
 #include <pushbench/sdk/config.hpp>
@@ -121,6 +122,19 @@ TEST(ConfigReader, ComposedDocumentsCanOmitLines) {
     FAIL();
   } catch (const pc::ConfigError& e) {
     EXPECT_STREQ(e.what(), "c.yaml: k: must be >= 0, got -1");
+  }
+}
+
+// A `base:` naming a device is refused by its type, before any read (/dev/zero would never end).
+TEST(ConfigReader, ABaseThatIsADeviceIsRefused) {
+  const std::string file = ::testing::TempDir() + "base_device.yaml";
+  std::ofstream(file) << "base: /dev/zero\nqp: {}\n";
+  try {
+    pc::loadComposed(file);
+    FAIL() << "no error";
+  } catch (const pc::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(file + ":1: base: cannot read '/dev/zero': not a regular file"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -196,6 +196,20 @@ TEST(Campaign, BadFilesNameTheFileLineAndKey) {
   expectError(head + "grid:\n  - {key: physics.friction, values: [1, 1]}\n", "run the same scenario");
 }
 
+// A campaign path naming a device or a folder is refused before anything is read from it:
+// /dev/zero, read as a file, would never end.
+TEST(Campaign, DeviceOrFolderAsTheCampaignFileIsRefused) {
+  for (const std::string& path : {std::string("/dev/zero"), scratch("folder").string()}) {
+    SCOPED_TRACE(path);
+    try {
+      loadCampaign(path);
+      ADD_FAILURE() << "no error";
+    } catch (const std::exception& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot read the file: ", 0), 0u) << e.what();
+    }
+  }
+}
+
 // A key swept twice (two axes, or an axis and a controller's own `set:`):
 // every run would take one value while the table showed the other's, so it
 // is refused, naming the key and the line.

@@ -204,7 +204,7 @@ TEST(Scenario, ConfigFileIsComposedOverItsBase) {
     ADD_FAILURE() << "accepted a missing base";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()), (dir / "sub" / "bad.yaml").string() + ":2: base: cannot read '" +
-                                         (dir / "sub" / "nothere.yaml").string() + "'");
+                                         (dir / "sub" / "nothere.yaml").string() + "': No such file or directory");
   }
   std::filesystem::remove_all(dir);
 }

@@ -315,13 +315,15 @@ CampaignSpec parseCampaign(const std::string& text, const std::string& file, con
 }
 
 CampaignSpec loadCampaign(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot read the campaign file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
+  try {
+    text = pb::config::readFile(path);
+  } catch (const pb::config::ConfigError& e) {
+    throw ScenarioError(e.what());
+  }
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
-  return parseCampaign(ss.str(), path, dir.string());
+  return parseCampaign(text, path, dir.string());
 }
 
 std::string readRunOutcome(const std::string& dir, RunResult& result) {

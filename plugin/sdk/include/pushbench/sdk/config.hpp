@@ -11,6 +11,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "pushbench/sdk/input_file.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -414,13 +416,13 @@ inline std::string resolvePath(const std::string& base_dir, const std::string& p
   return (ec ? path : abs).lexically_normal().string();
 }
 
-// The bytes of a file; ConfigError "PATH: cannot read the file".
+// The bytes of a file, read with the bounds of pushbench/sdk/input_file.hpp (a regular file of
+// at most kMaxInputFileBytes: a device or FIFO named as a `base:` or a campaign must not hang the
+// reader); ConfigError "PATH: cannot read the file: PROBLEM".
 inline std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string text, problem;
+  if (!pb::sdk::readInputFile(path, text, problem)) throw ConfigError(path + ": cannot read the file: " + problem);
+  return text;
 }
 
 // A configuration file as one document: when its top level has `base: FILE`
@@ -433,12 +435,8 @@ inline YAML::Node loadComposed(const std::string& path) {
   const Value base_key = Value(doc, "", src)["base"];
   const std::string dir = std::filesystem::path(path).parent_path().string();
   const std::string base_path = resolvePath(dir.empty() ? "." : dir, base_key.name());
-  std::string base_text;
-  try {
-    base_text = readFile(base_path);
-  } catch (const ConfigError&) {
-    base_key.fail("cannot read '" + base_path + "'");
-  }
+  std::string base_text, problem;
+  if (!pb::sdk::readInputFile(base_path, base_text, problem)) base_key.fail("cannot read '" + base_path + "': " + problem);
   const YAML::Node base = parse(base_text, base_path);
   if (base.IsMap() && base["base"].IsDefined()) Source(base_path).fail(base["base"], "base", "a base may not name another base");
   doc.remove("base");

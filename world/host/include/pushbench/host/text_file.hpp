@@ -5,7 +5,7 @@
 
 namespace pb::host {
 
-// The file's bytes. Throws HostError "PATH: cannot read the file".
+// The file's bytes, bounded as pb::config::readFile. Throws HostError "PATH: cannot read the file: PROBLEM".
 std::string readTextFile(const std::string& path);
 
 }  // namespace pb::host
