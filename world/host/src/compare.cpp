@@ -330,8 +330,14 @@ CompareResult compare(const BatchOptions& o) {
   c.out_dir = o.out_dir.empty() ? (fs::path("runs") / ("compare-" + c.scenario.name)).string() : o.out_dir;
   prepareOutputFolder(c.out_dir, "compare", newRunId(), o.force);
   const auto names = controllerLabels(o.controllers);
-  for (std::size_t i = 0; i < o.controllers.size(); ++i)
-    c.runs.push_back({names[i], o.controllers[i], o.sets, (fs::path(c.out_dir) / names[i]).string(), {}, {}});
+  for (std::size_t i = 0; i < o.controllers.size(); ++i) {
+    ChildRun run;
+    run.label = names[i];
+    run.controller = o.controllers[i];
+    run.sets = o.sets;
+    run.dir = (fs::path(c.out_dir) / names[i]).string();
+    c.runs.push_back(std::move(run));
+  }
   runChildRuns(c.runs, o);
   return c;
 }
@@ -374,8 +380,11 @@ SweepResult planSweep(const BatchOptions& o) {
   std::set<std::string> dirs;
   for (std::size_t c = 0; c < o.controllers.size(); ++c)
     for (std::size_t p = 0; p < s.grid.size(); ++p) {
-      ChildRun run{names[c], o.controllers[c], pointSets(s, axes, s.grid[p]),
-                   (fs::path(s.out_dir) / names[c] / s.point_name[p]).string(), {}, {}};
+      ChildRun run;
+      run.label = names[c];
+      run.controller = o.controllers[c];
+      run.sets = pointSets(s, axes, s.grid[p]);
+      run.dir = (fs::path(s.out_dir) / names[c] / s.point_name[p]).string();
       run.identity = runIdentity(effective[p], o.controllers[c], plugin_names[c]);
       if (resumed) reuseFinished(run);
       s.reused += run.reused;
