@@ -988,8 +988,9 @@ TEST(GainUpdate, SupportWeightScalesTheAdaptation) {
     AdaptationModel am(f.m, cfg, 1e-3, "adaptation", {{"l_foot"}});
     AdaptationData ad(am);
     for (double w : {1.0, 0.6, 0.25, 0.0}) {
-      // adaptGains scales z by w and sets the weight for the damping target.
+      // adaptGains scales z by w and sets the weights for the damping target.
       ad.support_weight = w;
+      ad.joint_support.setConstant(w);
       ad.z_p_used = w * zp, ad.z_d_used = w * zd;
       adaptation::updateGains(am, ad, f.kp, f.kd, f.kph, f.kdh);
       for (int j = 0; j < f.m.nj; ++j) {

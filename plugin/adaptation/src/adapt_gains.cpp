@@ -55,8 +55,8 @@ void adaptGains(const model::Model& model, const AdaptationModel& am, Adaptation
     ad.z_d_used = ad.z_d;
   }
   if (am.config.support_weight) {
-    // The rigid-support linearisation holds in proportion to the support's margin;
-    // updateGains blends the damping target with the same weight.
+    // The rigid-support linearisation holds in proportion to the support's margin, joint by
+    // joint (ad.joint_support); updateGains blends the damping target with the same weights.
     if (am.config.support_scope == Config::SupportScope::Foot) {
       // Each joint's loop rests on the foot its chain ends at, as far as that foot carries load
       // (relative to the most loaded foot), and on the whole support the rest of the way; a
@@ -76,13 +76,12 @@ void adaptGains(const model::Model& model, const AdaptationModel& am, Adaptation
                                   ? ad.foot_balanced[foot] / most + (1.0 - ad.foot_load[foot] / most) * ad.support_weight
                                   : ad.support_weight;
       }
-      ad.z_p_used.array() *= ad.joint_support.array();
-      ad.z_d_used.array() *= ad.joint_support.array();
     } else {
       ad.support_weight = supportWeight(am, contacts);
-      ad.z_p_used *= ad.support_weight;
-      ad.z_d_used *= ad.support_weight;
+      ad.joint_support.setConstant(ad.support_weight);
     }
+    ad.z_p_used.array() *= ad.joint_support.array();
+    ad.z_d_used.array() *= ad.joint_support.array();
   } else {
     ad.support_weight = 1.0;
   }

@@ -37,10 +37,7 @@ void updateGains(const AdaptationModel& am, AdaptationData& ad, const Eigen::Ref
     const double nominal = ad.kp_hat[j] > 0.0 ? ad.kd_hat[j] * std::sqrt(stiffness / ad.kp_hat[j]) : ad.kd_hat[j];
     double damping = c.damping_ratio > 0.0 ? 2.0 * c.damping_ratio * std::sqrt(stiffness) : nominal;
     // support_weight: the target ratio moves from the nominal one (w = 0) to zeta^d (w = 1).
-    if (c.support_weight) {
-      const double w = c.support_scope == Config::SupportScope::Foot ? ad.joint_support[j] : ad.support_weight;
-      damping = w * damping + (1.0 - w) * nominal;
-    }
+    if (c.support_weight) damping = ad.joint_support[j] * damping + (1.0 - ad.joint_support[j]) * nominal;
     ad.eps_d_raw[j] = damping + zd[j] - ad.kd_hat[j];
     if (am.eps_d_mask[j] == 0.0) {
       ad.eps_d[j] = 0.0;

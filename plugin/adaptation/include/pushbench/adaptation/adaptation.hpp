@@ -229,7 +229,7 @@ struct AdaptationData {
   double support_weight = 1.0;         // w of the support weight (1 with the option off)
   Eigen::VectorXd foot_balanced;       // [feet] n min f_n of each foot (supportWeight) [N]
   Eigen::VectorXd foot_load;           // [feet] sum f_n of each foot [N]
-  Eigen::VectorXd joint_support;       // [nj] the weight of each joint (support_scope)
+  Eigen::VectorXd joint_support;       // [nj] the support weight of each joint's loop (w for all with support_scope robot)
   int ticks = 0;                       // adaptGains calls since reset
 
   // scratch
@@ -276,7 +276,8 @@ double supportWeight(const AdaptationModel& amodel, const PlannedContacts& conta
                      Eigen::VectorXd* foot_balanced = nullptr, Eigen::VectorXd* foot_load = nullptr);
 
 // (35), Conditions 1-3 and the update k^h = k^h_nom + eps, from adata.z_p_used,
-// z_d_used. Gains are per actuated joint in model joint order [nj].
+// z_d_used (and, with config.support_weight, adata.joint_support for the damping
+// target). Gains are per actuated joint in model joint order [nj].
 void updateGains(const AdaptationModel& amodel, AdaptationData& adata, const Eigen::Ref<const Eigen::VectorXd>& kp,
                  const Eigen::Ref<const Eigen::VectorXd>& kd, const Eigen::Ref<const Eigen::VectorXd>& kp_h_nominal,
                  const Eigen::Ref<const Eigen::VectorXd>& kd_h_nominal);
