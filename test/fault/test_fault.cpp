@@ -404,6 +404,16 @@ std::string scenarioError(const std::vector<std::string>& sets) {
   }
   return "(accepted)";
 }
+
+// The error building the ODE world from `urdf` gives, or "(accepted)".
+std::string worldError(const fs::path& urdf) {
+  try {
+    pb::world::World w(urdf.string(), pb::world::PhysicsSettings{}, pb::world::HarnessSettings{});
+  } catch (const pb::world::WorldError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
 }  // namespace
 
 TEST(Fault, ScenarioSizesAndPhysicalRangesAreBounded) {
@@ -480,12 +490,7 @@ TEST(Fault, DeeplyNestedXmlIsRefusedNotACrash) {
     for (int i = 0; i < 40000; ++i) f << "</x>";
     f << "</link>\n</robot>\n";
   }
-  try {
-    pb::world::World w(urdf.string(), pb::world::PhysicsSettings{}, pb::world::HarnessSettings{});
-    FAIL() << "accepted";
-  } catch (const pb::world::WorldError& e) {
-    EXPECT_EQ(std::string(e.what()), urdf.string() + ": line 2: XML nested deeper than 32 elements");
-  }
+  EXPECT_EQ(worldError(urdf), urdf.string() + ": line 2: XML nested deeper than 32 elements");
 }
 
 // D12: a 1,000-link chain took ~9 s per tick and 10,000 links failed inside ODE;
@@ -503,12 +508,7 @@ TEST(Fault, AChainOverTheLinkLimitIsRefused) {
         << i - 1 << "\"/><child link=\"l" << i << "\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/></joint>\n";
     f << "</robot>\n";
   }
-  try {
-    pb::world::World w(urdf.string(), pb::world::PhysicsSettings{}, pb::world::HarnessSettings{});
-    FAIL() << "accepted";
-  } catch (const pb::world::WorldError& e) {
-    EXPECT_EQ(std::string(e.what()), urdf.string() + ": urdf: 257 links, beyond the limit of 256");
-  }
+  EXPECT_EQ(worldError(urdf), urdf.string() + ": urdf: 257 links, beyond the limit of 256");
 }
 
 // Joint and link names become log.csv headers: a comma or newline is refused.
@@ -520,13 +520,7 @@ TEST(Fault, NamesThatWouldBreakTheLogHeaderAreRefused) {
                          "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
                          "<link name=\"a,b\"><inertial><mass value=\"1\"/>"
                          "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link></robot>\n";
-  try {
-    pb::world::World w(urdf.string(), pb::world::PhysicsSettings{}, pb::world::HarnessSettings{});
-    FAIL() << "accepted";
-  } catch (const pb::world::WorldError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              urdf.string() + ": link 'a,b': a name may not hold a comma, a quote or a control character");
-  }
+  EXPECT_EQ(worldError(urdf), urdf.string() + ": link 'a,b': a name may not hold a comma, a quote or a control character");
 }
 
 // ---- D18: a bad file on the plugin path ------------------------------------
