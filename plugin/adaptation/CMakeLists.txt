@@ -7,6 +7,7 @@ pb_add_core_library(pb_adaptation
   src/adaptation_data.cpp
   src/moving_average.cpp
   src/disturbance_estimate.cpp
+  src/dynamics_estimate.cpp
   src/closed_loop_terms.cpp
   src/invariant_law.cpp
   src/stiffness_law.cpp

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <map>
 #include <regex>
+#include <pushbench/adaptation/adaptation.hpp>
 #include <pushbench/controller_abi.h>
 #include <pushbench/model/model.hpp>
 #include <pushbench/world/world.hpp>
@@ -668,4 +669,100 @@ TEST(AdaptivePlugin, SupportWeightRejectsSurfaceContacts) {
   EXPECT_EQ(msg.rfind(path + ": adaptation.support_weight: contact '", 0), 0u) << msg;
   EXPECT_NE(msg.find("is a surface contact"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+// ---- The disturbance estimate in the world it runs in (docs/adaptation.md, "Estimate") ----
+
+namespace {
+
+// Model (q, v) of a world state: base twist world -> base frame, joints by name.
+void modelState(const pb::model::Model& m, const pb::world::RobotState& st, const std::vector<std::string>& names,
+                Eigen::VectorXd& q, Eigen::VectorXd& v) {
+  q.head<3>() = st.base_position;
+  q.segment<4>(3) << st.base_orientation.w(), st.base_orientation.x(), st.base_orientation.y(), st.base_orientation.z();
+  const Eigen::Vector4d wxyz(st.base_orientation.w(), st.base_orientation.x(), st.base_orientation.y(),
+                             st.base_orientation.z());
+  v.head<6>() = pb::model::baseVelocityFromWorldTwist(wxyz, st.base_linear_velocity, st.base_angular_velocity);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const int j = m.jointId(names[i]);
+    q[7 + j] = st.q[static_cast<Eigen::Index>(i)];
+    v[6 + j] = st.qd[static_cast<Eigen::Index>(i)];
+  }
+}
+
+// f^_t of (16) with no contacts while Draco2 falls freely in the ODE world (no harness, no
+// torque, 1 m above the ground): the true external force is zero. Returns the mean f^_t.
+Eigen::Vector3d freeFallEstimate(pb::adaptation::Config::Acceleration acceleration) {
+  pb::world::PhysicsSettings ph;
+  pb::world::HarnessSettings hs;
+  hs.enabled = false;
+  pb::world::World world(kUrdf, ph, hs);
+  const std::vector<std::string> names = world.jointNames();
+  world.setInitialState(Eigen::Vector3d(0, 0, 1.0), Eigen::Quaterniond::Identity(),
+                        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size())));
+  const pb::model::Model m = pb::model::buildModelFromUrdfFile(kUrdf);
+  pb::adaptation::Config cfg;
+  cfg.estimate_acceleration = acceleration;
+  const pb::adaptation::AdaptationModel am(m, cfg, ph.control_period);
+  pb::adaptation::AdaptationData ad(am);
+  pb::adaptation::Snapshot s[2] = {pb::adaptation::Snapshot(m, am), pb::adaptation::Snapshot(m, am)};
+  Eigen::VectorXd q = m.neutral(), v = Eigen::VectorXd::Zero(m.nv);
+  pb::world::RobotState st;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (int k = 0; k < 100; ++k) {
+    world.readState(st);
+    modelState(m, st, names, q, v);
+    pb::adaptation::evaluateSnapshot(m, am, s[k % 2], q, v);
+    if (k > 0) {
+      pb::adaptation::estimateDisturbance(am, ad, s[(k + 1) % 2], s[k % 2], {});
+      sum += ad.F_hat.head<3>();
+      ++n;
+    }
+    world.step();
+  }
+  return sum / n;
+}
+
+}  // namespace
+
+// Eq. (15) is exact for trapezoidal integration; ODE steps with semi-implicit Euler, where it
+// returns twice the CoM acceleration: in free fall the paper's form reads M_r g as a push, the
+// velocity difference reads nothing.
+TEST(EstimateInTheOdeWorld, FreeFallReadsNoForceWithTheVelocityDifference) {
+  const pb::model::Model m = pb::model::buildModelFromUrdfFile(kUrdf);
+  const double weight = m.total_mass * 9.81;
+  const Eigen::Vector3d velocity = freeFallEstimate(pb::adaptation::Config::Acceleration::Velocity);
+  const Eigen::Vector3d paper = freeFallEstimate(pb::adaptation::Config::Acceleration::Paper);
+  std::printf("[ info ] free fall, f^_t: velocity difference (%.3g, %.3g, %.3g) N, eq. (15) (%.3g, %.3g, %.3g) N, weight %.1f N\n",
+              velocity.x(), velocity.y(), velocity.z(), paper.x(), paper.y(), paper.z(), weight);
+  EXPECT_LT(velocity.norm(), 0.01 * weight);
+  // (15) under semi-implicit Euler: p_ddot = 2 g, so f^_t = M_r (2 g - g) = M_r g.
+  EXPECT_NEAR(paper.z(), -weight, 0.01 * weight);
+}
+
+// The Draco2 stand of WorldRun, pushed with -20 N on the torso from 0.35 s: the mean of the
+// displayed (filtered) estimate over [0.40, 0.50) s, for a given adaptation section.
+double standingPushEstimate(const std::string& adaptation_keys) {
+  Plugin p("wblc_adaptive");
+  YAML::Node doc = pb::config::loadComposed(kSrc + "/robots/draco2/wblc_adaptive.yaml");
+  const YAML::Node extra = YAML::Load(adaptation_keys);
+  for (const auto& kv : extra) doc["adaptation"][kv.first.as<std::string>()] = kv.second;
+  WorldRun r(p.api, "wblc_adaptive", kUrdf, pb::config::emit(doc));
+  for (int k = 0; k < kTicks; ++k) r.tick();
+  const std::vector<double> fy = r.series("est.filt.force.y");
+  double sum = 0.0;
+  int n = 0;
+  for (int k = 400; k < kTicks; ++k) sum += fy[static_cast<std::size_t>(k)], ++n;
+  return sum / n;
+}
+
+// The push estimate standing: the planned contact forces of (16) leave a gap the push is read
+// through; the wrenches consistent with the applied torques close it (docs/adaptation.md).
+TEST(EstimateInTheOdeWorld, StandingPushIsReadFromTheDynamics) {
+  const double planned = standingPushEstimate("{estimate_contacts: planned}");
+  const double dynamics = standingPushEstimate("{estimate_contacts: dynamics}");
+  std::printf("[ info ] -20 N push standing, mean f^_y over [0.40, 0.50) s: planned %.2f N, dynamics %.2f N\n",
+              planned, dynamics);
+  EXPECT_NEAR(dynamics, -20.0, 1.0);
 }

@@ -8,9 +8,9 @@ void adaptGains(const model::Model& model, const AdaptationModel& am, Adaptation
                 const Snapshot& cur, const Eigen::Ref<const Eigen::VectorXd>& q_des, const PlannedContacts& contacts,
                 const Eigen::Ref<const Eigen::VectorXd>& kp, const Eigen::Ref<const Eigen::VectorXd>& kd,
                 const Eigen::Ref<const Eigen::VectorXd>& kp_h_nominal,
-                const Eigen::Ref<const Eigen::VectorXd>& kd_h_nominal) {
+                const Eigen::Ref<const Eigen::VectorXd>& kd_h_nominal, const Eigen::VectorXd* tau_applied) {
   if (prev.valid && cur.valid) {
-    estimateDisturbance(am, ad, prev, cur, contacts);
+    estimateDisturbance(am, ad, prev, cur, contacts, tau_applied);
     ad.F_hat_filtered = ad.estimate_filter.push(ad.F_hat);
     switch (am.config.law) {
       case Config::Law::Paper:

@@ -29,6 +29,16 @@ AdaptationData::AdaptationData(const AdaptationModel& am)
       estimate_filter(6, am.estimate_filter_length),
       z_filter(2 * am.nj, am.z_filter_length),
       zz(Eigen::VectorXd::Zero(2 * am.nj)) {
+  if (am.config.estimate_contacts == Config::Contacts::Dynamics) {
+    const int m = am.contact_dim + 6;
+    contact_wrench = Eigen::VectorXd::Zero(am.contact_dim);
+    qdd = Eigen::VectorXd::Zero(am.nv);
+    residual = Eigen::VectorXd::Zero(am.nv);
+    J_stack = Eigen::MatrixXd::Zero(m, am.nv);
+    normal_matrix = Eigen::MatrixXd::Identity(m, m);
+    wrenches = Eigen::VectorXd::Zero(m);
+    llt_wrench.compute(normal_matrix);  // sizes the factorisation's storage
+  }
   foot_balanced = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(am.foot_size.size()));
   foot_load = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(am.foot_size.size()));
   joint_support = Eigen::VectorXd::Ones(am.nj);
@@ -42,6 +52,7 @@ void AdaptationData::reset() {
   hdot.setZero();
   F_hat.setZero();
   F_hat_filtered.setZero();
+  contact_wrench.setZero();
   z_p.setZero();
   z_d.setZero();
   z_p_used.setZero();

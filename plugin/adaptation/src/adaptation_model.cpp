@@ -48,6 +48,9 @@ AdaptationModel::AdaptationModel(const model::Model& model, const Config& cfg, d
     if (!(n > 0.0) || !std::isfinite(n))
       throw AdaptationError(source + ": contacts: '" + contacts[l].frame + "' has no usable normal");
     contact_normal.col(static_cast<Eigen::Index>(l)) = contacts[l].normal / n;
+    contact_frame.push_back(fid);
+    contact_rows.push_back(contacts[l].surface ? 6 : 3);
+    contact_dim += contact_rows.back();
   }
   // Per-foot scope: joint j moves body j + 1; it serves a foot if that body is on the foot
   // body's chain to the root. A joint above several feet (a waist) takes the robot's weight.

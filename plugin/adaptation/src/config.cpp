@@ -24,7 +24,8 @@ Config parseSection(const pc::Value& root) {
                   "damping_ratio", "eps_p_bounds", "eps_d_bounds", "zero_eps_d_joints", "sigma_a", "z_terms",
                   "gate_condition1", "gate_condition2", "estimate_filter_window", "z_filter_window",
                   "clamp_inside_sqrt", "law", "stiffness_length", "support_weight", "support_lift",
-                  "support_scope"});
+                  "support_scope", "estimate_acceleration", "estimate_contacts", "estimate_regularisation",
+                  "push_lean", "push_lean_max", "push_feedforward"});
   for (const auto& [key, v] : root.entries()) {
     if (key == "law") {
       const std::string law = v.oneOf({"paper", "invariant", "coupling", "stiffness"});
@@ -78,6 +79,20 @@ Config parseSection(const pc::Value& root) {
       c.gate_condition2 = v.boolean();
     } else if (key == "estimate_filter_window") {
       c.estimate_filter_window = v.number(pc::atLeast(0.0));
+    } else if (key == "estimate_acceleration") {
+      c.estimate_acceleration = v.oneOf({"velocity", "paper"}) == "paper" ? Config::Acceleration::Paper
+                                                                            : Config::Acceleration::Velocity;
+    } else if (key == "estimate_contacts") {
+      c.estimate_contacts =
+          v.oneOf({"planned", "dynamics"}) == "dynamics" ? Config::Contacts::Dynamics : Config::Contacts::Planned;
+    } else if (key == "push_lean") {
+      c.push_lean = v.boolean();
+    } else if (key == "push_lean_max") {
+      c.push_lean_max = v.number(pc::above(0.0));
+    } else if (key == "push_feedforward") {
+      c.push_feedforward = v.boolean();
+    } else if (key == "estimate_regularisation") {
+      c.estimate_regularisation = v.number(pc::above(0.0));
     } else if (key == "z_filter_window") {
       c.z_filter_window = v.number(pc::atLeast(0.0));
     }

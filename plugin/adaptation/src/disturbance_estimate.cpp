@@ -4,14 +4,25 @@
 namespace pb::adaptation {
 
 void estimateDisturbance(const AdaptationModel& am, AdaptationData& ad, const Snapshot& prev, const Snapshot& cur,
-                         const PlannedContacts& contacts) {
+                         const PlannedContacts& contacts, const Eigen::VectorXd* tau_applied) {
+  if (am.config.estimate_contacts == Config::Contacts::Dynamics) {
+    if (tau_applied == nullptr)
+      throw AdaptationError("adaptation: estimateDisturbance: estimate_contacts dynamics needs the applied torques");
+    estimateFromDynamics(am, ad, prev, cur, *tau_applied);
+    return;
+  }
   const double dt = am.dt;
   const Eigen::Vector3d& p = cur.data.com;
   const Eigen::Vector3d& pP = prev.data.com;
   const Eigen::Vector3d& vP = prev.data.vcom;  // J_CoM(q^P) q_dot^P
-  // (15): exact when the CoM acceleration is constant over the interval (the
-  // case under zero-order-hold contact forces and a constant push).
-  ad.com_velocity = 2.0 * (p - pP) / dt - vP;
+  if (am.config.estimate_acceleration == Config::Acceleration::Paper) {
+    // (15): exact when positions follow the trapezoidal rule p - p^P = (p_dot^P + p_dot) dt / 2.
+    ad.com_velocity = 2.0 * (p - pP) / dt - vP;
+  } else {
+    // The measured CoM velocity: under semi-implicit Euler (p - p^P = p_dot dt) the velocity
+    // difference is the acceleration that acted over the interval, where (15) gives twice it.
+    ad.com_velocity = cur.data.vcom;
+  }
   ad.com_acceleration = (ad.com_velocity - vP) / dt;
   ad.hdot = (cur.data.h_G.tail<3>() - prev.data.h_G.tail<3>()) / dt;
 

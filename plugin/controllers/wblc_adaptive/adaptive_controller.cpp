@@ -1,6 +1,8 @@
 // The adaptive WBLC tick: pb_wblc's step, then Algorithm 1 (pb_adaptation).
 #include "adaptive_controller.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <pushbench/telemetry_names.h>
 #include <pushbench/sdk/config.hpp>
 #include <yaml-cpp/yaml.h>
@@ -42,15 +44,19 @@ AdaptiveController::AdaptiveController(const pb::wblc::CreateContext& ctx) {
     if (sc.adaptation.support_weight && c.type != pb::wblc::ContactType::Point)
       throw pa::AdaptationError(sc.adaptation_source + ": adaptation.support_weight: contact '" + c.frame +
                                 "' is a surface contact; the support weight is defined for point contacts");
-    support.push_back({c.frame, c.normal});
+    support.push_back({c.frame, c.normal, c.type != pb::wblc::ContactType::Point});
   }
   am_ = std::make_unique<pa::AdaptationModel>(m, sc.adaptation, ctx.control_period, sc.wblc_source, support);
+  if (sc.adaptation.push_lean && wblc_->walking() == nullptr)
+    throw pa::AdaptationError(sc.adaptation_source + ": adaptation.push_lean: needs a walking: section (it leans the walking plan)");
+  external_.setZero(m.nv);
   ad_ = std::make_unique<pa::AdaptationData>(*am_);
   for (auto& s : snaps_) s = std::make_unique<pa::Snapshot>(m, *am_);
   const int nc = static_cast<int>(wblc_->config().contacts.size());
   forces_prev_.setZero(3, nc);
   points_prev_.setZero(3, nc);
   torques_prev_.setZero(3, nc);
+  tau_applied_.setZero(m.nj);
 
   // Channels (docs/adaptation.md). Ids are consecutive per group.
   pb::wblc::Telemetry& tel = wblc_->telemetry();
@@ -85,6 +91,7 @@ void AdaptiveController::reset(const pb::wblc::RobotInput& in) {
   forces_prev_.setZero();
   points_prev_.setZero();
   torques_prev_.setZero();
+  tau_applied_.setZero();
   have_prev_contacts_ = false;
   cur_ = 0;
   publish(0.0);
@@ -105,20 +112,45 @@ bool AdaptiveController::step(const pb::wblc::RobotInput& in, double* tau) {
   }
   const pb::wblc::TickOutput& out = wblc_->last();
   pa::adaptGains(m, *am_, *ad_, *snaps_[1 - cur_], *snaps_[cur_], out.q_des, planned, wblc_->jointKp(),
-                 wblc_->jointKd(), wblc_->nominalQpKp(), wblc_->nominalQpKd());
-  // 3. Gains of the next tick's QP.
+                 wblc_->jointKd(), wblc_->nominalQpKp(), wblc_->nominalQpKd(), &tau_applied_);
+  // 3. Gains of the next tick's QP, and the uses of the estimate beyond the paper.
   wblc_->setQpGains(ad_->kp_h, ad_->kd_h);
+  useEstimate(*snaps_[cur_]);
   for (int l = 0; l < forces_prev_.cols(); ++l) {
     const pb::wblc::ContactOutput& c = out.contacts[static_cast<std::size_t>(l)];
     forces_prev_.col(l) = c.force;
     points_prev_.col(l) = c.point;
     torques_prev_.col(l) = c.torque;
   }
+  // The torques the world will apply over the next interval: this tick's command within
+  // the URDF effort limits, as the host clamps it (docs/abi.md).
+  for (int j = 0; j < m.nj; ++j) {
+    const double lim = m.effort_limit[j];
+    tau_applied_[j] = lim > 0.0 && std::isfinite(lim) ? std::clamp(tau[j], -lim, lim) : tau[j];
+  }
   have_prev_contacts_ = true;
   cur_ = 1 - cur_;
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   publish(us);
   return ok;
+}
+
+void AdaptiveController::useEstimate(const pa::Snapshot& now) {
+  const pa::Config& c = am_->config;
+  const pb::model::Vector6d& F = ad_->F_hat_filtered;
+  if (c.push_feedforward) {
+    external_.noalias() = now.J_t.transpose() * F;
+    wblc_->setExternalForce(external_);
+  }
+  if (c.push_lean) {
+    // The lean b^2 |a| stays within push_lean_max: an estimate far off must not tip the plan.
+    const double b = wblc_->walking()->timeConstant();
+    Eigen::Vector3d a(F[0], F[1], 0.0);
+    a /= am_->total_mass;
+    const double a_max = c.push_lean_max / (b * b);
+    if (a.norm() > a_max) a *= a_max / a.norm();
+    wblc_->setWalkingExternalAcceleration(a);
+  }
 }
 
 void AdaptiveController::publish(double adapt_us) {

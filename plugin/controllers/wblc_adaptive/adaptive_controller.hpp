@@ -40,6 +40,7 @@ class AdaptiveController {
   const pb::adaptation::AdaptationData& adaptationData() const { return *ad_; }
 
  private:
+  void useEstimate(const pb::adaptation::Snapshot& now);
   void publish(double adapt_us);
 
   std::unique_ptr<pb::wblc::Wblc> wblc_;
@@ -51,6 +52,10 @@ class AdaptiveController {
   // the interval that (15) differentiates.
   Eigen::Matrix3Xd forces_prev_, points_prev_, torques_prev_;
   bool have_prev_contacts_ = false;
+  // The joint torques applied over the interval (estimate_contacts dynamics): the last
+  // command within the effort limits [nj].
+  Eigen::VectorXd tau_applied_;
+  Eigen::VectorXd external_;  // [nv] J_t^T F^ (push_feedforward)
 
   int t_force_ = 0, t_filt_ = 0, t_zp_ = 0, t_zd_ = 0, t_ep_ = 0, t_ed_ = 0, t_cond_ = 0, t_us_ = 0;
 };

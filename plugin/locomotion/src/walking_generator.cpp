@@ -86,6 +86,9 @@ void WalkingGenerator::reset() {
   std::fill(liftoff_t_.begin(), liftoff_t_.end(), std::numeric_limits<double>::quiet_NaN());
   std::fill(touchdown_t_.begin(), touchdown_t_.end(), std::numeric_limits<double>::quiet_NaN());
   xi_dot_filt_.setZero();
+  leaning_ = false;
+  lean_.setZero();
+  lean_com_.setZero();
   ref_ = WalkingReference();
 }
 
@@ -120,6 +123,22 @@ void WalkingGenerator::estimateDcm(const WalkingInput& in) {
     xi_dot_filt_ = (1.0 - beta) * xi_dot_filt_ + beta * (xi - xi_meas_) / dt;
   }
   xi_meas_ = xi;
+}
+
+void WalkingGenerator::updateLean(const WalkingInput& in) {
+  // From the walk start on: before it the robot is getting into its start pose, possibly held
+  // (a harness is an external force that grows as the robot leans into it).
+  Eigen::Vector3d a(in.external_acceleration.x(), in.external_acceleration.y(), 0.0);
+  if (phase_ == Phase::kInitialStand) a.setZero();
+  if (!leaning_ && a.isZero(0.0)) return;  // never pushed: the reference stays the plan's, bit for bit
+  leaning_ = true;
+  // LIP with an external acceleration a: x_ddot = (x - p)/b^2 + a = (x - (p - b^2 a))/b^2. A plan
+  // whose VRPs are shifted by -b^2 a keeps the CoP on the planned VRPs; the shift of every VRP
+  // shifts the DCM by the same amount, and the CoM follows the DCM through x_dot = (xi - x)/b (38),
+  // integrated exactly for a shift held over the tick.
+  lean_ = -b_ * b_ * a;
+  const double dt = in.time - last_t_;
+  if (dt > 0.0) lean_com_ += (1.0 - std::exp(-dt / b_)) * (lean_ - lean_com_);
 }
 
 void WalkingGenerator::comReferenceAt(double t, ComState& com, DcmState& dcm) const {
@@ -164,10 +183,11 @@ void WalkingGenerator::enterTransfer(const WalkingInput& in, double t, double fi
   }
 
   const bool measured = cfg_.replan_from == ReplanFrom::kMeasured;
-  const Eigen::Vector3d xi0 = measured ? xi_meas_ : dcm_old.pos;
+  // The plan lives in the unleaned frame: a measured state enters it less the lean.
+  const Eigen::Vector3d xi0 = measured ? Eigen::Vector3d(xi_meas_ - lean_) : dcm_old.pos;
   const Eigen::Vector3d xid0 = measured ? xi_dot_filt_ : dcm_old.vel;
   Eigen::Vector3d com0 = com_old.pos;
-  if (cfg_.com_restart == ComRestart::kMeasuredCom) com0 = in.com_pos;
+  if (cfg_.com_restart == ComRestart::kMeasuredCom) com0 = in.com_pos - lean_com_;
   if (cfg_.com_restart == ComRestart::kMeasuredDcm) com0 = xi0;
   planner_.plan(timing_, xi0, xid0, com0, first_transfer, vrps_.data(), n);
   plan_t0_ = t;
@@ -295,6 +315,14 @@ void WalkingGenerator::fill(const WalkingInput& in) {
   const Side swing_side = moving ? steps_[static_cast<std::size_t>(next_)].side : kLeft;
   r.swing_side = moving ? static_cast<int>(swing_side) : -1;
   comReferenceAt(t, r.com, r.dcm);
+  if (leaning_) {
+    const Eigen::Vector3d v = (lean_ - lean_com_) / b_;  // the shifted CoM's velocity, (38)
+    r.com.pos += lean_com_;
+    r.com.vel += v;
+    r.com.acc -= v / b_;
+    r.dcm.pos += lean_;
+    r.lean = lean_;
+  }
   r.dcm_measured = xi_meas_;
   for (Side s : {kLeft, kRight}) {
     FootReference& f = r.foot[s];
@@ -331,6 +359,7 @@ void WalkingGenerator::fill(const WalkingInput& in) {
 const WalkingReference& WalkingGenerator::update(const WalkingInput& in) {
   if (!started_) firstTick(in);
   estimateDcm(in);
+  updateLean(in);
   // Several transitions can fall in one tick only with phases shorter than a tick.
   for (int k = 0; k < 8 && advance(in); ++k) {
   }

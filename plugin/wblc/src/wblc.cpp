@@ -157,6 +157,8 @@ void Wblc::buildBuffers() {
   pd_.setZero(nj_);
   pd_full_.setZero(nv_);
   mpd_.setZero(nv_);
+  external_.setZero(nv_);
+  b_external_.setZero(nv_);
 
   out_.q_des = q_;
   out_.qd_des.setZero(nv_);
@@ -226,6 +228,13 @@ void Wblc::setQpGains(const Eigen::VectorXd& kp_h, const Eigen::VectorXd& kd_h) 
   kd_h_ = kd_h;
 }
 
+void Wblc::setExternalForce(const Eigen::Ref<const Eigen::VectorXd>& f) {
+  if (f.size() != nv_) throw std::invalid_argument("wblc: setExternalForce: expected " + std::to_string(nv_) + " entries");
+  if (!f.allFinite()) throw std::invalid_argument("wblc: setExternalForce: non-finite force");
+  external_ = f;
+  external_on_ = true;
+}
+
 void Wblc::setJointGains(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd) {
   if (kp.size() != nj_ || kd.size() != nj_) throw std::invalid_argument("wblc: setJointGains: expected " + std::to_string(nj_) + " gains");
   if (!kp.allFinite() || !kd.allFinite()) throw std::invalid_argument("wblc: setJointGains: non-finite gain");
@@ -240,6 +249,9 @@ void Wblc::reset(const RobotInput& in) {
   v_ = in.v;
   q_prev_ = q_;
   v_prev_ = v_;
+  external_on_ = false;
+  external_.setZero();
+  walk_in_.external_acceleration.setZero();
   pm::forwardKinematics(model_, data_, q_, v_);
   pm::centerOfMass(model_, data_);
   com_ref_.reset(data_.com);
@@ -426,7 +438,8 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
   }
 
   // 5. dynamic level (5)-(6).
-  const bool ok = dyn_.solve(data_.M, data_.b, Jc_, Jcdot_v_, out_.qdd_cmd);
+  if (external_on_) b_external_ = data_.b - external_;
+  const bool ok = dyn_.solve(data_.M, external_on_ ? b_external_ : data_.b, Jc_, Jcdot_v_, out_.qdd_cmd);
   out_.qp_status = dyn_.status;
   out_.qp_iterations = dyn_.iterations;
   out_.qp_solve_us = dyn_.solve_seconds * 1e6;

@@ -14,6 +14,8 @@
 //   Snapshot         model quantities at one tick (snapshot.cpp)
 //   AdaptationData   workspace + outputs, sized once (adaptation_data.cpp)
 //   estimateDisturbance       eqs. (15)-(17)     disturbance_estimate.cpp
+//   estimateFromDynamics      option `estimate_contacts: dynamics`: contact and push wrenches
+//                             from the full dynamics with the applied torques  dynamics_estimate.cpp
 //   linearisationGains        k^f, k^tau of (20), (24)   closed_loop_terms.cpp
 //   closedLoopTerms           eqs. (22), (25), (27), (28)  closed_loop_terms.cpp
 //   invariantLinearisationGains  laws `invariant`, `coupling`: |q^d - q^P| in (20), (24)  invariant_law.cpp
@@ -121,6 +123,34 @@ struct Config {
   // 30 ms), and of z_p, z_d before they enter (35) (off by default).
   double estimate_filter_window = 0.03;
   double z_filter_window = 0.0;
+  // The CoM acceleration p_ddot of (16) (docs/adaptation.md, "Estimate"):
+  //   Velocity   (J_CoM(q) q_dot - J_CoM(q^P) q_dot^P) / dt: exact for a world that steps with
+  //              semi-implicit Euler (p - p^P = p_dot dt, as ODE does);
+  //   Paper      eq. (15), p_dot = 2 (p - p^P)/dt - p_dot^P: exact for the trapezoidal rule
+  //              (p - p^P = (p_dot^P + p_dot) dt / 2); under semi-implicit Euler it returns 2 p_ddot.
+  enum class Acceleration { Velocity, Paper };
+  Acceleration estimate_acceleration = Acceleration::Velocity;
+  // The contact wrenches subtracted in (16)-(17):
+  //   Planned    the paper's: the wrenches the last QP planned (no force sensing);
+  //   Dynamics   the wrenches (and the push) that make the full dynamics M q_ddot + b = S^T tau +
+  //              J_c^T F_c + J_t^T F_t hold with the torques actually applied and the measured
+  //              q_ddot = (q_dot - q_dot^P)/dt, in least squares (estimateFromDynamics). Also without
+  //              force sensing: the joint torques are the controller's own output.
+  enum class Contacts { Planned, Dynamics };
+  Contacts estimate_contacts = Contacts::Planned;
+  // Estimate_contacts dynamics: Tikhonov weight [m^2] on the wrenches, so that a wrench the
+  // torques cannot see (a straight leg) comes out as zero rather than as noise.
+  double estimate_regularisation = 1e-6;
+  // Uses of the estimate beyond the paper (the paper's law reads F^ nowhere; docs/adaptation.md,
+  // "Using the estimate"). Both act on the filtered F^ from the next tick on; off by default.
+  //   push_lean         walking: the DCM and CoM references lean into the push, every VRP shifted
+  //                     by -f^_h h / (m g) (WalkingInput::external_acceleration), at most
+  //                     push_lean_max [m];
+  //   push_feedforward  the QP's dynamics include J_t^T F^ (Wblc::setExternalForce), so its
+  //                     contact forces and feed-forward torques hold the push.
+  bool push_lean = false;
+  double push_lean_max = 0.1;
+  bool push_feedforward = false;
 };
 
 // Parse `node` (the adaptation map; a null/undefined node gives the defaults).
@@ -133,6 +163,7 @@ Config parseConfig(const YAML::Node& node, const std::string& source);
 struct SupportContact {
   std::string frame;
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  bool surface = false;  // false: a point contact (force, 3 rows); true: a surface (force and moment, 6 rows)
 };
 
 // Static part: resolved frame, joint masks, coefficients.
@@ -157,6 +188,10 @@ struct AdaptationModel {
   std::vector<int> foot_size;      // contacts per foot
   std::vector<int> joint_foot;     // [nj] the one foot whose chain holds joint j, -1 if none or several
   Eigen::Matrix3Xd contact_normal;  // [3 x nc], unit
+  // Every contact's frame and wrench rows, in the order of PlannedContacts' columns.
+  std::vector<int> contact_frame;    // [nc] model frame ids
+  std::vector<int> contact_rows;     // [nc] 3 (point) or 6 (surface)
+  int contact_dim = 0;               // sum of contact_rows
 };
 
 // Model quantities at one tick, computed once and used twice: as "current"
@@ -168,6 +203,10 @@ struct Snapshot {
   Eigen::VectorXd q, v;    // [nq], [nv]
   Eigen::Vector3d r_t = Eigen::Vector3d::Zero();  // disturbance point, world
   model::Matrix6Xd J_t;    // its Jacobian, world-aligned, [linear; angular]
+  // With estimate_contacts dynamics only (else empty): data.b = b(q, v), and the contact
+  // Jacobians stacked in AdaptationModel's order, world-aligned [linear; angular] rows [contact_dim x nv].
+  Eigen::MatrixXd J_c;
+  model::Matrix6Xd J6;     // scratch
   bool valid = false;
 };
 // Fill `snap` at (q, v). Allocation-free.
@@ -232,8 +271,16 @@ struct AdaptationData {
   Eigen::VectorXd joint_support;       // [nj] the support weight of each joint's loop (w for all with support_scope robot)
   int ticks = 0;                       // adaptGains calls since reset
 
+  // estimate_contacts dynamics: the estimated contact wrenches, stacked as AdaptationModel's
+  // contact rows (force, then moment for a surface), world axes [contact_dim]
+  Eigen::VectorXd contact_wrench;
+
   // scratch
   Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::VectorXd qdd, residual;       // [nv]
+  Eigen::MatrixXd J_stack, normal_matrix;  // [contact_dim + 6 x nv], [contact_dim + 6]^2
+  Eigen::VectorXd wrenches;            // [contact_dim + 6]
+  Eigen::LLT<Eigen::MatrixXd> llt_wrench;
   Eigen::MatrixXd JtT;                 // [nv x 6]
   MovingAverage estimate_filter, z_filter;
   Eigen::VectorXd zz;                  // [2 nj] filter input
@@ -242,8 +289,21 @@ struct AdaptationData {
 // (15)-(17): F^_t from the CoM motion between the two snapshots and the planned
 // contact wrenches. Moments are taken about the mid-interval CoM with the
 // mid-interval r_t (second-order accurate for the (h - h^P)/dt difference).
+// p_ddot as config.estimate_acceleration says. With config.estimate_contacts dynamics
+// the wrenches come from estimateFromDynamics instead, and `tau_applied` (the joint
+// torques that acted over the interval, [nj]) is required.
 void estimateDisturbance(const AdaptationModel& amodel, AdaptationData& adata, const Snapshot& prev,
-                         const Snapshot& cur, const PlannedContacts& contacts);
+                         const Snapshot& cur, const PlannedContacts& contacts,
+                         const Eigen::VectorXd* tau_applied = nullptr);
+
+// Option estimate_contacts dynamics: with q_ddot = (q_dot - q_dot^P)/dt (exact for
+// semi-implicit Euler) and the applied torques, the least-squares [F_c; F_t] of
+//   J_c(q^P)^T F_c + J_t(q^P)^T F_t = M(q^P) q_ddot + b(q^P, q_dot^P) - S^T tau,
+// Tikhonov-regularised. Fills adata.F_hat (F_t: force and couple at r_t, world axes),
+// adata.contact_wrench and adata.com_acceleration. Preconditions: both snapshots valid
+// and evaluated with the option on, tau_applied of size nj. Allocation-free.
+void estimateFromDynamics(const AdaptationModel& amodel, AdaptationData& adata, const Snapshot& prev,
+                          const Snapshot& cur, const Eigen::VectorXd& tau_applied);
 
 // k^f, k^tau of (20)/(24) from q^d and q^P: k_pi = eta (q^d_i - q^P_i), k_di = xi dt k_pi.
 void linearisationGains(const model::Model& model, const AdaptationModel& amodel, AdaptationData& adata,
@@ -287,6 +347,7 @@ void adaptGains(const model::Model& model, const AdaptationModel& amodel, Adapta
                 const Snapshot& cur, const Eigen::Ref<const Eigen::VectorXd>& q_des, const PlannedContacts& contacts,
                 const Eigen::Ref<const Eigen::VectorXd>& kp, const Eigen::Ref<const Eigen::VectorXd>& kd,
                 const Eigen::Ref<const Eigen::VectorXd>& kp_h_nominal,
-                const Eigen::Ref<const Eigen::VectorXd>& kd_h_nominal);
+                const Eigen::Ref<const Eigen::VectorXd>& kd_h_nominal,
+                const Eigen::VectorXd* tau_applied = nullptr);
 
 }  // namespace pb::adaptation

@@ -46,6 +46,10 @@ struct WalkingInput {
   Eigen::Vector3d foot_pos[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // [m], by Side
   Eigen::Vector4d foot_quat[2] = {Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector4d(1, 0, 0, 0)};  // (w,x,y,z)
   Eigen::Vector4d pelvis_quat = Eigen::Vector4d(1, 0, 0, 0);  // (w,x,y,z)
+  // [m/s^2] a known external force on the robot divided by its mass (an estimate of the
+  // push); only its horizontal part is used. While it is zero from the start the reference
+  // is exactly the plan's; otherwise the reference leans into it (docs/locomotion.md, "Lean").
+  Eigen::Vector3d external_acceleration = Eigen::Vector3d::Zero();
 };
 
 struct FootReference {
@@ -71,6 +75,7 @@ struct WalkingReference {
   ComState com;            // CoM reference [m, m/s, m/s^2] (eq. 38 feed-forward)
   DcmState dcm;            // DCM reference [m, m/s]
   Eigen::Vector3d dcm_measured = Eigen::Vector3d::Zero();  // [m] x + b xdot of the input
+  Eigen::Vector3d lean = Eigen::Vector3d::Zero();          // [m] DCM shift -b^2 a_ext (horizontal), in com and dcm
   FootReference foot[2];   // by Side
   Eigen::Vector4d pelvis_quat = Eigen::Vector4d(1, 0, 0, 0);  // (w,x,y,z)
   Eigen::Vector3d pelvis_ang_vel = Eigen::Vector3d::Zero();   // [rad/s] world
@@ -114,6 +119,7 @@ class WalkingGenerator {
  private:
   void firstTick(const WalkingInput& in);
   void estimateDcm(const WalkingInput& in);
+  void updateLean(const WalkingInput& in);
   bool advance(const WalkingInput& in);  // one transition; true if the phase changed
   void enterTransfer(const WalkingInput& in, double t, double first_transfer);
   void enterLiftOff(double t);
@@ -151,6 +157,9 @@ class WalkingGenerator {
   double last_t_ = 0.0;
   int early_ = 0, late_ = 0;
   bool waiting_ = false;  // the swing is past its planned end, waiting for the foot (touchdown_extension)
+  // Lean: the DCM shift -b^2 a_ext and the CoM's shift, which follows it through (38).
+  bool leaning_ = false;
+  Eigen::Vector3d lean_ = Eigen::Vector3d::Zero(), lean_com_ = Eigen::Vector3d::Zero();
   WalkingReference ref_;
 };
 

@@ -118,6 +118,13 @@ class Wblc {
   bool step(const RobotInput& in, double* tau_out);
 
   void setQpGains(const Eigen::VectorXd& kp_h, const Eigen::VectorXd& kd_h);
+  // A known external generalized force [nv] (e.g. J_t^T F^ of an estimated push), from the
+  // next step on: the QP's dynamics (5)-(6) become M qdd + b = S^T tau + J_c^T F_c + it, so the
+  // planned contact forces and the feed-forward torques hold it. Never set: exactly the paper's QP.
+  void setExternalForce(const Eigen::Ref<const Eigen::VectorXd>& generalized_force);
+  // [m/s^2] a known external force over the robot's mass, handed to the walking generator
+  // (WalkingInput::external_acceleration) from the next step on; no effect without `walking:`.
+  void setWalkingExternalAcceleration(const Eigen::Vector3d& a) { walk_in_.external_acceleration = a; }
   void setJointGains(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd);
   const Eigen::VectorXd& nominalQpKp() const { return kp_h_nominal_; }
   const Eigen::VectorXd& nominalQpKd() const { return kd_h_nominal_; }
@@ -226,6 +233,8 @@ class Wblc {
   KinematicWbc kin_;
   DynamicWbc dyn_;
   Eigen::VectorXd tau_ff_good_, pd_, pd_full_, mpd_;
+  bool external_on_ = false;              // setExternalForce was called
+  Eigen::VectorXd external_, b_external_;  // [nv] its force, and b - it
   bool have_good_ = false;
   TickOutput out_;
 
