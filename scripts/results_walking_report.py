@@ -1,28 +1,48 @@
 #!/usr/bin/env python3
-"""The "Walking (paper 4.3)" section of docs/results.md from the runs of scripts/results_walking.
+"""docs/results_walking.md (the "Walking (paper 4.3)" section of docs/results.md) from the runs of
+scripts/results_walking.
 
   results_walking_report.py RUNS OUT_MD RESULTS_MD   write OUT_MD and splice it into RESULTS_MD
-  results_walking_report.py --walks WALKING_CSV CONTROLLER
-                                                     exit 0 if CONTROLLER's walk completed
+  results_walking_report.py --walks RUN_DIR          exit 0 if that run's walk completed
 """
 import csv
-import glob
 import json
+import math
 import os
+import re
 import sys
 
 SECTION = "## Walking (paper 4.3)"
+# label -> what it is (the settings of scripts/results_walking, in its order)
+SETTINGS = {
+    "fixed": "`wblc_fixed`",
+    "adaptive": "`wblc_adaptive`, the paper's law and estimate (eqs. 15-17 with the velocity difference, planned contacts)",
+    "adaptive_eq15": "`adaptive` with eq. (15) as printed (`estimate_acceleration: paper`)",
+    "adaptive_dynamics": "`adaptive` with the estimate from the dynamics (`estimate_contacts: dynamics`)",
+    "invariant": "`adaptive` with `law: invariant`",
+    "lean": "`robots/valkyrie/wblc_adaptive_lean.yaml`: `estimate_contacts: dynamics` + `push_lean`",
+    "lean_nominal": "`lean` with `damping_ratio: nominal` (no (35) re-tuning without a push)",
+    "lean_feedforward": "`lean` + `push_feedforward`",
+}
+ESTIMATE_ONLY = ("adaptive_eq15", "adaptive_dynamics")  # the same motion as `adaptive`
+PUSH_WINDOW = (7.0, 8.4)  # [s] inside the push, before the earliest fall of these runs
 
 
 def rows(path):
     return list(csv.DictReader(open(path))) if os.path.exists(path) else []
 
 
-def walks(path, controller):
-    return any(r["controller"] == controller and r["walk_completed"] == "true" for r in rows(path))
+def summary(run_dir):
+    path = os.path.join(run_dir, "summary.json")
+    try:
+        return json.load(open(path))
+    except (OSError, ValueError):
+        return None
 
 
-CONTROLLERS = ["wblc_fixed", "wblc_adaptive"]
+def survived(s):
+    """A run survives a walking push when it did not fall and its walk completed."""
+    return s is not None and s["outcome"] == "completed" and s.get("walking", {}).get("completed", False)
 
 
 def num(v, f="{:.4g}"):
@@ -33,20 +53,6 @@ def num(v, f="{:.4g}"):
     return "n/a" if x != x else f.format(x)
 
 
-def summary(run_dir):
-    path = os.path.join(run_dir, "summary.json")
-    return json.load(open(path)) if os.path.exists(path) else None
-
-
-def by_label(path):
-    return {r["controller"]: r for r in rows(path)}
-
-
-def survived(s):
-    """A run survives a walking push when it did not fall and its walk completed."""
-    return s is not None and s["outcome"] == "completed" and s.get("walking", {}).get("completed", False)
-
-
 def cell(s):
     """One run in words: outcome, when, how far the walk got, the walking figures."""
     if s is None:
@@ -54,169 +60,273 @@ def cell(s):
     w = s.get("walking")
     if w is None:
         return s["outcome"] + " (no walking plan published)"
-    planned = w["swings_planned"]
     if s["outcome"] != "completed":
-        text = f"{s['outcome']} at {num(s['end_time'], '{:.2f}')} s, {w['swings_ended']} swings ended"
+        text = f"{s['outcome']} at {num(s['end_time'], '{:.2f}')} s"
     else:
-        text = ("walk completed" if w["completed"] else "walk not completed (" + ", ".join(w["failed_checks"]) + ")")
-        text += f", {w['swings_ended']}/{planned} swings" if planned is not None else f", {w['swings_ended']} swings"
-        text += f", final CoM error {num(w['final_com_error'], '{:.2g}')} m"
-    text += f", CoM IAE {num(w['com_iae'])} m s"
+        text = "walks" if w["completed"] else "walk not completed (" + ", ".join(w["failed_checks"]) + ")"
+    text += f"; IAE {num(w['com_iae'], '{:.3f}')} m s"
     if w["feet_available"]:
-        text += f", placement <= {num(w['placement_error_max'], '{:.2g}')} m, slip <= {num(w['slip_max'], '{:.2g}')} m"
+        text += f", placement {num(1000 * (w['placement_error_max'] or math.nan), '{:.0f}')} mm, " \
+                f"slip {num(1000 * (w['slip_max'] or math.nan), '{:.0f}')} mm"
     return text
 
 
-def compare_runs(runs, name):
-    d = os.path.join(runs, "compare-" + name)
-    return {c: summary(os.path.join(d, c)) for c in CONTROLLERS}
+def threshold(d):
+    """(survived, fell, runs, monotonic, reached max) under the walk criterion, or None."""
+    pts = sorted((float(r["amplitude"]), survived(summary(os.path.join(d, r["dir"]))))
+                 for r in rows(os.path.join(d, "threshold.csv")))
+    if not pts:
+        return None
+    fell = min([a for a, ok in pts if not ok], default=float("inf"))
+    return dict(survived=max([a for a, ok in pts if ok and a < fell], default=0.0), fell=fell, runs=len(pts),
+                monotonic=not any(ok and a > fell for a, ok in pts), reached_max=fell == float("inf"))
 
 
-def threshold(runs, side):
-    """Per controller: (survived, fell, runs, monotonic, reached max) under the walk criterion."""
-    d = os.path.join(runs, "threshold-" + side)
+def bound(runs, side):
+    """The LIP bound [N] printed by `pushbench bound`, or None."""
+    path = os.path.join(runs, f"bound-{side}.txt")
+    if not os.path.exists(path):
+        return None
+    m = re.search(r"bound[^0-9\n]*([0-9]+(?:\.[0-9]+)?) N", open(path).read())
+    return float(m.group(1)) if m else None
+
+
+# ---- logs -------------------------------------------------------------------------------------
+
+def load(run_dir):
+    try:
+        import h5py
+        import numpy as np
+    except ImportError:
+        return None
+    path = os.path.join(run_dir, "log.h5")
+    if not os.path.exists(path):
+        return None
+    with h5py.File(path, "r") as f:
+        cols = {}
+        for g in f.attrs["groups"]:
+            data = f[g][:]
+            for i, c in enumerate(f[g].attrs["channels"]):
+                cols[str(c)] = data[i]
+    return cols
+
+
+def external(c):
+    """The true external force on the robot per row, aligned with est.force (the estimate of row k is
+    the interval [t_k-1, t_k), i.e. what row k-1 logs as applied)."""
+    import numpy as np
+    f = np.zeros((len(c["time"]), 3))
+    i = 0
+    while f"dist.{i}.force.x" in c:
+        f += np.stack([c[f"dist.{i}.force.{a}"] for a in "xyz"], 1)
+        i += 1
+    f += np.stack([c[f"harness.force.{a}"] for a in "xyz"], 1)
+    return np.vstack([f[:1], f[:-1]])
+
+
+def estimate_error(c, t0, t1):
+    """RMS error x/y/z [N] of est.force over [t0, t1] and the mean estimate and truth there."""
+    import numpy as np
+    if c is None or "tm.est.force.x" not in c:
+        return None
+    t = c["time"]
+    m = (t >= t0) & (t <= t1)
+    if not m.any():
+        return None
+    est = np.stack([c[f"tm.est.force.{a}"] for a in "xyz"], 1)[m]
+    tru = external(c)[m]
+    return dict(rms=np.sqrt(((est - tru) ** 2).mean(0)), est=est.mean(0), true=tru.mean(0))
+
+
+def tilt_deg(c, foot, k):
+    qx, qy = c[f"contact.{foot}.quat.x"][k], c[f"contact.{foot}.quat.y"][k]
+    return math.degrees(2 * math.asin(min(1.0, math.hypot(qx, qy))))
+
+
+def what_ended(c, s):
+    """The first sign of the fall in a log: the first time a loaded foot tilts past 5 deg, the
+    largest stance slip, the torque clamps."""
+    if c is None or s is None:
+        return "no log"
+    feet = sorted({k.split(".")[1] for k in c if k.startswith("contact.") and k.endswith(".force.z")})
+    first = None
+    for k in range(len(c["time"])):
+        if c["time"][k] < 6.5:
+            continue
+        for foot in feet:
+            if c[f"contact.{foot}.force.z"][k] > 200 and tilt_deg(c, foot, k) > 5.0:
+                first = (c["time"][k], foot)
+                break
+        if first:
+            break
+    clamps = sum(s.get("clamps", {}).values())
+    text = f"a loaded foot ({first[1]}) tilts past 5 deg at {first[0]:.2f} s" if first else "no loaded foot tilts past 5 deg"
+    w = s.get("walking", {})
+    text += f", slip {num(1000 * (w.get('slip_max') or math.nan), '{:.0f}')} mm, {clamps} torque clamps"
+    return text
+
+
+def gains_by_phase(c, joints):
+    """Mean QP stiffness k_p^h over (double support, single support: stance leg, swing leg) of the
+    given leg joints (without side prefix), and of the torso, in the walk (t >= 2.5 s)."""
+    import numpy as np
+    if c is None or "tm.walk.phase" not in c:
+        return None
+    t, phase = c["time"], c["tm.walk.phase"]
+    walking = (t >= 2.5) & (phase >= 1) & (phase <= 3)
+    ss = walking & (phase == 3)
+    ds = walking & (phase != 3)
+    left_swing = c.get("tm.walk.contact.leftCOP_Frame", np.ones_like(t)) < 0.5
+    def kp(side, j):
+        return c.get(f"tm.gain.kp_h.{side}{j}")
     out = {}
-    for r in rows(os.path.join(d, "threshold.csv")):
-        out.setdefault(r["controller"], []).append((float(r["amplitude"]), survived(summary(os.path.join(d, r["dir"])))))
-    result = {}
-    for c, pts in out.items():
-        pts.sort()
-        fell = min([a for a, ok in pts if not ok], default=float("inf"))
-        ok_below = [a for a, ok in pts if ok and a < fell]
-        result[c] = dict(survived=max(ok_below, default=0.0), fell=fell, runs=len(pts),
-                         monotonic=not any(ok and a > fell for a, ok in pts), reached_max=fell == float("inf"))
-    return result
+    for j in joints:
+        l, r = kp("left", j), kp("right", j)
+        if l is None or r is None:
+            continue
+        stance = np.where(left_swing, r, l)
+        swing = np.where(left_swing, l, r)
+        out[j] = (float(np.mean(0.5 * (l + r)[ds])) if ds.any() else math.nan,
+                  float(np.mean(stance[ss])) if ss.any() else math.nan,
+                  float(np.mean(swing[ss])) if ss.any() else math.nan)
+    torso = [c[k] for k in c if k.startswith("tm.gain.kp_h.torso")]
+    if torso:
+        m = np.mean(torso, 0)
+        out["torso"] = (float(m[ds].mean()), float(m[ss].mean()), float(m[ss].mean()))
+    return out
 
+
+# ---- the page ----------------------------------------------------------------------------------
 
 def report(runs, out_md, results_md):
     L = []
     w = L.append
-    walk = compare_runs(runs, "walk")
-    ref = walk.get("wblc_fixed") or {}
-    final_stand = ref.get("walking", {}).get("walk_window", [None, None])[1]
+    have = [k for k in SETTINGS if os.path.isdir(os.path.join(runs, k))]
+    s = {k: {r: summary(os.path.join(runs, k, r)) for r in ("walk", "push-neg100", "push-pos100")} for k in have}
     w(SECTION)
     w("")
     w("Generated by `scripts/results_walking` (its text is docs/results_walking.md; do not edit by hand). "
-      "Valkyrie walks five steps of 0.2 m forward and squares up: six swings L R L R L R from 2.5 s, the "
-      f"final stand from {num(final_stand, '{:.2f}')} s (`scenarios/valkyrie_walk.yaml`, docs/locomotion.md). The push is a "
-      "constant force at the pelvis origin in the world frame during [6.5, 8.5) s "
-      "(`scenarios/valkyrie_walk_push.yaml`): the robot heads along world x, so a force along world -y pushes it "
-      "to its right (a push from its left). "
-      "The paper gives neither sign nor frame; the window covers the second right swing ([6.775, 7.525] s) "
-      "and the start of the third left one ([7.975, 8.725] s). A walk is *completed* when it reaches the "
-      "final stance without a fall, with every foot within 2 cm of its footstep, stance slip <= 1 cm and "
-      "the final CoM within 3 cm of its reference, judged from the true feet and CoM of the simulation "
-      "(docs/cli.md \"walking\"). Both plugins run the same configuration (`robots/valkyrie/wblc.yaml`; "
-      "the adaptive one adds `robots/valkyrie/wblc_adaptive.yaml`).")
+      "Valkyrie walks five steps of 0.2 m forward and squares up: six swings L R L R L R from 2.5 s "
+      "(`scenarios/valkyrie_walk.yaml`, docs/locomotion.md). The push is a constant force at the pelvis origin "
+      "in the world frame during [6.5, 8.5) s (`scenarios/valkyrie_walk_push.yaml`): the robot heads along "
+      "world x, so a force along world -y pushes it to its right (a push from its left). The paper gives "
+      "neither sign nor frame; the window covers the second right swing ([6.775, 7.525] s) and the start of "
+      "the third left one ([7.975, 8.725] s). A walk *walks* (is completed) when it reaches the final stance "
+      "without a fall, every foot within 2 cm of its footstep, stance slip <= 1 cm and the final CoM within "
+      "3 cm of its reference, judged from the true feet and CoM of the simulation (docs/cli.md \"walking\"). "
+      "IAE is the CoM error integrated over the walk against the controller's own CoM reference (with "
+      "`push_lean` that reference leans into the push). Every setting runs `robots/valkyrie/wblc.yaml` "
+      "underneath; the settings (docs/adaptation.md):")
     w("")
-    neg = compare_runs(runs, "push-neg100")
-    pos = compare_runs(runs, "push-pos100")
-    w("| run | paper (4.3.2) | wblc_fixed | wblc_adaptive |")
+    for k in have:
+        w(f"- `{k}`: {SETTINGS[k]}")
+    w("")
+    w("| setting | no push | 100 N from the left (world -y) | 100 N from the right (world +y) |")
     w("|---|---|---|---|")
-    w(f"| no push | walks | {cell(walk['wblc_fixed'])} | {cell(walk['wblc_adaptive'])} |")
-    w(f"| 100 N from the left (world -y) | fixed falls, adaptive walks | {cell(neg['wblc_fixed'])} | {cell(neg['wblc_adaptive'])} |")
-    w(f"| 100 N from the right (world +y) | (sign not given) | {cell(pos['wblc_fixed'])} | {cell(pos['wblc_adaptive'])} |")
-    w("")
-    ad = walk.get("wblc_adaptive")
-    fe = ad["metrics"]["force_estimate"] if ad else {}
-    if fe.get("available"):
-        win = ad["metrics"]["window"]
-        w(f"The adaptive controller's external-force estimate F^ during the unpushed walk ({num(win[0], '{:g}')}-"
-          f"{num(win[1], '{:g}')} s, no force applied): RMS {num(fe['error_rms'], '{:.3g}')} N, peak "
-          f"{num(fe['est_peak'], '{:.4g}')} N. Walking itself (swing accelerations, touchdowns) reads as an "
-          "external force of the order of the 100 N push, and the gains adapt to it.")
-        w("")
-    feet = any(s and s.get("walking", {}).get("feet_available") for s in walk.values())
-    if not feet:
-        w("The plugins do not yet publish the per-foot plan channels (`walk.contact.F`, `walk.target.F.*`, "
-          "docs/abi.md \"Reserved telemetry\"), so the placement and slip checks are `unchecked` in these "
-          "runs and a completed walk here means: no fall, final stand reached, final CoM within 3 cm.")
-        w("")
-
-    th = {side: threshold(runs, side) for side in ("neg", "pos")}
-    def feet_in(folder):
-        found = [summary(os.path.dirname(p)) for p in glob.glob(os.path.join(runs, folder, "**", "summary.json"), recursive=True)]
-        return any(x and x.get("walking", {}).get("feet_available") for x in found)
-    if any(th.values()):
-        w("**Largest survived walking push** (`pushbench threshold ... --survive walk`, bisection to "
-          "2.5 N in (0, 300] N; a run survives when its walk completes; \"no foot checks\": runs made before "
-          "the plugins published the per-foot channels, judged without the placement and slip checks):")
-        w("")
-        w("| push from | controller | survived [N] | fell [N] | runs | monotonic |")
-        w("|---|---|---|---|---|---|")
-        for side, label in (("neg", "left (world -y)"), ("pos", "right (world +y)")):
-            if not feet_in("threshold-" + side):
-                label += ", no foot checks"
-            for c in CONTROLLERS:
-                t = th[side].get(c)
-                if t is None:
-                    w(f"| {label} | {c} | no threshold: the unpushed walk does not complete | | | |")
-                    continue
-                surv = num(t["survived"], "{:.4g}") + (" (>= max)" if t["reached_max"] else "")
-                w(f"| {label} | {c} | {surv} | {num(t['fell'], '{:.4g}')} | {t['runs']} | "
-                  f"{'yes' if t['monotonic'] else '**no**'} |")
-        w("")
-    elif any(survived(s) for s in walk.values()):
-        w("The threshold searches have not been run yet.")
-        w("")
-    else:
-        w("No threshold was searched: neither controller completes the unpushed walk.")
-        w("")
-
-    sw = rows(os.path.join(runs, "sweep-neg", "sweep.csv"))
-    points = {}  # controller -> (amplitude, survived) of every -y run, sweep and bisection
-    d = os.path.join(runs, "threshold-neg")
-    for r in rows(os.path.join(d, "threshold.csv")):
-        s = summary(os.path.join(d, r["dir"]))
-        points.setdefault(r["controller"], []).append((float(r["amplitude"]), survived(s), s and s["end_time"]))
-    if sw:
-        w("**Sweep** of the push from the left (world -y), every amplitude run once per controller"
-          + ("" if feet_in("sweep-neg") else " (no per-foot channels in these runs: placement and slip unchecked)") + ":")
-        w("")
-        w("| push [N] | wblc_fixed | wblc_adaptive |")
-        w("|---|---|---|")
-        cells = {}
-        for r in sw:
-            s = summary(os.path.join(runs, "sweep-neg", r["controller"], r["run"]))
-            cells.setdefault(float(r["amplitude"]), {})[r["controller"]] = cell(s)
-            if feet_in("sweep-neg") == feet_in("threshold-neg"):  # one criterion for the cross-check
-                points.setdefault(r["controller"], []).append((float(r["amplitude"]), survived(s), s and s["end_time"]))
-        for a in sorted(cells):
-            w(f"| {num(a, '{:g}')} | {cells[a].get('wblc_fixed', 'not run')} | {cells[a].get('wblc_adaptive', 'not run')} |")
-        w("")
-
-    # The outcome against the paper, in words chosen from the numbers.
-    def ok(s):
-        return survived(s)
-    f, a = ok(neg["wblc_fixed"]), ok(neg["wblc_adaptive"])
-    if not f and a:
-        verdict = "reproduced: with fixed gains the robot does not complete the walk, with adaptive gains it does"
-    elif not f and not a:
-        verdict = "not reproduced: both controllers fail the walk under the 100 N push"
-    elif f and a:
-        verdict = "not reproduced: both controllers complete the walk under the 100 N push (the push is not hard enough here to separate them)"
-    else:
-        verdict = "reversed: the fixed controller completes the walk and the adaptive one does not"
-    w(f"**Against the paper.** The paper's outcome at 100 N from the left is {verdict}.")
-    tn = th["neg"]
-    if "wblc_fixed" in tn and "wblc_adaptive" in tn:
-        d = tn["wblc_adaptive"]["survived"] - tn["wblc_fixed"]["survived"]
-        w(f"The bisection puts the adaptive controller's largest survived push from the left "
-          f"{num(abs(d), '{:.3g}')} N {'above' if d > 0 else 'below' if d < 0 else 'level with'} the fixed one's"
-          + (" (one bisection step: not a separation)." if abs(d) <= 2.5 * 1.01 else "."))
-    # Monotonicity over every -y run (bisection and sweep together).
-    for c in CONTROLLERS:
-        pts = sorted(points.get(c, []))
-        falls = [(a, t) for a, ok, t in pts if not ok]
-        if not falls:
+    w("| paper (4.3.2) | walks | fixed falls, adaptive walks | (side not given) |")
+    for k in have:
+        if k in ESTIMATE_ONLY:
             continue
-        fell, when = falls[0]
-        above = [a for a, ok, _ in pts if ok and a > fell]
-        if above:
-            w(f"Not monotonic for {c}: it completes the walk at {', '.join(num(a, '{:.4g}') for a in above)} N, "
-              f"above its fall at {num(fell, '{:.4g}')} N (at {num(when, '{:.2f}')} s; bisection and sweep runs "
-              "together, push from the left). Near the threshold a larger push does not always do more harm, so "
-              "the bisection threshold is one crossing of a band, not a sharp limit.")
+        w(f"| `{k}` | {cell(s[k]['walk'])} | {cell(s[k]['push-neg100'])} | {cell(s[k]['push-pos100'])} |")
+    w("")
+    iae = {k: (s[k]["walk"] or {}).get("walking", {}).get("com_iae") for k in have}
+    if iae.get("fixed") is not None:
+        better = [k for k in have if k not in ESTIMATE_ONLY and k != "fixed" and iae.get(k) is not None
+                  and iae[k] <= iae["fixed"]]
+        w(f"Without a push the fixed controller's IAE is {num(iae['fixed'], '{:.4f}')} m s; at or below it: "
+          + (", ".join(f"`{k}` ({num(iae[k], '{:.4f}')})" for k in better) if better else "none") + ".")
+        w("")
+
+    # The estimate against the world's truth.
+    w("**The estimate F^ against the world's truth** (the true push and harness forces are in the log; "
+      f"the unpushed walk over [2.5, 13] s; the 100 N push over [{PUSH_WINDOW[0]}, {PUSH_WINDOW[1]}] s, "
+      "inside the window and before any fall; Draco2 standing with the -12 N push of "
+      "`scenarios/draco2_push_stand.yaml` over [10.5, 15] s). The paper reports about 72 % of the push:")
+    w("")
+    w("| estimate | unpushed walk: RMS error x / y / z [N] | 100 N from -y: mean f^_y [% of the push] | Draco2 -12 N standing: mean f^_y [%] |")
+    w("|---|---|---|---|")
+    draco = {"adaptive_eq15": "paper", "adaptive": "planned", "adaptive_dynamics": "dynamics"}
+    for k in ("adaptive_eq15", "adaptive", "adaptive_dynamics", "lean"):
+        if k not in have:
+            continue
+        e0 = estimate_error(load(os.path.join(runs, k, "walk")), 2.5, 13.0)
+        e1 = estimate_error(load(os.path.join(runs, k, "push-neg100")), *PUSH_WINDOW)
+        e2 = estimate_error(load(os.path.join(runs, "draco2", draco[k])), 10.5, 15.0) if k in draco else None
+        a = " / ".join(num(x, "{:.1f}") for x in e0["rms"]) if e0 else "n/a"
+        b = num(100 * e1["est"][1] / e1["true"][1], "{:.1f}") if e1 and e1["true"][1] else "n/a"
+        c = num(100 * e2["est"][1] / e2["true"][1], "{:.1f}") if e2 and e2["true"][1] else "n/a"
+        w(f"| `{k}` | {a} | {b} | {c} |")
+    w("")
+
+    # Thresholds beside the physical bound.
+    bn = {side: bound(runs, side) for side in ("neg", "pos")}
+    th = {k: {side: threshold(os.path.join(runs, k, "threshold-" + side)) for side in ("neg", "pos")} for k in have}
+    if any(v for t in th.values() for v in t.values()):
+        w(f"**Largest survived walking push** (`pushbench threshold ... --survive walk`, bisection to 2.5 N in "
+          "(0, 300] N, single runs), beside the bound of the linear inverted pendulum with the same footsteps "
+          "and timing (`pushbench bound`, docs/locomotion.md \"Push bound\")"
+          + (f": {num(bn['neg'], '{:.0f}')} N from -y, {num(bn['pos'], '{:.0f}')} N from +y" if bn["neg"] else
+             ": not computed by this build") + ":")
+        w("")
+        w("| setting | from -y: survived / fell [N] | of the bound | from +y: survived / fell [N] | of the bound |")
+        w("|---|---|---|---|---|")
+        for k in have:
+            cols = []
+            for side in ("neg", "pos"):
+                t = th[k][side]
+                if t is None:
+                    cols += ["not searched", ""]
+                    continue
+                txt = f"{num(t['survived'], '{:.4g}')} / {num(t['fell'], '{:.4g}')}" + ("" if t["monotonic"] else " (not monotonic)")
+                frac = f"{100 * t['survived'] / bn[side]:.0f} %" if bn[side] else "n/a"
+                cols += [txt, frac]
+            if any(c != "not searched" and c for c in cols):
+                w(f"| `{k}` | " + " | ".join(cols) + " |")
+        w("")
+
+    # What ends the failed walks.
+    failed = [(k, r) for k in have if k not in ESTIMATE_ONLY for r in ("push-neg100", "push-pos100")
+              if s[k][r] is not None and not survived(s[k][r])]
+    if failed:
+        w("**What ends the failed 100 N walks** (from the logs):")
+        w("")
+        w("| setting | push | outcome | first sign |")
+        w("|---|---|---|---|")
+        for k, r in failed:
+            w(f"| `{k}` | {'-y' if r == 'push-neg100' else '+y'} | {cell(s[k][r]).split(';')[0]} | "
+              f"{what_ended(load(os.path.join(runs, k, r)), s[k][r])} |")
+        w("")
+
+    # Gains by phase.
+    legs = ["HipRoll", "HipPitch", "KneePitch", "AnkleRoll"]
+    table = []
+    for k in ("adaptive", "lean"):
+        for r, name in (("walk", "no push"), ("push-neg100", "100 N from -y")):
+            g = gains_by_phase(load(os.path.join(runs, k, r)), legs) if k in have else None
+            if g:
+                table.append((k, name, g))
+    if table:
+        w("**QP stiffness k_p^h while walking** (nominal 150 on every joint; mean over double support, and "
+          "over single support for the stance and the swing leg, walk from 2.5 s to the end or the fall):")
+        w("")
+        w("| setting | run | joint | double support | single support, stance leg | single support, swing leg |")
+        w("|---|---|---|---|---|---|")
+        for k, name, g in table:
+            for j, (ds, st, sw) in g.items():
+                w(f"| `{k}` | {name} | {j} | {num(ds, '{:.0f}')} | {num(st, '{:.0f}')} | {num(sw, '{:.0f}')} |")
+        w("")
+
+    neg_f, neg_a = survived(s.get("fixed", {}).get("push-neg100")), survived(s.get("adaptive", {}).get("push-neg100"))
+    w("**Against the paper.** At 100 N from the left the paper's fixed controller falls and its adaptive one "
+      f"walks. Here the fixed controller {'walks' if neg_f else 'does not complete the walk'}, the paper's "
+      f"adaptive controller {'walks' if neg_a else 'does not complete the walk'}"
+      + ("" if "lean" not in s else
+         f", and the adaptive controller with a correct estimate and the lean {'walks' if survived(s['lean']['push-neg100']) else 'does not complete the walk'}"
+         f" (from +y: {'walks' if survived(s['lean']['push-pos100']) else 'does not complete the walk'})")
+      + ". The paper's law changes the gains, not the motion the plan asks for: a constant 100 N on the "
+      "136 kg robot needs its CoP about 7 cm from the sole centre to hold the planned CoM (F h / (m g)), "
+      "nearly the 8 cm half-width, so no gain setting holds it in single support; leaning the plan into "
+      "the push puts the CoP back on the VRPs.")
     w("")
 
     text = "\n".join(L).rstrip() + "\n"
@@ -236,8 +346,8 @@ def report(runs, out_md, results_md):
 
 
 def main():
-    if len(sys.argv) == 4 and sys.argv[1] == "--walks":
-        sys.exit(0 if walks(sys.argv[2], sys.argv[3]) else 1)
+    if len(sys.argv) == 3 and sys.argv[1] == "--walks":
+        sys.exit(0 if survived(summary(sys.argv[2])) else 1)
     if len(sys.argv) != 4:
         sys.exit(__doc__)
     report(*sys.argv[1:])

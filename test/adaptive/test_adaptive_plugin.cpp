@@ -698,9 +698,15 @@ Eigen::Vector3d freeFallEstimate(pb::adaptation::Config::Acceleration accelerati
   hs.enabled = false;
   pb::world::World world(kUrdf, ph, hs);
   const std::vector<std::string> names = world.jointNames();
-  world.setInitialState(Eigen::Vector3d(0, 0, 1.0), Eigen::Quaterniond::Identity(),
-                        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size())));
   const pb::model::Model m = pb::model::buildModelFromUrdfFile(kUrdf);
+  // The stand pose of WorldRun (robot-facts A6), every leg joint within its limits.
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size()));
+  const double leg[5] = {0.0, 0.0, -0.785, 1.3565, 1.0};
+  const char* nm[5] = {"HipYaw", "HipRoll", "HipPitch", "Knee", "Ankle"};
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (int k = 0; k < 5; ++k)
+      if (names[i] == std::string("l") + nm[k] || names[i] == std::string("r") + nm[k]) q0[static_cast<Eigen::Index>(i)] = leg[k];
+  world.setInitialState(Eigen::Vector3d(0, 0, 1.0), Eigen::Quaterniond::Identity(), q0);
   pb::adaptation::Config cfg;
   cfg.estimate_acceleration = acceleration;
   const pb::adaptation::AdaptationModel am(m, cfg, ph.control_period);

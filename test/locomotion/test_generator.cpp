@@ -340,3 +340,63 @@ TEST(LocomotionGenerator, OtherPlanShapesWalkThrough) {
     EXPECT_NEAR(loco::yawOf(loco::fromWxyz(r.pelvis_quat)), 0.7 + k.yaw, 1e-6) << label;
   }
 }
+
+// Lean (docs/locomotion.md "Lean"): a constant external acceleration a shifts the DCM reference by
+// -b^2 a at once and the CoM reference by -b^2 a (1 - exp(-t/b)), the solution of (38) for the
+// shifted DCM; the replans at later touchdowns start from the measured state less the lean, so
+// they neither drop nor double it. The perfectly tracking robot of pbtest::walk.
+TEST(LocomotionGenerator, LeanShiftsTheReferenceIntoAConstantPush) {
+  const double dt = 1e-3, onset = 3.0;  // mid first swing: the next replan is at 3.425 s
+  const Eigen::Vector3d a(0.2, -0.7, 0.5);  // the vertical part is ignored
+  loco::WalkingConfig c;
+  loco::WalkingGenerator plain(c), leaning(c);
+  std::vector<loco::WalkingReference> ref;
+  pbtest::walk(plain, pbtest::standingInput(), dt, 6.0, [&](const loco::WalkingReference& r) { ref.push_back(r); });
+  const double b = leaning.timeConstant();
+  const Eigen::Vector3d shift(-b * b * a.x(), -b * b * a.y(), 0.0);
+  double worst_dcm = 0, worst_com = 0;
+  std::size_t k = 0;
+  pbtest::walk(
+      leaning, pbtest::standingInput(), dt, 6.0,
+      [&](const loco::WalkingReference& r) {
+        const loco::WalkingReference& p = ref[k++];
+        ASSERT_EQ(r.phase, p.phase) << "at " << r.time;
+        if (r.time < onset - 0.5 * dt) {
+          ASSERT_EQ(r.com.pos, p.com.pos) << "before the push the reference is the plan's, bit for bit";
+          return;
+        }
+        const double since = r.time - onset;
+        // The DCM's velocity filter sees the step of the measured DCM for a few ticks; later
+        // replans start from a settled one.
+        worst_dcm = std::max(worst_dcm, (r.dcm.pos - p.dcm.pos - shift).norm());
+        const Eigen::Vector3d com_shift = shift * (1.0 - std::exp(-(since + dt) / b));
+        worst_com = std::max(worst_com, (r.com.pos - p.com.pos - com_shift).norm());
+        EXPECT_NEAR((r.lean - shift).norm(), 0.0, 1e-12);
+      },
+      [&](loco::WalkingInput& in) {
+        if (in.time >= onset - 0.5 * dt) in.external_acceleration = a;
+      });
+  EXPECT_LT(worst_dcm, 1e-6);
+  EXPECT_LT(worst_com, 1e-4 * shift.norm());
+}
+
+// The lean starts with the walk: before it the robot may be held (a harness is an external force
+// that grows as the robot leans into it), so an acceleration during the initial stand is ignored.
+TEST(LocomotionGenerator, NoLeanBeforeTheWalkStarts) {
+  const double dt = 1e-3;
+  loco::WalkingConfig c;
+  loco::WalkingGenerator plain(c), held(c);
+  std::vector<loco::WalkingReference> ref;
+  pbtest::walk(plain, pbtest::standingInput(), dt, 4.0, [&](const loco::WalkingReference& r) { ref.push_back(r); });
+  std::size_t k = 0;
+  pbtest::walk(
+      held, pbtest::standingInput(), dt, 4.0,
+      [&](const loco::WalkingReference& r) {
+        const loco::WalkingReference& p = ref[k++];
+        EXPECT_EQ(r.com.pos, p.com.pos) << "at " << r.time;
+        EXPECT_EQ(r.dcm.pos, p.dcm.pos) << "at " << r.time;
+      },
+      [&](loco::WalkingInput& in) {
+        if (in.time < c.start_time - 0.5 * dt) in.external_acceleration = Eigen::Vector3d(0, 1.0, 0);
+      });
+}

@@ -155,3 +155,39 @@ TEST(WblcWalking, ValkyrieWalksFiveStepsFixed) { walks(PB_WBLC_FIXED_SO, "-fixed
 #ifdef PB_WBLC_ADAPTIVE_SO
 TEST(WblcWalking, ValkyrieWalksFiveStepsAdaptive) { walks(PB_WBLC_ADAPTIVE_SO, "-adaptive"); }
 #endif
+
+namespace {
+
+// summary.json of `pushbench run valkyrie_walk_push.yaml` (the paper's 100 N from -y on [6.5, 8.5) s).
+std::string pushedWalk(const std::string& controller, const std::string& sets, const std::string& tag) {
+  const std::string scenario = std::string(PB_SOURCE_DIR) + "/scenarios/valkyrie_walk_push.yaml";
+  const std::string out = std::string(PB_RUN_DIR) + "/valkyrie_walk_push" + tag;
+  const std::string cmd = std::string("\"") + PB_PUSHBENCH_EXE + "\" run \"" + scenario + "\" --controller \"" + controller +
+                          "\" --quiet --force --out \"" + out + "\" --set duration=11.2 --set log.format=none " + sets;
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(rc, 0) << cmd;  // also when the robot fell: a result
+  std::ifstream sf(out + "/summary.json");
+  std::stringstream ss;
+  ss << sf.rdbuf();
+  return ss.str();
+}
+
+bool walkCompleted(const std::string& summary) {
+  const auto walking = summary.find("\"walking\":");
+  return walking != std::string::npos && summary.find("\"completed\": true", walking) != std::string::npos;
+}
+
+}  // namespace
+
+#ifdef PB_WBLC_ADAPTIVE_SO
+// Paper 4.3.2: with fixed gains the 100 N push ends the walk; the adaptive controller with the
+// estimate read from the dynamics and the plan leaning into it walks through it, within the
+// walking tolerances (docs/results_walking.md).
+TEST(WblcWalking, ValkyrieWalksThroughThePaperPushLeaningIntoIt) {
+  EXPECT_FALSE(walkCompleted(pushedWalk(PB_WBLC_FIXED_SO, "", "-fixed"))) << "the fixed controller walked through it";
+  const std::string lean = pushedWalk(
+      PB_WBLC_ADAPTIVE_SO, "--set controller_configs.wblc_adaptive=../robots/valkyrie/wblc_adaptive_lean.yaml", "-lean");
+  EXPECT_NE(lean.find("\"outcome\": \"completed\""), std::string::npos) << lean;
+  EXPECT_TRUE(walkCompleted(lean)) << lean;
+}
+#endif
