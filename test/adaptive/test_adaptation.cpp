@@ -353,7 +353,10 @@ TEST(ClosedLoopTerms, ZMatchesFiniteDifferenceOfPsiWithoutSigmaA) { checkZAgains
 TEST(ClosedLoopTerms, ForceRowsLineariseTheEstimator) {
   const model::Model m = tinyModel();
   const double dt = 1e-3;
-  AdaptationModel am(m, torsoConfig(), dt);
+  // (19)-(22) linearise eq. (15) as printed: with the velocity difference f^ does not move with q at fixed qd.
+  adaptation::Config cfg = torsoConfig();
+  cfg.estimate_acceleration = adaptation::Config::Acceleration::Paper;
+  AdaptationModel am(m, cfg, dt);
   AdaptationData ad(am);
   Snapshot prev(m, am), cur(m, am);
   VectorXd qP, vP;
@@ -726,7 +729,7 @@ TEST(AdaptationConfig, RejectsBadInputWithOneLineMessages) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key (allowed: clamp_inside_sqrt, damping_ratio, disturbance_frame, disturbance_offset, eps_d_bounds, eps_p_bounds, estimate_filter_window, eta, eta_tau, gate_condition1, gate_condition2, law, sigma_a, stiffness_length, support_lift, support_scope, support_weight, wn_squared, xi, xi_tau, z_filter_window, z_terms, zero_eps_d_joints)");
+  EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key (allowed: clamp_inside_sqrt, damping_ratio, disturbance_frame, disturbance_offset, eps_d_bounds, eps_p_bounds, estimate_acceleration, estimate_contacts, estimate_filter_window, estimate_regularisation, eta, eta_tau, gate_condition1, gate_condition2, law, push_feedforward, push_lean, push_lean_max, sigma_a, stiffness_length, support_lift, support_scope, support_weight, wn_squared, xi, xi_tau, z_filter_window, z_terms, zero_eps_d_joints)");
   EXPECT_EQ(msg("eps_p_bounds: [3, 1]"), "cfg.yaml: adaptation.eps_p_bounds: min > max");
   EXPECT_EQ(msg("eps_d_bounds: 3"), "cfg.yaml: adaptation.eps_d_bounds: must be a list of 2 numbers, got '3'");
   EXPECT_EQ(msg("damping_ratio: -1"), "cfg.yaml: adaptation.damping_ratio: must be > 0, got -1");
@@ -1033,4 +1036,23 @@ TEST(AdaptGains, SupportWeightScalesZOfTheInvariantLaw) {
     }
     model::integrateInPlace(t.m, q, v, 1e-3);
   }
+}
+
+TEST(AdaptationConfig, EstimateAndItsUsesParse) {
+  const adaptation::Config c = adaptation::parseConfig(
+      YAML::Load("{estimate_acceleration: paper, estimate_contacts: dynamics, estimate_regularisation: 1e-4, "
+                 "push_lean: true, push_lean_max: 0.05, push_feedforward: true}"),
+      "cfg.yaml");
+  EXPECT_EQ(c.estimate_acceleration, adaptation::Config::Acceleration::Paper);
+  EXPECT_EQ(c.estimate_contacts, adaptation::Config::Contacts::Dynamics);
+  EXPECT_DOUBLE_EQ(c.estimate_regularisation, 1e-4);
+  EXPECT_TRUE(c.push_lean);
+  EXPECT_DOUBLE_EQ(c.push_lean_max, 0.05);
+  EXPECT_TRUE(c.push_feedforward);
+  const adaptation::Config d = adaptation::parseConfig(YAML::Node(), "cfg.yaml");
+  EXPECT_EQ(d.estimate_acceleration, adaptation::Config::Acceleration::Velocity);
+  EXPECT_EQ(d.estimate_contacts, adaptation::Config::Contacts::Planned);
+  EXPECT_FALSE(d.push_lean || d.push_feedforward);
+  EXPECT_THROW(adaptation::parseConfig(YAML::Load("{push_lean_max: 0}"), "cfg.yaml"), adaptation::AdaptationError);
+  EXPECT_THROW(adaptation::parseConfig(YAML::Load("{estimate_contacts: sensed}"), "cfg.yaml"), adaptation::AdaptationError);
 }

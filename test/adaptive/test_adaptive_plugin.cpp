@@ -772,3 +772,16 @@ TEST(EstimateInTheOdeWorld, StandingPushIsReadFromTheDynamics) {
               planned, dynamics);
   EXPECT_NEAR(dynamics, -20.0, 1.0);
 }
+
+// estimate_contacts: dynamics and push_feedforward keep step allocation-free (the least squares,
+// the contact Jacobians and J_t^T F^ live in storage sized at construction).
+TEST(AdaptivePlugin, DynamicsEstimateAndFeedforwardAddNoAllocation) {
+  Plugin pa("wblc_adaptive"), pf("wblc_fixed");
+  YAML::Node doc = pb::config::loadComposed(kSrc + "/robots/draco2/wblc_adaptive.yaml");
+  doc["adaptation"]["estimate_contacts"] = "dynamics";
+  doc["adaptation"]["push_feedforward"] = true;
+  WorldRun r(pa.api, "wblc_adaptive", kUrdf, pb::config::emit(doc)), rf(pf.api, "wblc");
+  for (int k = 0; k < 450; ++k) r.tick(), rf.tick();
+  if (pb::host::allocationsCounted()) EXPECT_LE(r.allocs, rf.allocs);
+  EXPECT_NEAR(r.channel("est.force.y"), -20.0, 1.0);  // the push of WorldRun, from 0.35 s
+}
