@@ -20,6 +20,7 @@ SETTINGS = {
     "adaptive_eq15": "`adaptive` with eq. (15) as printed (`estimate_acceleration: paper`)",
     "adaptive_dynamics": "`adaptive` with the estimate from the dynamics (`estimate_contacts: dynamics`)",
     "invariant": "`adaptive` with `law: invariant`",
+    "stiffness": "`adaptive` with `law: stiffness` (a law that reads F^) and the estimate from the dynamics",
     "lean": "`robots/valkyrie/wblc_adaptive_lean.yaml`: `estimate_contacts: dynamics` + `push_lean`",
     "lean_nominal": "`lean` with `damping_ratio: nominal` (no (35) re-tuning without a push)",
     "lean_feedforward": "`lean` + `push_feedforward`",
@@ -143,27 +144,33 @@ def tilt_deg(c, foot, k):
     return math.degrees(2 * math.asin(min(1.0, math.hypot(qx, qy))))
 
 
-def what_ended(c, s):
-    """The first sign of the fall in a log: the first time a loaded foot tilts past 5 deg, the
-    largest stance slip, the torque clamps."""
+def foot_tilt(c, t0, t1):
+    """The largest tilt [deg] of a foot carrying at least half the robot's weight over [t0, t1], and when."""
+    import numpy as np
+    t = c["time"]
+    weight = float(np.median(sum(c[k] for k in c if k.startswith("contact.") and k.endswith(".force.z"))[t > 2.0]))
+    best = (0.0, float("nan"))
+    for foot in sorted({k.split(".")[1] for k in c if k.startswith("contact.") and k.endswith(".force.z")}):
+        tilt = np.degrees(2 * np.arcsin(np.minimum(1.0, np.hypot(c[f"contact.{foot}.quat.x"], c[f"contact.{foot}.quat.y"]))))
+        m = (t >= t0) & (t <= t1) & (c[f"contact.{foot}.force.z"] >= 0.5 * weight)
+        if m.any() and tilt[m].max() > best[0]:
+            k = int(np.argmax(np.where(m, tilt, -1.0)))
+            best = (float(tilt[k]), float(t[k]))
+    return best
+
+
+def what_ended(c, s, unpushed):
+    """How a failed walk went, from its log: the largest tilt of a foot bearing the weight in the push
+    window (against the unpushed walk's), the worst stance slip, the host's torque clamps."""
     if c is None or s is None:
         return "no log"
-    feet = sorted({k.split(".")[1] for k in c if k.startswith("contact.") and k.endswith(".force.z")})
-    first = None
-    for k in range(len(c["time"])):
-        if c["time"][k] < 6.5:
-            continue
-        for foot in feet:
-            if c[f"contact.{foot}.force.z"][k] > 200 and tilt_deg(c, foot, k) > 5.0:
-                first = (c["time"][k], foot)
-                break
-        if first:
-            break
-    clamps = sum(s.get("clamps", {}).values())
-    text = f"a loaded foot ({first[1]}) tilts past 5 deg at {first[0]:.2f} s" if first else "no loaded foot tilts past 5 deg"
+    end = s["end_time"] if s.get("end_time") is not None else c["time"][-1]
+    tilt, when = foot_tilt(c, 6.5, end)
+    ref = foot_tilt(unpushed, 2.5, 13.0)[0] if unpushed is not None else float("nan")
     w = s.get("walking", {})
-    text += f", slip {num(1000 * (w.get('slip_max') or math.nan), '{:.0f}')} mm, {clamps} torque clamps"
-    return text
+    return (f"weight-bearing foot tilts {tilt:.0f} deg at {when:.2f} s (unpushed walk: at most {ref:.1f} deg), "
+            f"slip {num(1000 * (w.get('slip_max') or math.nan), '{:.0f}')} mm, "
+            f"{sum(s.get('clamps', {}).values())} torque clamps")
 
 
 def gains_by_phase(c, joints):
@@ -288,13 +295,14 @@ def report(runs, out_md, results_md):
     failed = [(k, r) for k in have if k not in ESTIMATE_ONLY for r in ("push-neg100", "push-pos100")
               if s[k][r] is not None and not survived(s[k][r])]
     if failed:
-        w("**What ends the failed 100 N walks** (from the logs):")
+        w("**What ends the failed 100 N walks** (from the logs: a foot that carries the robot rolls onto "
+          "an edge of its sole, then slips):")
         w("")
         w("| setting | push | outcome | first sign |")
         w("|---|---|---|---|")
         for k, r in failed:
             w(f"| `{k}` | {'-y' if r == 'push-neg100' else '+y'} | {cell(s[k][r]).split(';')[0]} | "
-              f"{what_ended(load(os.path.join(runs, k, r)), s[k][r])} |")
+              f"{what_ended(load(os.path.join(runs, k, r)), s[k][r], load(os.path.join(runs, k, 'walk')))} |")
         w("")
 
     # Gains by phase.

@@ -1,5 +1,6 @@
 // Valkyrie walking (scenarios/valkyrie_walk.yaml, docs/benchmarks.md "Walking"):
-//   BM_WalkTick/{fixed,adaptive}      one controller tick while walking. The set-up runs the
+//   BM_WalkTick/{fixed,adaptive,lean} one controller tick while walking (lean: the adaptive
+//       controller with robots/valkyrie/wblc_adaptive_lean.yaml, the estimate from the dynamics). The set-up runs the
 //       walk once in the ODE world with that controller and records every tick's input;
 //       each benchmark iteration replays the recorded inputs through the controller from its
 //       reset (the controller is deterministic, so it recomputes exactly the closed loop's
@@ -33,10 +34,14 @@ double threadSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-template <class Controller>
+// The `--set` overrides of each configuration benchmarked.
+const std::vector<std::string> kPaper = {};
+const std::vector<std::string> kLean = {"controller_configs.wblc_adaptive=../robots/valkyrie/wblc_adaptive_lean.yaml"};
+
+template <class Controller, const std::vector<std::string>& Overrides>
 const std::vector<pb::wblc::RobotInput>& recordedWalk() {
   static const std::vector<pb::wblc::RobotInput> rec = [] {
-    wblc_bench::BasicSimDriver<Controller> sim(kScenario);
+    wblc_bench::BasicSimDriver<Controller> sim(kScenario, Overrides);
     std::vector<pb::wblc::RobotInput> r;
     const double dt = sim.sc.physics.control_period;
     const int n = static_cast<int>(kPlanEnd / dt);
@@ -52,10 +57,10 @@ const std::vector<pb::wblc::RobotInput>& recordedWalk() {
   return rec;
 }
 
-template <class Controller>
+template <class Controller, const std::vector<std::string>& Overrides = kPaper>
 void walkTick(benchmark::State& st) {
-  const auto& rec = recordedWalk<Controller>();
-  wblc_bench::BasicSimDriver<Controller> sim(kScenario);  // for the controller's context only
+  const auto& rec = recordedWalk<Controller, Overrides>();
+  wblc_bench::BasicSimDriver<Controller> sim(kScenario, Overrides);  // for the controller's context only
   Controller& c = sim.ctrl;
   Eigen::VectorXd tau(c.model().nj);
   std::vector<double> us;
@@ -117,6 +122,7 @@ void walkRealTime(benchmark::State& st) {
 
 void BM_WalkTick_fixed(benchmark::State& s) { walkTick<pb::wblc::WblcController>(s); }
 void BM_WalkTick_adaptive(benchmark::State& s) { walkTick<pb::wblc_adaptive::AdaptiveController>(s); }
+void BM_WalkTick_lean(benchmark::State& s) { walkTick<pb::wblc_adaptive::AdaptiveController, kLean>(s); }
 void BM_WalkRealTime_fixed(benchmark::State& s) { walkRealTime<pb::wblc::WblcController>(s); }
 void BM_WalkRealTime_adaptive(benchmark::State& s) { walkRealTime<pb::wblc_adaptive::AdaptiveController>(s); }
 
@@ -124,6 +130,7 @@ void BM_WalkRealTime_adaptive(benchmark::State& s) { walkRealTime<pb::wblc_adapt
 
 BENCHMARK(BM_WalkTick_fixed)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WalkTick_adaptive)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WalkTick_lean)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WalkRealTime_fixed)->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WalkRealTime_adaptive)->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

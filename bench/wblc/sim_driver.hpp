@@ -52,8 +52,9 @@ struct BasicSimDriver {
     return c;
   }
 
-  explicit BasicSimDriver(const std::string& scenario_path)
-      : sc(pb::host::loadScenario(scenario_path)),
+  // `overrides`: `--set` assignments applied to the scenario, as `pushbench run` applies them.
+  explicit BasicSimDriver(const std::string& scenario_path, const std::vector<std::string>& overrides = {})
+      : sc(pb::host::loadScenario(scenario_path, overrides)),
         world(sc.robot, sc.physics, sc.harness),
         ctrl(context(sc, world)) {
     const auto& names = world.jointNames();

@@ -729,7 +729,7 @@ TEST(AdaptationConfig, RejectsBadInputWithOneLineMessages) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key (allowed: clamp_inside_sqrt, damping_ratio, disturbance_frame, disturbance_offset, eps_d_bounds, eps_p_bounds, estimate_acceleration, estimate_contacts, estimate_filter_window, estimate_regularisation, eta, eta_tau, gate_condition1, gate_condition2, law, push_feedforward, push_lean, push_lean_max, sigma_a, stiffness_length, support_lift, support_scope, support_weight, wn_squared, xi, xi_tau, z_filter_window, z_terms, zero_eps_d_joints)");
+  EXPECT_EQ(msg("etaa: 3"), "cfg.yaml: adaptation.etaa: unknown key (allowed: clamp_inside_sqrt, damping_ratio, disturbance_frame, disturbance_offset, eps_d_bounds, eps_p_bounds, estimate_acceleration, estimate_contacts, estimate_filter_window, estimate_regularisation, eta, eta_tau, gate_condition1, gate_condition2, gate_condition3, law, push_feedforward, push_lean, push_lean_max, sigma_a, stiffness_length, support_lift, support_scope, support_weight, wn_squared, xi, xi_tau, z_filter_window, z_terms, zero_eps_d_joints)");
   EXPECT_EQ(msg("eps_p_bounds: [3, 1]"), "cfg.yaml: adaptation.eps_p_bounds: min > max");
   EXPECT_EQ(msg("eps_d_bounds: 3"), "cfg.yaml: adaptation.eps_d_bounds: must be a list of 2 numbers, got '3'");
   EXPECT_EQ(msg("damping_ratio: -1"), "cfg.yaml: adaptation.damping_ratio: must be > 0, got -1");
@@ -1055,4 +1055,24 @@ TEST(AdaptationConfig, EstimateAndItsUsesParse) {
   EXPECT_FALSE(d.push_lean || d.push_feedforward);
   EXPECT_THROW(adaptation::parseConfig(YAML::Load("{push_lean_max: 0}"), "cfg.yaml"), adaptation::AdaptationError);
   EXPECT_THROW(adaptation::parseConfig(YAML::Load("{estimate_contacts: sensed}"), "cfg.yaml"), adaptation::AdaptationError);
+}
+
+// Condition 3 clamps eps by default; gate_condition3 follows Algorithm 1 as printed: a tick on
+// which a clamp acted keeps the nominal gains.
+TEST(GainUpdate, GateCondition3KeepsTheNominalGainsWhereAClampActed) {
+  GainFixture f;
+  for (bool gate : {false, true}) {
+    Config cfg = torsoConfig();
+    cfg.gate_condition3 = gate;
+    AdaptationModel am(f.m, cfg, 1e-3);
+    AdaptationData ad(am);
+    ad.z_p_used = VectorXd::Constant(f.m.nj, 10.0);
+    ad.z_p_used[0] = 1000.0;  // eps_p = z_p = 1000 > 350: clamped
+    ad.z_d_used.setZero();
+    adaptation::updateGains(am, ad, f.kp, f.kd, f.kph, f.kdh);
+    EXPECT_FALSE(ad.condition3);
+    EXPECT_EQ(ad.applied, !gate);
+    EXPECT_DOUBLE_EQ(ad.kp_h[0], gate ? f.kph[0] : f.kph[0] + cfg.eps_p_max);
+    EXPECT_DOUBLE_EQ(ad.kp_h[1], gate ? f.kph[1] : f.kph[1] + 10.0);
+  }
 }

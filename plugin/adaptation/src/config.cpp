@@ -22,7 +22,7 @@ Config parseSection(const pc::Value& root) {
   if (!root.defined() || root.isNull()) return c;
   root.allowKeys({"disturbance_frame", "disturbance_offset", "eta", "xi", "eta_tau", "xi_tau", "wn_squared",
                   "damping_ratio", "eps_p_bounds", "eps_d_bounds", "zero_eps_d_joints", "sigma_a", "z_terms",
-                  "gate_condition1", "gate_condition2", "estimate_filter_window", "z_filter_window",
+                  "gate_condition1", "gate_condition2", "gate_condition3", "estimate_filter_window", "z_filter_window",
                   "clamp_inside_sqrt", "law", "stiffness_length", "support_weight", "support_lift",
                   "support_scope", "estimate_acceleration", "estimate_contacts", "estimate_regularisation",
                   "push_lean", "push_lean_max", "push_feedforward"});
@@ -77,6 +77,8 @@ Config parseSection(const pc::Value& root) {
       c.gate_condition1 = v.boolean();
     } else if (key == "gate_condition2") {
       c.gate_condition2 = v.boolean();
+    } else if (key == "gate_condition3") {
+      c.gate_condition3 = v.boolean();
     } else if (key == "estimate_filter_window") {
       c.estimate_filter_window = v.number(pc::atLeast(0.0));
     } else if (key == "estimate_acceleration") {

@@ -50,7 +50,8 @@ void updateGains(const AdaptationModel& am, AdaptationData& ad, const Eigen::Ref
   ad.condition3 = !clamped;
   // Condition 2: the adapted loop (with the clamped eps) is stable.
   ad.condition2 = (ad.kp_hat + ad.eps_p - zp).sum() > 0.0 && (ad.kd_hat + ad.eps_d - zd).sum() > 0.0;
-  ad.applied = (!c.gate_condition1 || ad.condition1) && (!c.gate_condition2 || ad.condition2);
+  ad.applied = (!c.gate_condition1 || ad.condition1) && (!c.gate_condition2 || ad.condition2) &&
+               (!c.gate_condition3 || ad.condition3);
   if (ad.applied) {
     ad.kp_h = kp_h_nom + ad.eps_p;
     ad.kd_h = kd_h_nom + ad.eps_d;

@@ -116,9 +116,11 @@ struct Config {
   //          (docs/adaptation.md, "Per-foot support").
   enum class SupportScope { Robot, Foot };
   SupportScope support_scope = SupportScope::Robot;
-  // Algorithm 1 applies eps only if these conditions hold (else nominal gains).
+  // Algorithm 1 applies eps only if these conditions hold (else nominal gains). Condition 3 is a
+  // clamp of eps to its bounds; gate_condition3 also gates on it (no clamp active), as printed.
   bool gate_condition1 = true;
   bool gate_condition2 = true;
+  bool gate_condition3 = false;
   // Moving averages [s] (0 = off): of the displayed estimate F^_t (reference
   // 30 ms), and of z_p, z_d before they enter (35) (off by default).
   double estimate_filter_window = 0.03;
