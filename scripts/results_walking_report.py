@@ -20,6 +20,7 @@ SETTINGS = {
     "adaptive_eq15": "`adaptive` with eq. (15) as printed (`estimate_acceleration: paper`)",
     "adaptive_dynamics": "`adaptive` with the estimate from the dynamics (`estimate_contacts: dynamics`)",
     "invariant": "`adaptive` with `law: invariant`",
+    "invariant_support": "`invariant` with `support_weight: on` (surface contacts: the CoP margin of each planned foot wrench)",
     "stiffness": "`adaptive` with `law: stiffness` (a law that reads F^) and the estimate from the dynamics",
     "lean": "`robots/valkyrie/wblc_adaptive_lean.yaml`: `estimate_contacts: dynamics` + `push_lean`",
     "lean_nominal": "`lean` with `damping_ratio: nominal` (no (35) re-tuning without a push)",

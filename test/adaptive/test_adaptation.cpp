@@ -1076,3 +1076,44 @@ TEST(GainUpdate, GateCondition3KeepsTheNominalGainsWhereAClampActed) {
     EXPECT_DOUBLE_EQ(ad.kp_h[1], gate ? f.kph[1] : f.kph[1] + 10.0);
   }
 }
+
+// A surface contact is a foot of its own whose balance is its CoP margin in its sole rectangle,
+// min(1 - |u - c_u| / half_length, 1 - |v - c_v| / half_width), by hand; the feet weighted by load.
+TEST(SupportWeight, ASurfaceContactWeighsByItsCopMargin) {
+  const model::Model m = tinyModel();
+  Config cfg = torsoConfig();
+  cfg.support_weight = true;
+  // Soles 0.27 x 0.16 m centred 0.02 m ahead of the frame and 0.01 m below it.
+  const Vector3d c(0.02, 0.0, -0.01);
+  const adaptation::SupportContact left{"l_foot", Vector3d::UnitZ(), true, 0.135, 0.08, c};
+  const adaptation::SupportContact right{"r_foot", Vector3d::UnitZ(), true, 0.135, 0.08, c};
+  const AdaptationModel am(m, cfg, 1e-3, "adaptation", {left, right});
+  EXPECT_EQ(am.foot_size, (std::vector<int>{1, 1}));
+  // World wrench at the frame origin putting the CoP at local (u, v) on the sole plane, with
+  // normal load fz and a tangential force (which moves the couple, not the CoP).
+  auto wrench = [&](const Eigen::Matrix3d& R, double u, double v, double fz, Vector3d& f, Vector3d& mo) {
+    const Vector3d fl(7.0, -4.0, fz), p(u, v, c.z());
+    f = R * fl;
+    mo = R * p.cross(fl);
+  };
+  Eigen::Matrix3Xd F(3, 2), T(3, 2), P = Eigen::Matrix3Xd::Zero(3, 2);
+  std::vector<Eigen::Matrix3d> rot(2, Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(1.1, Vector3d::UnitZ()).toRotationMatrix();
+  rot[1] = yaw;  // the right foot turned: its margin is read in its own frame
+  auto weight = [&](double ul, double vl, double fl, double ur, double vr, double fr) {
+    Vector3d f, mo;
+    wrench(rot[0], ul, vl, fl, f, mo);
+    F.col(0) = f, T.col(0) = mo;
+    wrench(rot[1], ur, vr, fr, f, mo);
+    F.col(1) = f, T.col(1) = mo;
+    adaptation::PlannedContacts pc{&F, &P, &T, &rot};
+    return adaptation::supportWeight(am, pc);
+  };
+  EXPECT_NEAR(weight(0.02, 0.0, 600, 0.02, 0.0, 600), 1.0, 1e-12);          // both CoPs centred
+  EXPECT_NEAR(weight(0.02 + 0.0675, 0.0, 600, 0.02, 0.0, 0), 0.5, 1e-12);   // half-way to the toe, one foot
+  EXPECT_NEAR(weight(0.02, -0.06, 300, 0.02, 0.02, 900), (300 * 0.25 + 900 * 0.75) / 1200, 1e-12);
+  EXPECT_NEAR(weight(0.02 - 0.135, 0.0, 500, 0.02, 0.0, 500), 0.5, 1e-12);  // left CoP on its heel edge
+  EXPECT_NEAR(weight(0.3, 0.0, 500, 0.02, 0.0, 0), 0.0, 1e-12);             // outside the sole: no margin
+  adaptation::PlannedContacts no_rot{&F, &P, &T, nullptr};
+  EXPECT_THROW(adaptation::supportWeight(am, no_rot), adaptation::AdaptationError);
+}

@@ -655,18 +655,27 @@ TEST(AdaptivePlugin, MirroredPushOnASymmetricRobotGivesMirroredMotionAndGains) {
 
 // The support weight is defined for point contacts: with surface contacts (Valkyrie's
 // feet) `support_weight: on` is a create() error naming the file, the key and the contact.
-TEST(AdaptivePlugin, SupportWeightRejectsSurfaceContacts) {
+// The support weight of surface contacts is their CoP margin (docs/adaptation.md "Support weight"):
+// Valkyrie's feet take it; support_lift, defined for point contacts, is refused with one line.
+TEST(AdaptivePlugin, SupportWeightTakesSurfaceContactsButNotTheirLift) {
   Plugin pa("wblc_adaptive");
   const std::string urdf = kSrc + "/robots/valkyrie/valkyrie.urdf";
   const std::string path = kSrc + "/robots/valkyrie/wblc_adaptive.yaml";
   YAML::Node cfg = pb::config::loadComposed(path);
   cfg["adaptation"]["support_weight"] = true;
   const pb::model::Model m = pb::model::buildModelFromUrdfFile(urdf);
-  const pbtest::AbiCreateInfo info(readFile(urdf), urdf, m.joint_names, {}, pb::config::emit(cfg), path);
   char err[512] = "";
+  {
+    const pbtest::AbiCreateInfo info(readFile(urdf), urdf, m.joint_names, {}, pb::config::emit(cfg), path);
+    pb_controller* c = pa.api->create(info.get(), err, sizeof err);
+    EXPECT_NE(c, nullptr) << err;
+    if (c) pa.api->destroy(c);
+  }
+  cfg["adaptation"]["support_lift"] = 0.001;
+  const pbtest::AbiCreateInfo info(readFile(urdf), urdf, m.joint_names, {}, pb::config::emit(cfg), path);
   EXPECT_EQ(pa.api->create(info.get(), err, sizeof err), nullptr);
   const std::string msg(err);
-  EXPECT_EQ(msg.rfind(path + ": adaptation.support_weight: contact '", 0), 0u) << msg;
+  EXPECT_EQ(msg.rfind(path + ": adaptation.support_lift: contact '", 0), 0u) << msg;
   EXPECT_NE(msg.find("is a surface contact"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }

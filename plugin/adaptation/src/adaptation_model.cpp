@@ -36,7 +36,8 @@ AdaptationModel::AdaptationModel(const model::Model& model, const Config& cfg, d
     const int fid = model.frameId(contacts[l].frame);
     if (fid < 0) throw AdaptationError(source + ": contacts: no frame '" + contacts[l].frame + "' in the model");
     const int body = model.frames[static_cast<std::size_t>(fid)].body;
-    const auto it = std::find(foot_body.begin(), foot_body.end(), body);
+    // A surface contact is a foot of its own (its CoP margin is its balance).
+    const auto it = contacts[l].surface ? foot_body.end() : std::find(foot_body.begin(), foot_body.end(), body);
     const int foot = static_cast<int>(it - foot_body.begin());
     if (it == foot_body.end()) {
       foot_body.push_back(body);
@@ -48,7 +49,13 @@ AdaptationModel::AdaptationModel(const model::Model& model, const Config& cfg, d
     if (!(n > 0.0) || !std::isfinite(n))
       throw AdaptationError(source + ": contacts: '" + contacts[l].frame + "' has no usable normal");
     contact_normal.col(static_cast<Eigen::Index>(l)) = contacts[l].normal / n;
+    if (contacts[l].surface && cfg.support_weight && cfg.support_lift > 0.0)
+      throw AdaptationError(source + ": adaptation.support_lift: contact '" + contacts[l].frame +
+                            "' is a surface contact; support_lift is defined for point contacts");
+    if (contacts[l].surface && cfg.support_weight && (!(contacts[l].half_length > 0.0) || !(contacts[l].half_width > 0.0)))
+      throw AdaptationError(source + ": contacts: surface '" + contacts[l].frame + "' needs a sole rectangle");
     contact_frame.push_back(fid);
+    contact_spec.push_back(contacts[l]);
     contact_rows.push_back(contacts[l].surface ? 6 : 3);
     contact_dim += contact_rows.back();
   }

@@ -20,7 +20,12 @@
 // foot counts as unloaded in the foot's balance ("Grounded contacts"): the contact
 // heights are measured, not planned. Heights along each contact's normal are
 // unchanged by joint conventions and by the mirror.
+//
+// A surface contact (a sole rectangle with a planned wrench) is a foot of its own: its
+// balance is its normal force times the CoP's margin inside the rectangle, the surface
+// form of the same quantity (1 at the centre, 0 on an edge).
 #include <algorithm>
+#include <cmath>
 #include <pushbench/adaptation/adaptation.hpp>
 
 namespace pb::adaptation {
@@ -38,8 +43,19 @@ double supportWeight(const AdaptationModel& am, const PlannedContacts& contacts,
   const int nc = static_cast<int>(am.contact_foot.size());
   if (f.cols() != nc)
     throw AdaptationError("adaptation: supportWeight: planned forces do not match the support contacts");
+  const bool surfaces = std::any_of(am.contact_spec.begin(), am.contact_spec.end(), [](const SupportContact& c) { return c.surface; });
+  if (surfaces && (contacts.torques == nullptr || contacts.torques->cols() != nc || contacts.rotations == nullptr ||
+                   static_cast<int>(contacts.rotations->size()) != nc))
+    throw AdaptationError("adaptation: supportWeight: a surface contact needs the planned couples and the contact rotations");
+  // Normal load of contact l: along its normal; a surface's along its frame's z axis.
+  auto normalLoad = [&](int l) {
+    const Eigen::Vector3d n = am.contact_spec[static_cast<std::size_t>(l)].surface
+                                  ? Eigen::Vector3d((*contacts.rotations)[static_cast<std::size_t>(l)].col(2))
+                                  : Eigen::Vector3d(am.contact_normal.col(l));
+    return std::max(n.dot(f.col(l)), 0.0);
+  };
   double total = 0.0, balanced = 0.0;
-  for (int l = 0; l < nc; ++l) total += std::max(am.contact_normal.col(l).dot(f.col(l)), 0.0);
+  for (int l = 0; l < nc; ++l) total += normalLoad(l);
   if (!(total > 0.0)) return 0.0;
   const double lift = am.config.support_lift;
   if (lift > 0.0 && (contacts.points == nullptr || contacts.points->cols() != nc))
@@ -49,8 +65,24 @@ double supportWeight(const AdaptationModel& am, const PlannedContacts& contacts,
     bool first = true;
     for (int l = 0; l < nc; ++l) {
       if (am.contact_foot[static_cast<std::size_t>(l)] != foot) continue;
-      double fn = std::max(am.contact_normal.col(l).dot(f.col(l)), 0.0);
+      double fn = normalLoad(l);
       load += fn;
+      const SupportContact& spec = am.contact_spec[static_cast<std::size_t>(l)];
+      if (spec.surface) {
+        if (fn > 0.0) {
+          // The planned CoP (u, v) on the sole's plane z = c_z of the contact frame: there the
+          // couple is p x f + tau_z e_z.
+          const Eigen::Matrix3d& R = (*contacts.rotations)[static_cast<std::size_t>(l)];
+          const Eigen::Vector3d fl = R.transpose() * f.col(l), ml = R.transpose() * contacts.torques->col(l);
+          const Eigen::Vector3d& c = spec.center;
+          const double u = (c.z() * fl.x() - ml.y()) / fl.z(), v = (ml.x() + c.z() * fl.y()) / fl.z();
+          fn *= std::clamp(std::min(1.0 - std::abs(u - c.x()) / spec.half_length,
+                                    1.0 - std::abs(v - c.y()) / spec.half_width), 0.0, 1.0);
+        }
+        least = fn;  // one contact per surface foot (foot_size 1)
+        first = false;
+        continue;
+      }
       if (lift > 0.0) {
         // Height of contact l above the lowest contact of its foot, along its own normal.
         const Eigen::Vector3d n = am.contact_normal.col(l);

@@ -40,12 +40,8 @@ AdaptiveController::AdaptiveController(const pb::wblc::CreateContext& ctx) {
   const pb::model::Model& m = wblc_->model();
   // The contacts in the order of the QP's forces (TickOutput::contacts), for the support weight.
   std::vector<pa::SupportContact> support;
-  for (const auto& c : wblc_->config().contacts) {
-    if (sc.adaptation.support_weight && c.type != pb::wblc::ContactType::Point)
-      throw pa::AdaptationError(sc.adaptation_source + ": adaptation.support_weight: contact '" + c.frame +
-                                "' is a surface contact; the support weight is defined for point contacts");
-    support.push_back({c.frame, c.normal, c.type != pb::wblc::ContactType::Point});
-  }
+  for (const auto& c : wblc_->config().contacts)
+    support.push_back({c.frame, c.normal, c.type != pb::wblc::ContactType::Point, c.half_length, c.half_width, c.center});
   am_ = std::make_unique<pa::AdaptationModel>(m, sc.adaptation, ctx.control_period, sc.wblc_source, support);
   if (sc.adaptation.push_lean && wblc_->walking() == nullptr)
     throw pa::AdaptationError(sc.adaptation_source + ": adaptation.push_lean: needs a walking: section (it leans the walking plan)");
@@ -56,6 +52,7 @@ AdaptiveController::AdaptiveController(const pb::wblc::CreateContext& ctx) {
   forces_prev_.setZero(3, nc);
   points_prev_.setZero(3, nc);
   torques_prev_.setZero(3, nc);
+  rotations_prev_.assign(static_cast<std::size_t>(nc), Eigen::Matrix3d::Identity());
   tau_applied_.setZero(m.nj);
 
   // Channels (docs/adaptation.md). Ids are consecutive per group.
@@ -109,6 +106,7 @@ bool AdaptiveController::step(const pb::wblc::RobotInput& in, double* tau) {
     planned.forces = &forces_prev_;
     planned.points = &points_prev_;
     planned.torques = &torques_prev_;
+    planned.rotations = &rotations_prev_;
   }
   const pb::wblc::TickOutput& out = wblc_->last();
   pa::adaptGains(m, *am_, *ad_, *snaps_[1 - cur_], *snaps_[cur_], out.q_des, planned, wblc_->jointKp(),
@@ -121,6 +119,7 @@ bool AdaptiveController::step(const pb::wblc::RobotInput& in, double* tau) {
     forces_prev_.col(l) = c.force;
     points_prev_.col(l) = c.point;
     torques_prev_.col(l) = c.torque;
+    rotations_prev_[static_cast<std::size_t>(l)] = c.rotation;
   }
   // The torques the world will apply over the next interval: this tick's command within
   // the URDF effort limits, as the host clamps it (docs/abi.md).

@@ -51,6 +51,7 @@ class AdaptiveController {
   // The contact wrenches the QP planned at the previous tick: they acted over
   // the interval that (15) differentiates.
   Eigen::Matrix3Xd forces_prev_, points_prev_, torques_prev_;
+  std::vector<Eigen::Matrix3d> rotations_prev_;
   bool have_prev_contacts_ = false;
   // The joint torques applied over the interval (estimate_contacts dynamics): the last
   // command within the effort limits [nj].

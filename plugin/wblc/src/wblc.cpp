@@ -394,6 +394,7 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
     Jcdot_v_.segment(s.offset, d) = a.head(d);
     ContactOutput& co = out_.contacts[i];
     co.point = X.translation();
+    co.rotation = X.rotation();
     const double ext = cap_external_[i];
     co.cap = std::isnan(ext) ? c.f_max * contactCapScale(cfg_, static_cast<int>(i), t) : ext;
     const double fmin = std::min(c.f_min, co.cap);  // a ramped-down cap wins over f_min

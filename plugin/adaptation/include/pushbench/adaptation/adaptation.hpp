@@ -99,7 +99,7 @@ struct Config {
   // forces (supportWeight): z -> w z, and the damping target of (35) blended from
   // each joint's nominal ratio (w = 0) to damping_ratio (w = 1). With the reference
   // rule (W_n^d)^2 = k^_p that is eps = w eps(unweighted); w = 0 gives the nominal
-  // gains (docs/adaptation.md, "Support weight"). Needs point contacts.
+  // gains (docs/adaptation.md, "Support weight"). Point contacts, or surfaces by their CoP margin.
   bool support_weight = false;
   // With the support weight: the height [m] of a contact above the lowest contact of its foot
   // (along its normal) at which it counts as off the ground; its planned load counts in the
@@ -166,6 +166,10 @@ struct SupportContact {
   std::string frame;
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   bool surface = false;  // false: a point contact (force, 3 rows); true: a surface (force and moment, 6 rows)
+  // A surface's sole rectangle in the contact frame: half extents along its x and y axes [m] and
+  // its centre, on the plane z = center.z (the support weight's CoP margin).
+  double half_length = 0.0, half_width = 0.0;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
 };
 
 // Static part: resolved frame, joint masks, coefficients.
@@ -194,6 +198,7 @@ struct AdaptationModel {
   std::vector<int> contact_frame;    // [nc] model frame ids
   std::vector<int> contact_rows;     // [nc] 3 (point) or 6 (surface)
   int contact_dim = 0;               // sum of contact_rows
+  std::vector<SupportContact> contact_spec;  // [nc] as given (the surfaces' rectangles)
 };
 
 // Model quantities at one tick, computed once and used twice: as "current"
@@ -220,7 +225,9 @@ void evaluateSnapshot(const model::Model& model, const AdaptationModel& amodel, 
 struct PlannedContacts {
   const Eigen::Matrix3Xd* forces = nullptr;
   const Eigen::Matrix3Xd* points = nullptr;
-  const Eigen::Matrix3Xd* torques = nullptr;  // optional
+  const Eigen::Matrix3Xd* torques = nullptr;  // optional: couples about the points (surfaces)
+  // World orientation of each contact frame: the support weight of a surface contact needs it.
+  const std::vector<Eigen::Matrix3d>* rotations = nullptr;
 };
 
 // Moving average over a fixed window, allocation-free after construction.
@@ -328,6 +335,9 @@ void stiffnessTerms(const AdaptationModel& amodel, AdaptationData& adata, const 
 // f_n,l = max(normal_l . f_l, 0). 1 when every foot shares its load equally among
 // its contacts, 0 when every loaded foot has an unloaded contact (its CoP at an edge);
 // for a two-point line foot n min / sum = 1 - |CoP - middle| / (half length).
+// A surface contact is a foot of its own whose n min f_n is f_n times its CoP margin,
+// min(1 - |u - c_u| / half_length, 1 - |v - c_v| / half_width) clamped to [0, 1], with
+// (u, v) the planned CoP in the contact frame (contacts.torques and .rotations required).
 // With config.support_lift > 0 a contact's f_n,l in the min is scaled by
 // max(0, 1 - h_l / support_lift), h_l its height above the lowest contact of its foot
 // along normal_l, from contacts.points (then required).

@@ -69,6 +69,7 @@ struct ContactOutput {
   std::string frame;
   ContactType type = ContactType::Point;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   // application point, world [m]
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // contact frame orientation, world
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // planned force F_c*, world [N]
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // planned couple about `point` (surface only) [N m]
   double cap = 0.0;                                  // normal-force cap in use [N]
