@@ -1,7 +1,8 @@
 // Every example the command line shows (each command's `--help` footer) and
-// every example in docs/cli.md runs and exits 0, with short durations via
-// --set so the suite stays fast; every option a command's help lists is
-// described in that command's section of docs/cli.md.
+// every example in docs/cli.md runs and exits 0 in the order shown, with
+// short durations via --set so the suite stays fast, each writing its own
+// output folder and none removing what an earlier one wrote; every option a
+// command's help lists is described in that command's section of docs/cli.md.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -80,31 +81,80 @@ std::string slurp(const std::string& p) {
   return s.str();
 }
 
-// A short version of an example: runs end after a few ticks, outputs go to a
-// temporary folder; a run folder named `runs/...` (view, export) is the one
-// made by makeExampleRun in that folder.
-std::string shortened(std::string example, int i) {
-  const std::string cmd = example.substr(0, example.find(' '));
-  const fs::path out = kScratch.root() / std::to_string(i);
-  if (cmd == "run" || cmd == "compare" || cmd == "sweep" || cmd == "threshold")
-    return example + " --set duration=0.02 --out " + out.string() + (cmd == "run" ? " --quiet" : "");
-  if (cmd != "view" && cmd != "export") return example;
-  for (std::size_t p = 0; (p = example.find(" runs/", p)) != std::string::npos; p += 6)
-    example.replace(p + 1, 5, (kScratch.root() / "runs").string() + "/");
-  return example + " --out " + out.string() + (cmd == "view" ? ".html" : ".csv");
+// The value of `--NAME VALUE` or `--NAME=VALUE` in an example, "" if absent.
+std::string optionValue(const std::string& example, const std::string& name) {
+  std::stringstream words(example);
+  for (std::string w; words >> w;) {
+    if (w == name && (words >> w)) return w;
+    if (w.rfind(name + "=", 0) == 0) return w.substr(name.size() + 1);
+  }
+  return "";
 }
 
-// The run folder the view and export examples name, 2.5 s long (export's example reads 1-2 s).
-void makeExampleRun() {
-  const fs::path dir = kScratch.root() / "runs" / "draco2_hang-joint_pd";
-  const Proc p = pushbench("run scenarios/draco2_hang.yaml --controller joint_pd --set duration=2.5 --quiet --out " +
-                           dir.string());
-  ASSERT_EQ(p.status, 0) << p.out;
+// The folder an example writes (its --out, else the command's default,
+// docs/cli.md), "" for a command that writes none of its own.
+std::string outputFolder(const std::string& example) {
+  std::stringstream words(example);
+  std::string cmd, scenario;
+  words >> cmd >> scenario;
+  const std::string out = optionValue(example, "--out");
+  if (cmd == "run") {
+    if (!out.empty()) return out;
+    return "runs/" + fs::path(scenario).stem().string() + "-" + optionValue(example, "--controller");
+  }
+  if (cmd == "compare" || cmd == "sweep" || cmd == "threshold")
+    return out.empty() ? "runs/" + cmd + "-" + fs::path(scenario).stem().string() : out;
+  return "";
+}
+
+// Every file under `dir` (recursively, not following the links to the sources).
+std::set<std::string> filesUnder(const fs::path& dir) {
+  std::set<std::string> out;
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it)
+    if (it->is_regular_file() && !it->is_symlink()) out.insert(fs::relative(it->path(), dir).string());
+  return out;
+}
+
+// Runs `examples` as printed, one after the other, in a fresh folder that
+// links the sources' scenarios/ and robots/: short runs (--set duration=...;
+// a `run` lasts 2.5 s, as long as the export example reads), nothing else
+// changed. Each example writes its own output folder (a `--resume` one
+// extends an earlier sweep's), and no example removes a file an earlier one
+// wrote: the examples are safe to run in the order they are shown.
+void runInPrintedOrder(const std::vector<std::string>& examples, const std::string& name) {
+  const fs::path dir = kScratch.fresh(name);
+  fs::create_directories(dir);
+  for (const char* tree : {"scenarios", "robots"}) fs::create_directory_symlink(fs::path(kSrc) / tree, dir / tree);
+  std::set<std::string> before, folders;
+  for (const auto& example : examples) {
+    SCOPED_TRACE("pushbench " + example);
+    const std::string cmd = example.substr(0, example.find(' '));
+    std::string args = example;
+    if (cmd == "run") args += " --set duration=2.5 --quiet";
+    if (cmd == "compare" || cmd == "sweep" || cmd == "threshold") args += " --set duration=0.02";
+    const std::string folder = outputFolder(example);
+    if (!folder.empty()) {
+      const bool resumes = example.find(" --resume") != std::string::npos;
+      EXPECT_EQ(folders.count(folder), resumes ? 1u : 0u)
+          << (resumes ? "resumes no earlier sweep's folder " : "writes the output folder of an earlier example: ") << folder;
+      folders.insert(folder);
+    }
+    const fs::path out = dir / "output.txt";
+    const int status = std::system(("cd '" + dir.string() + "' && '" + kExe + "' " + args + " > output.txt 2>&1").c_str());
+    const std::string text = slurp(out.string());
+    fs::remove(out);
+    // A build without node has no viewer page; `view` says so (docs/cli.md "view").
+    if (cmd == "view" && text.find("the viewer page was not built") != std::string::npos) continue;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+    const std::set<std::string> after = filesUnder(dir);
+    for (const auto& f : before) EXPECT_TRUE(after.count(f)) << "removed " << f << ", written by an earlier example";
+    before = after;
+  }
 }
 
 }  // namespace
 
-TEST(CliExamples, HelpAndDocExamplesRun) {
+TEST(CliExamples, HelpExamplesRunInPrintedOrder) {
   std::vector<std::string> examples;
   for (const auto& c : kCommands) {
     const Proc h = pushbench(c + " --help");
@@ -113,17 +163,23 @@ TEST(CliExamples, HelpAndDocExamplesRun) {
     EXPECT_FALSE(ex.empty()) << c << " --help shows no example";
     examples.insert(examples.end(), ex.begin(), ex.end());
   }
+  runInPrintedOrder(examples, "help");
+}
+
+TEST(CliExamples, DocExamplesRunInPrintedOrder) {
   const auto doc = docExamples(slurp(kSrc + "/docs/cli.md"));
   EXPECT_GE(doc.size(), kCommands.size());
-  examples.insert(examples.end(), doc.begin(), doc.end());
-  makeExampleRun();
-  for (std::size_t i = 0; i < examples.size(); ++i) {
-    const std::string args = shortened(examples[i], static_cast<int>(i));
-    const Proc p = pushbench(args);
-    // A build without node has no viewer page; `view` says so (docs/cli.md "view").
-    if (args.rfind("view ", 0) == 0 && p.out.find("the viewer page was not built") != std::string::npos) continue;
-    EXPECT_EQ(p.status, 0) << "pushbench " << args << "\n" << p.out;
-  }
+  runInPrintedOrder(doc, "doc");
+}
+
+// The output folder the order check assigns each example.
+TEST(CliExamples, OutputFoldersOfExamples) {
+  EXPECT_EQ(outputFolder("run scenarios/draco2_hang.yaml --controller joint_pd --set duration=8"),
+            "runs/draco2_hang-joint_pd");
+  EXPECT_EQ(outputFolder("run scenarios/draco2_hang.yaml --controller=joint_pd"), "runs/draco2_hang-joint_pd");
+  EXPECT_EQ(outputFolder("compare scenarios/x.yaml --controller a --out runs/c"), "runs/c");
+  EXPECT_EQ(outputFolder("sweep scenarios/x.yaml --controller a"), "runs/sweep-x");
+  EXPECT_EQ(outputFolder("view runs/x --static"), "");
 }
 
 TEST(CliExamples, EveryOptionInHelpIsInTheDocs) {

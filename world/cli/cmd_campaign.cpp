@@ -109,10 +109,24 @@ int runCampaign(const CampaignArgs& a) {
 
 }  // namespace
 
+namespace {
+
+// CAMPAIGN is optional to the parser only for the Slurm tasks' hidden --task
+// form; the usage line shows what a user types.
+class CampaignUsage : public CLI::Formatter {
+ public:
+  std::string make_usage(const CLI::App*, std::string name) const override {
+    return "Usage: " + name + " CAMPAIGN [OPTIONS]\n";
+  }
+};
+
+}  // namespace
+
 void registerCampaign(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<CampaignArgs>();
   CLI::App* cmd = app.add_subcommand("campaign", "a robustness campaign: many runs over grid/random axes, resumable, local or Slurm");
-  cmd->add_option("CAMPAIGN", a->file, "campaign file (docs/campaigns.md)");
+  cmd->add_option("CAMPAIGN", a->file, "campaign file (docs/campaigns.md), required");
+  cmd->formatter(std::make_shared<CampaignUsage>());
   cmd->add_option("--executor", a->executor, "override executor.kind")->type_name("local|slurm");
   cmd->add_option("-j", a->jobs, "child runs at once (overrides executor.jobs)")->check(CLI::Range(1, 256));
   cmd->add_option("--out", a->out, "output folder (overrides out:)")->type_name("DIR");

@@ -2,6 +2,7 @@
 // PlotJuggler, spreadsheets and tools that do not read HDF5.
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "commands.hpp"
 #include "pushbench/host/csv_log.hpp"
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/format.hpp"
 #include "pushbench/host/log_reader.hpp"
 
 namespace fs = std::filesystem;
@@ -53,10 +55,18 @@ int exportRun(const ExportArgs& a) {
   std::vector<std::string> header;
   for (std::size_t c : cols) header.push_back(names[c]);
 
+  const std::vector<double>& time = log->column(0);
+  // A range that holds no tick of the log is a mistake, not an empty result: refused before anything is written.
+  if (std::none_of(time.begin(), time.end(), [&](double t) { return t >= a.from && t <= a.to; }))
+    throw UsageError("export: --from " + pb::host::formatNumber(a.from, "%g") + " --to " + pb::host::formatNumber(a.to, "%g") +
+                     ": no row of " + a.run + " in that range (its log covers " +
+                     (time.empty() ? std::string("no time at all")
+                                   : "[" + pb::host::formatNumber(time.front(), "%g") + ", " +
+                                         pb::host::formatNumber(time.back(), "%g") + "] s") +
+                     ")");
   const std::string out = a.out.empty() ? (fs::path(a.run) / "export.csv").string() : a.out;
   pb::host::CsvLog csv(out, header, false);
   std::vector<double> row(cols.size());
-  const std::vector<double>& time = log->column(0);
   long selected = 0, written = 0;
   for (std::size_t r = 0; r < log->rows(); ++r) {
     if (time[r] < a.from || time[r] > a.to) continue;
@@ -87,7 +97,10 @@ void registerExport(CLI::App& app, int& exit_code) {
   cmd->footer(
       "examples:\n"
       "  pushbench export runs/draco2_hang-joint_pd --csv\n"
-      "  pushbench export runs/draco2_hang-joint_pd --csv --every 10 --channels 'base.pos.*,q.*' --from 1 --to 2\n");
+      "  pushbench export runs/draco2_hang-joint_pd --csv --every 10 --channels 'base.pos.*,q.*' --from 1 --to 2 "
+      "--out runs/draco2_hang-joint_pd/q_1-2s.csv\n"
+      "\n"
+      "exit codes: 0 written, 2 bad input (no such run or log, a glob matching no channel, a time range with no row)");
   cmd->callback([a, &exit_code] { exit_code = exportRun(*a); });
 }
 

@@ -28,14 +28,16 @@ void printResult(const pb::host::RunResult& r) {
   using pb::host::formatOrNa;
   std::printf("%s with %s: %s at t=%s s%s%s\n", r.scenario.name.c_str(), r.controller_name.c_str(), r.outcome.c_str(),
               formatOrNa(r.end_time, "%.3f").c_str(), r.reason.empty() ? "" : ": ", r.reason.c_str());
-  std::printf("  controller tick: median %s us, p99 %s us, max %s us; real-time factor %s\n",
-              formatOrNa(r.tick_median_us).c_str(), formatOrNa(r.tick_p99_us).c_str(), formatOrNa(r.tick_max_us).c_str(),
-              formatOrNa(r.real_time_factor).c_str());
+  using pb::host::formatWithUnit;
+  std::printf("  controller tick: median %s, p99 %s, max %s; real-time factor %s\n",
+              formatWithUnit(r.tick_median_us, "us").c_str(), formatWithUnit(r.tick_p99_us, "us").c_str(),
+              formatWithUnit(r.tick_max_us, "us").c_str(), formatOrNa(r.real_time_factor).c_str());
   const auto& m = r.metrics;
-  std::printf("  metrics over [%s, %s] s%s: IAE %s m s, d_max %s m, peak deviation %s m, settling %s s, clamps %ld\n",
+  std::printf("  metrics over [%s, %s] s%s: IAE %s, d_max %s, peak deviation %s, settling %s, clamps %ld\n",
               formatOrNa(r.scenario.metrics.t0).c_str(), formatOrNa(r.scenario.metrics.t1).c_str(),
-              m.window_complete ? "" : " (window not completed)", formatOrNa(m.iae).c_str(), formatOrNa(m.d_max).c_str(),
-              formatOrNa(m.peak_deviation).c_str(), formatOrNa(m.settling_time).c_str(), r.clampsTotal());
+              m.window_complete ? "" : " (window not completed)", formatWithUnit(m.iae, "m s").c_str(),
+              formatWithUnit(m.d_max, "m").c_str(), formatWithUnit(m.peak_deviation, "m").c_str(),
+              formatWithUnit(m.settling_time, "s").c_str(), r.clampsTotal());
   const std::string log = pb::host::runLogFile(r.out_dir).string();
   std::printf("  log: %s  summary: %s/summary.json\n", log.empty() ? "none" : log.c_str(), r.out_dir.c_str());
 }
@@ -63,6 +65,11 @@ int run(const RunArgs& a) {
   installCrashReport(opt.out_dir);
   const pb::host::RunResult r = pb::host::runScenario(sc, opt);
   if (!a.quiet) printResult(r);
+  if (r.bad_config) {
+    // A configuration the plugin refused is bad input, like a bad scenario key: one line, exit 2.
+    std::fprintf(stderr, "%s\n", r.reason.c_str());
+    return kBadInput;
+  }
   if (r.outcome == pb::host::outcome::kFailed) std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
   return r.outcome == pb::host::outcome::kFailed ? kFailed : kOk;
 }
@@ -90,7 +97,7 @@ void registerRun(CLI::App& app, int& exit_code) {
   cmd->footer(
       "examples:\n"
       "  pushbench run scenarios/draco2_hang.yaml --controller joint_pd --set duration=8\n"
-      "  pushbench run scenarios/draco2_hang.yaml --controller joint_pd --set controller.kp.lKnee=300\n"
+      "  pushbench run scenarios/draco2_hang.yaml --controller joint_pd --set controller.kp.lKnee=300 --out runs/hang-stiff-knee\n"
       "  pushbench run scenarios/draco2_push_stand.yaml --controller wblc_fixed --set disturbances.0.force=[0,-15,0]\n"
       "\n"
       "exit codes: 0 completed or fell, 1 failed (controller error, exception, non-finite torque, write past tau,\n"

@@ -24,6 +24,7 @@ void printBest(const pb::host::SweepResult& s) {
     std::printf("%-16s %-*s%28s %14s\n", b.label.c_str(), at_width, b.at.c_str(), pb::host::formatOrNa(b.amplitude).c_str(),
                 runs.c_str());
   }
+  std::fputs(pb::host::configurationText(s.runs).c_str(), stdout);
   std::printf("written: %s/{sweep.md, sweep.csv}\n", s.out_dir.c_str());
 }
 
@@ -47,7 +48,7 @@ void registerSweep(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("sweep", "a grid of runs (--set KEY=V1,V2,...) in parallel child processes");
   addBatchOptions(*cmd, *o,
                   "KEY=V1,V2,... is a grid axis (commas inside [...], {...} or quotes do not split); a single value "
-                  "is a fixed override");
+                  "is a fixed override; LABEL:KEY=VALUE a fixed override of one controller's runs");
   cmd->add_flag("--resume", o->resume,
                 "keep the finished runs of an earlier sweep into DIR that ran the same (scenario, controller, "
                 "configuration); run only the others");
@@ -63,10 +64,11 @@ void registerSweep(CLI::App& app, int& exit_code) {
       "examples:\n"
       "  pushbench sweep scenarios/draco2_push_stand.yaml --set disturbances.0.force=[0,-10,0],[0,-14,0] "
       "--controller wblc_fixed --controller wblc_adaptive -j 2\n"
-      "  pushbench sweep scenarios/draco2_push_stand.yaml --set disturbances.0.force=[0,-10,0],[0,-14,0] "
-      "--controller wblc_fixed -j 2 --resume\n"
+      "  pushbench sweep scenarios/draco2_push_stand.yaml --set disturbances.0.force=[0,-10,0],[0,-14,0],[0,-18,0] "
+      "--controller wblc_fixed --controller wblc_adaptive -j 2 --resume\n"
       "\n"
-      "exit codes: 0 every run completed or fell, 1 a run failed or crashed, 2 bad input");
+      "exit codes: 0 every run completed or fell, 1 a run failed or crashed, 2 bad input (also a run's\n"
+      "configuration refused by its controller)");
   cmd->callback([o, &exit_code] {
     pb::host::BatchOptions opts = *o;
     pb::host::SweepResult s = pb::host::planSweep(opts);
@@ -82,7 +84,7 @@ void registerSweep(CLI::App& app, int& exit_code) {
     pb::host::runSweep(s, opts);
     pb::host::writeSweepReport(s);
     printBest(s);
-    exit_code = s.anyFailed() ? kFailed : kOk;
+    exit_code = pb::host::batchExitCode(s.runs);
   });
 }
 

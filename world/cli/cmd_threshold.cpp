@@ -41,6 +41,8 @@ struct ThresholdOptions {
 
 struct Search {
   std::string controller, label;
+  std::vector<std::string> sets;  // the shared --set, then the controller's own
+  std::string configuration;      // pb::host::configurationOf
   pb::host::ThresholdSearch search;
   std::vector<pb::host::ChildRun> runs;  // every run, in the order it was made
   std::vector<double> amplitudes;        // of runs[i]
@@ -80,16 +82,27 @@ std::string setOf(const ThresholdOptions& o, double amp) {
          "," + fmt(amp * o.direction[2] + 0.0, "%.10g") + "]";
 }
 
-// Bad input once, here: the scenario at both ends, every plugin.
-pb::host::Scenario checkInputs(const ThresholdOptions& o) {
+// Bad input once, here: the scenario at both ends for every controller, every
+// plugin; one search per controller.
+pb::host::Scenario checkInputs(const ThresholdOptions& o, std::vector<Search>& searches) {
   if (!(o.lo < o.hi)) throw UsageError("threshold: --min must be below --max");
-  const pb::host::Scenario sc = pb::host::loadScenario(o.scenario, o.sets);
-  for (double amp : {o.lo, o.hi}) {
-    auto s = o.sets;
-    s.push_back(setOf(o, amp));
-    pb::host::loadScenario(o.scenario, s);
+  const pb::host::ControllerEntries ce = pb::host::controllerEntries(o.controllers, o.sets);
+  const pb::host::Scenario sc = pb::host::loadScenario(o.scenario, ce.shared);
+  for (const auto& e : ce.entries) {
+    Search s{e.plugin, e.label, ce.shared, "", pb::host::ThresholdSearch(o.lo, o.hi, o.tol), {}, {}};
+    s.sets.insert(s.sets.end(), e.sets.begin(), e.sets.end());
+    for (const auto& set : e.sets)
+      if (set.substr(0, set.find('=')) == o.along)
+        throw UsageError("--set " + e.label + ":" + o.along + ": the --along key is searched; a controller's own --set may not fix it");
+    const std::string name = pb::host::Plugin::load(pb::host::resolveController(e.plugin))->name();
+    for (double amp : {o.lo, o.hi}) {
+      auto sets = s.sets;
+      sets.push_back(setOf(o, amp));
+      pb::host::loadScenario(o.scenario, sets);
+    }
+    s.configuration = pb::host::configurationOf(pb::host::loadScenario(o.scenario, s.sets), name, s.sets);
+    searches.push_back(std::move(s));
   }
-  for (const auto& c : o.controllers) pb::host::Plugin::load(pb::host::resolveController(c));
   return sc;
 }
 
@@ -110,7 +123,8 @@ std::vector<pb::host::ChildRun> nextBatch(std::vector<Search>& searches, const T
       pb::host::ChildRun r;
       r.controller = s->controller;
       r.label = s->label;
-      r.sets = o.sets;
+      r.sets = s->sets;
+      r.configuration = s->configuration;
       r.sets.push_back(setOf(o, amp));
       r.dir = (dir / s->label / ("a" + fmt(amp, "%.4f"))).string();
       batch.push_back(r);
@@ -241,7 +255,9 @@ void writeReport(const std::vector<Search>& searches, const ThresholdOptions& o,
       all.push_back(s.runs[i]);
       rows.push_back(s.label + " " + fmt(s.amplitudes[i]));
     }
-  md += "\n" + pb::host::walkingMarkdown(all, rows);
+  std::fputs(pb::host::configurationText(all).c_str(), stdout);
+  md += "\n" + pb::host::configurationMarkdown(all);
+  md += pb::host::walkingMarkdown(all, rows);
   std::ofstream(dir / "threshold.md") << md;
   std::ofstream(dir / "threshold.csv") << csv;
   std::printf("written: %s/{threshold.md, threshold.csv}\n", dir.string().c_str());
@@ -249,18 +265,16 @@ void writeReport(const std::vector<Search>& searches, const ThresholdOptions& o,
 
 int runThreshold(ThresholdOptions& o) {
   if (!o.direction_text.empty()) o.direction = unitDirection(o.direction_text);
-  const pb::host::Scenario sc = checkInputs(o);
+  std::vector<Search> searches;
+  const pb::host::Scenario sc = checkInputs(o, searches);
   const fs::path dir = o.out.empty() ? fs::path("runs") / ("threshold-" + sc.name) : fs::path(o.out);
   pb::host::prepareOutputFolder(dir.string(), "threshold", pb::host::newRunId(), false);
-
-  std::vector<Search> searches;
-  const std::vector<std::string> labels = pb::host::controllerLabels(o.controllers);
-  for (std::size_t i = 0; i < o.controllers.size(); ++i)
-    searches.push_back({o.controllers[i], labels[i], pb::host::ThresholdSearch(o.lo, o.hi, o.tol), {}, {}});
   std::fprintf(stderr, "threshold: %s along %s in (%s, %s], tol %s, %zu controller(s), %d at once\n", sc.name.c_str(),
                o.along.c_str(), fmt(o.lo).c_str(), fmt(o.hi).c_str(), fmt(o.tol).c_str(), searches.size(), o.parallel);
   const bool any_failed = runSearches(searches, o, dir);
   writeReport(searches, o, sc.name, dir);
+  for (const Search& s : searches)
+    if (pb::host::batchExitCode(s.runs) == kBadInput) return kBadInput;
   return any_failed ? kFailed : kOk;
 }
 
@@ -284,7 +298,8 @@ void registerThreshold(CLI::App& app, int& exit_code) {
                   "walking.completed: the walk reached its final stance within the walking tolerances)")
       ->type_name("completed|walk")
       ->check(CLI::IsMember({"completed", "walk"}).description(""));
-  addSetOption(*cmd, o->sets, "override a scenario key for every run (as in `run`)");
+  addSetOption(*cmd, o->sets,
+               "override a scenario key for every run (as in `run`); LABEL:KEY=VALUE for one controller's runs only");
   cmd->add_option("--out", o->out, "output folder (default runs/threshold-<scenario>/)")->type_name("DIR");
   cmd->add_option("-j", o->parallel,
                   "runs at once: the controllers' searches share the slots, and one search with spare slots tries "
@@ -304,7 +319,8 @@ void registerThreshold(CLI::App& app, int& exit_code) {
       "examples:\n"
       "  pushbench threshold scenarios/draco2_hang.yaml --controller joint_pd --along harness.stiffness --max 2000 --tol 1000\n"
       "\n"
-      "exit codes: 0 every search ended, 1 a run failed or crashed (the search stops), 2 bad input");
+      "exit codes: 0 every search ended, 1 a run failed or crashed (the search stops), 2 bad input (also a\n"
+      "run's configuration refused by its controller)");
   cmd->callback([o, &exit_code] { exit_code = runThreshold(*o); });
 }
 

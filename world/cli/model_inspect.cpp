@@ -46,6 +46,16 @@ std::string num(double x) {
   return buf;
 }
 
+// For reading: the fewest digits that give back the same double (36.21, not 36.210000000000001).
+std::string shortest(double x) {
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x || !std::isfinite(x)) break;
+  }
+  return buf;
+}
+
 std::string str(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -91,8 +101,9 @@ int run(const ModelInspectArgs& a) {
               << "  nq " << m.nq << ", nv " << m.nv << ", actuated joints " << m.nj << ", bodies "
               << m.body_names.size() << ", frames " << m.frames.size() << "\n"
               << "  floating base: " << m.body_names[0] << "\n"
-              << "  total mass " << num(m.total_mass) << " kg\n"
-              << "  CoM (world) " << num(d.com.x()) << " " << num(d.com.y()) << " " << num(d.com.z()) << " m\n"
+              << "  total mass " << shortest(m.total_mass) << " kg\n"
+              << "  CoM (world) " << shortest(d.com.x()) << " " << shortest(d.com.y())
+              << " " << shortest(d.com.z()) << " m\n"
               << "  joint order (v index: name [lower, upper]):\n";
     for (int j = 0; j < m.nj; ++j)
       std::cout << "    " << 6 + j << ": " << m.joint_names[j] << " [" << m.lower[j] << ", " << m.upper[j] << "]\n";

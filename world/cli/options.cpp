@@ -13,9 +13,10 @@ void addSetOption(CLI::App& cmd, std::vector<std::string>& sets, const std::stri
 
 void addControllerOption(CLI::App& cmd, std::vector<std::string>& controllers, bool many) {
   cmd.add_option("--controller", controllers,
-                 many ? "controller plugin, once per controller: a name (see `pushbench list`) or a .so path"
+                 many ? "controller plugin, once per controller: a name (see `pushbench list`) or a .so path; "
+                        "@LABEL names it (table row, folder, --set LABEL:KEY=VALUE), so one plugin can appear twice"
                       : "controller plugin: a name (see `pushbench list`) or a .so path")
-      ->type_name("NAME|PATH")
+      ->type_name(many ? "PLUGIN[@LABEL]" : "NAME|PATH")
       ->required()
       ->expected(1)
       ->multi_option_policy(many ? CLI::MultiOptionPolicy::TakeAll : CLI::MultiOptionPolicy::Throw);

@@ -71,8 +71,9 @@ void collect(ChildRun& run, const ChildJob& job) {
     run.result.reason = "killed by " + signalName(WTERMSIG(status)) + (when.empty() ? "" : " " + when + " s");
     run.result.end_time = when.empty() ? NAN : std::strtod(line.c_str() + at + 6, nullptr);
     if (why.empty()) writeRunRecord((dir / "summary.json").string(), run.result);
-  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 2 && run.result.reason.find("did not finish") != std::string::npos) {
-    run.result.reason = line;
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+    run.bad_input = true;
+    if (run.result.reason.find("did not finish") != std::string::npos) run.result.reason = line;
   }
   if (!why.empty() && !run.identity.empty()) writeRunRecord((dir / "summary.json").string(), run.result);
 }
@@ -116,13 +117,10 @@ std::string controllerLabel(const std::string& controller) {
   return s.empty() ? "controller" : s;
 }
 
-namespace {
-
-}  // namespace
-
-std::vector<std::string> controllerLabels(const std::vector<std::string>& controllers) {
+std::vector<std::string> controllerLabels(const std::vector<std::string>& controllers,
+                                          const std::set<std::string>& reserved) {
   std::vector<std::string> out;
-  std::set<std::string> taken;
+  std::set<std::string> taken = reserved;
   for (const auto& c : controllers) {
     const std::string base = controllerLabel(c);
     std::string s = base;
@@ -136,12 +134,97 @@ std::vector<std::string> controllerLabels(const std::vector<std::string>& contro
 
 namespace {
 
-// The plugins' own names (which pick their configuration out of the scenario).
-std::vector<std::string> checkControllers(const BatchOptions& o) {
-  if (o.controllers.empty()) throw UsageError("missing --controller");
-  std::vector<std::string> names;
-  for (const auto& ctrl : o.controllers) names.push_back(Plugin::load(resolveController(ctrl))->name());
-  return names;
+// "wblc_adaptive@inv" -> {"wblc_adaptive", "inv"}; no '@', or a '/' after the
+// last one (a path), -> {arg, ""}.
+std::pair<std::string, std::string> splitLabel(const std::string& arg) {
+  const std::size_t at = arg.rfind('@');
+  if (at == std::string::npos || arg.find('/', at) != std::string::npos) return {arg, ""};
+  const std::string plugin = arg.substr(0, at), label = arg.substr(at + 1);
+  if (plugin.empty()) throw UsageError("--controller " + arg + ": expected PLUGIN@LABEL, no plugin before '@'");
+  if (label.empty() || controllerLabel(label) != label)
+    throw UsageError("--controller " + arg + ": a label must be letters, digits, '_' and '-', got '" + label + "'");
+  return {plugin, label};
+}
+
+bool isControllerKey(const std::string& set) {
+  return set.rfind("controller.", 0) == 0 || set.rfind("controller=", 0) == 0 || set.rfind("controller_config", 0) == 0;
+}
+
+}  // namespace
+
+ControllerEntries controllerEntries(const std::vector<std::string>& controllers, const std::vector<std::string>& sets) {
+  if (controllers.empty()) throw UsageError("missing --controller");
+  ControllerEntries out;
+  std::set<std::string> explicit_labels;
+  std::vector<std::string> unlabelled;
+  for (const auto& arg : controllers) {
+    auto [plugin, label] = splitLabel(arg);
+    if (!label.empty() && !explicit_labels.insert(label).second)
+      throw UsageError("--controller " + arg + ": label '" + label + "' given twice");
+    if (label.empty()) unlabelled.push_back(plugin);
+    out.entries.push_back({plugin, label, {}});
+  }
+  const std::vector<std::string> generated = controllerLabels(unlabelled, explicit_labels);
+  std::size_t next = 0;
+  for (auto& e : out.entries)
+    if (e.label.empty()) e.label = generated[next++];
+  for (const auto& set : sets) {
+    const std::string key = set.substr(0, set.find('='));
+    const std::size_t colon = key.find(':');
+    if (colon == std::string::npos) {
+      out.shared.push_back(set);
+      continue;
+    }
+    const std::string label = set.substr(0, colon);
+    auto it = std::find_if(out.entries.begin(), out.entries.end(), [&](const ControllerEntry& e) { return e.label == label; });
+    if (it == out.entries.end()) {
+      std::string labels;
+      for (const auto& e : out.entries) labels += (labels.empty() ? "" : ", ") + e.label;
+      throw UsageError("--set " + key + ": no controller is labelled '" + label + "' (labels: " + labels +
+                       "; name one with --controller PLUGIN@LABEL)");
+    }
+    if (colon + 1 == set.size() || set[colon + 1] == '=') throw UsageError("--set " + set + ": expected LABEL:KEY=VALUE");
+    it->sets.push_back(set.substr(colon + 1));
+  }
+  return out;
+}
+
+std::string configurationOf(const Scenario& sc, const std::string& plugin_name, const std::vector<std::string>& sets) {
+  const ControllerConfig& config = sc.configFor(plugin_name);
+  std::string file = "scenario `controller:` only";
+  if (!config.path.empty()) {
+    std::error_code ec;
+    const fs::path rel = fs::path(config.path).lexically_relative(fs::current_path(ec));
+    const bool below = !ec && !rel.empty() && *rel.begin() != "..";
+    file = below ? rel.string() : config.path;
+  }
+  for (const auto& set : sets)
+    if (isControllerKey(set)) file += " + " + set;
+  return file;
+}
+
+namespace {
+
+// Each controller's entry, the scenario with its --set, and its plugin's own
+// name (which picks its configuration out of the scenario), checked once
+// before any child starts.
+struct CheckedController {
+  ControllerEntry entry;
+  std::vector<std::string> sets;  // shared, then its own
+  std::string plugin_name;
+  std::string configuration;
+};
+
+std::vector<CheckedController> checkControllers(const ControllerEntries& ce, const std::vector<std::string>& shared,
+                                                const std::string& scenario) {
+  std::vector<CheckedController> out;
+  for (const auto& e : ce.entries) {
+    CheckedController c{e, shared, Plugin::load(resolveController(e.plugin))->name(), ""};
+    c.sets.insert(c.sets.end(), e.sets.begin(), e.sets.end());
+    c.configuration = configurationOf(loadScenario(scenario, c.sets), c.plugin_name, c.sets);
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 // The --set list split into fixed overrides and swept axes.
@@ -175,6 +258,21 @@ SweepAxes sweepAxes(const std::vector<std::string>& sets) {
   }
   if (a.keys.empty()) throw UsageError("sweep: no --set KEY=V1,V2,... with more than one value");
   return a;
+}
+
+// A controller's own --set may neither sweep (the grid is every controller's)
+// nor fix a swept key (its runs would take that value while the table showed
+// the swept one).
+void refuseControllerAxes(const ControllerEntries& ce, const SweepAxes& a) {
+  for (const auto& e : ce.entries)
+    for (const auto& set : e.sets) {
+      const std::string key = set.substr(0, set.find('='));
+      if (std::find(a.keys.begin(), a.keys.end(), key) != a.keys.end())
+        throw UsageError("--set " + e.label + ":" + key + ": " + key + " is swept; a controller's own --set may not fix it");
+      if (splitValues(set.substr(set.find('=') + 1)).size() > 1)
+        throw UsageError("--set " + e.label + ":" + key + ": a controller's own --set takes one value (a grid axis "
+                         "is every controller's: give it without the label)");
+    }
 }
 
 std::vector<std::vector<std::size_t>> gridOf(const std::vector<std::vector<std::string>>& values) {
@@ -319,23 +417,29 @@ std::vector<std::string> splitValues(const std::string& list) {
   return out;
 }
 
+int batchExitCode(const std::vector<ChildRun>& runs) {
+  if (std::any_of(runs.begin(), runs.end(), [](const ChildRun& r) { return r.bad_input; })) return 2;
+  return anyFailedRun(runs) ? 1 : 0;
+}
+
 bool CompareResult::anyFailed() const { return anyFailedRun(runs); }
 bool SweepResult::anyFailed() const { return anyFailedRun(runs); }
 
 CompareResult compare(const BatchOptions& o) {
   CompareResult c;
   // Validated once here: bad input is reported once, not per child.
-  c.scenario = loadScenario(o.scenario, o.sets);
-  (void)checkControllers(o);
+  const ControllerEntries ce = controllerEntries(o.controllers, o.sets);
+  c.scenario = loadScenario(o.scenario, ce.shared);
+  const std::vector<CheckedController> checked = checkControllers(ce, ce.shared, o.scenario);
   c.out_dir = o.out_dir.empty() ? (fs::path("runs") / ("compare-" + c.scenario.name)).string() : o.out_dir;
   prepareOutputFolder(c.out_dir, "compare", newRunId(), o.force);
-  const auto names = controllerLabels(o.controllers);
-  for (std::size_t i = 0; i < o.controllers.size(); ++i) {
+  for (const auto& ctrl : checked) {
     ChildRun run;
-    run.label = names[i];
-    run.controller = o.controllers[i];
-    run.sets = o.sets;
-    run.dir = (fs::path(c.out_dir) / names[i]).string();
+    run.label = ctrl.entry.label;
+    run.controller = ctrl.entry.plugin;
+    run.sets = ctrl.sets;
+    run.configuration = ctrl.configuration;
+    run.dir = (fs::path(c.out_dir) / run.label).string();
     c.runs.push_back(std::move(run));
   }
   runChildRuns(c.runs, o);
@@ -362,30 +466,33 @@ void reuseFinished(ChildRun& run) {
 
 SweepResult planSweep(const BatchOptions& o) {
   SweepResult s;
-  const SweepAxes axes = sweepAxes(o.sets);
+  const ControllerEntries ce = controllerEntries(o.controllers, o.sets);
+  const SweepAxes axes = sweepAxes(ce.shared);
+  refuseControllerAxes(ce, axes);
   s.keys = axes.keys;
   s.values = axes.values;
   s.grid = gridOf(s.values);
   s.scenario = loadScenario(o.scenario, axes.fixed);
-  std::vector<Scenario> effective;
-  for (const auto& point : s.grid) effective.push_back(loadScenario(o.scenario, pointSets(s, axes, point)));
-  const std::vector<std::string> plugin_names = checkControllers(o);
+  const std::vector<CheckedController> checked = checkControllers(ce, axes.fixed, o.scenario);
   s.out_dir = o.out_dir.empty() ? (fs::path("runs") / ("sweep-" + s.scenario.name)).string() : o.out_dir;
   const std::string id = newRunId();
   const bool resumed = o.resume && keepOutputFolder(s.out_dir, "sweep", id);
   if (!resumed) prepareOutputFolder(s.out_dir, "sweep", id, o.force);
   for (const auto& point : s.grid) s.amplitude.push_back(amplitudeOf(s.values[0][point[0]]));
   s.point_name = sweepPointNames(s.keys, s.values, s.grid);
-  const auto names = controllerLabels(o.controllers);
   std::set<std::string> dirs;
-  for (std::size_t c = 0; c < o.controllers.size(); ++c)
+  for (const auto& ctrl : checked)
     for (std::size_t p = 0; p < s.grid.size(); ++p) {
       ChildRun run;
-      run.label = names[c];
-      run.controller = o.controllers[c];
-      run.sets = pointSets(s, axes, s.grid[p]);
-      run.dir = (fs::path(s.out_dir) / names[c] / s.point_name[p]).string();
-      run.identity = runIdentity(effective[p], o.controllers[c], plugin_names[c]);
+      run.label = ctrl.entry.label;
+      run.controller = ctrl.entry.plugin;
+      // Its own --set before the swept values, so that the last values of `sets` are the point's (printProgress).
+      run.sets = ctrl.sets;
+      const std::vector<std::string> point = pointSets(s, axes, s.grid[p]);
+      run.sets.insert(run.sets.end(), point.begin() + static_cast<long>(axes.fixed.size()), point.end());
+      run.configuration = ctrl.configuration;
+      run.dir = (fs::path(s.out_dir) / run.label / s.point_name[p]).string();
+      run.identity = runIdentity(loadScenario(o.scenario, run.sets), run.controller, ctrl.plugin_name);
       if (resumed) reuseFinished(run);
       s.reused += run.reused;
       dirs.insert(run.dir);

@@ -13,6 +13,10 @@ std::string formatNumber(double v, const char* spec) {
 
 std::string formatOrNa(double v, const char* spec) { return std::isfinite(v) ? formatNumber(v, spec) : "n/a"; }
 
+std::string formatWithUnit(double v, const std::string& unit, const char* spec) {
+  return std::isfinite(v) ? formatNumber(v, spec) + " " + unit : "n/a";
+}
+
 std::pair<std::string, std::string> formatDistinct(double a, double b) {
   for (const char* spec : {"%.3f", "%.4f", "%.5f", "%.6f"}) {
     std::pair<std::string, std::string> s{formatNumber(a, spec), formatNumber(b, spec)};

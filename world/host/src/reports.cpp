@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -40,17 +41,17 @@ std::string compareMarkdown(const CompareResult& c) {
           na(r.metrics.com_error_rms) + " | " + na(r.tick_median_us) + " | " + na(r.tick_p99_us) + " | " +
           std::to_string(r.clampsTotal()) + " | " + r.reason + " |\n";
   }
-  return md + "\n";
+  return md + "\n" + configurationMarkdown(c.runs);
 }
 
 std::string compareCsv(const CompareResult& c) {
-  std::string csv = "controller,outcome,end_time,iae,d_max_com,peak_com_deviation,settling_time,com_error_rms,tick_median_us,tick_p99_us,clamps,reason\n";
+  std::string csv = "controller,outcome,end_time,iae,d_max_com,peak_com_deviation,settling_time,com_error_rms,tick_median_us,tick_p99_us,clamps,reason,configuration\n";
   for (const auto& run : c.runs) {
     const RunResult& r = run.result;
     csv += csvCell(run.label) + "," + r.outcome + "," + exact(r.end_time) + "," + exact(r.metrics.iae) + "," +
            exact(r.metrics.d_max) + "," + exact(r.metrics.peak_deviation) + "," + exact(r.metrics.settling_time) + "," +
            exact(r.metrics.com_error_rms) + "," + exact(r.tick_median_us) + "," + exact(r.tick_p99_us) + "," +
-           std::to_string(r.clampsTotal()) + "," + csvCell(r.reason) + "\n";
+           std::to_string(r.clampsTotal()) + "," + csvCell(r.reason) + "," + csvCell(run.configuration) + "\n";
   }
   return csv;
 }
@@ -182,7 +183,8 @@ std::string sweepMarkdown(const SweepResult& s) {
   for (const auto& b : s.best)
     md += "| " + b.label + " |" + (per_axis ? " `" + b.at + "` |" : "") + " " + na(b.amplitude) + " | " +
           std::to_string(b.completed) + "/" + std::to_string(b.run_of.size()) + " |\n";
-  md += "\n| controller | run |";
+  md += "\n" + configurationMarkdown(s.runs);
+  md += "| controller | run |";
   for (const auto& k : s.keys) md += " " + k + " |";
   md += " outcome | end [s] | IAE [m s] | d_max [m] | settling [s] | reason |\n|---|---|";
   for (std::size_t k = 0; k < s.keys.size(); ++k) md += "---|";
@@ -229,6 +231,35 @@ std::string sweepPlots(const SweepResult& s) {
 }
 
 }  // namespace
+
+namespace {
+
+// The runs' controllers, one per label, in the order they first appear.
+std::vector<const ChildRun*> firstRunPerLabel(const std::vector<ChildRun>& runs) {
+  std::vector<const ChildRun*> out;
+  for (const auto& r : runs)
+    if (std::none_of(out.begin(), out.end(), [&](const ChildRun* o) { return o->label == r.label; })) out.push_back(&r);
+  return out;
+}
+
+}  // namespace
+
+std::string configurationMarkdown(const std::vector<ChildRun>& runs) {
+  std::string md = "Configuration of each controller:\n\n| controller | plugin | configuration |\n|---|---|---|\n";
+  for (const ChildRun* r : firstRunPerLabel(runs))
+    md += "| " + r->label + " | " + r->controller + " | " + r->configuration + " |\n";
+  return md + "\n";
+}
+
+std::string configurationText(const std::vector<ChildRun>& runs) {
+  std::string text = "configuration:\n";
+  for (const ChildRun* r : firstRunPerLabel(runs)) {
+    char line[64];
+    std::snprintf(line, sizeof line, "  %-16s ", r->label.c_str());
+    text += line + r->controller + ": " + r->configuration + "\n";
+  }
+  return text;
+}
 
 std::string csvCell(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

@@ -616,7 +616,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     try {
       throw;
     } catch (const PluginError& e) {
-      reason = sc.attributeConfigError(config, e.what());
+      reason = sc.attributeConfigError(config, e.what(), &r.bad_config);
     } catch (...) {
       reason = thrownBy("controller create");
     }

@@ -56,17 +56,44 @@ const ControllerConfig& Scenario::configFor(const std::string& controller_name) 
   return it != controller_configs.end() ? it->second : controller_configs.at("default");
 }
 
-std::string Scenario::attributeConfigError(const ControllerConfig& config, const std::string& message) const {
-  const std::string prefix = config.path + ": ";
-  const std::size_t at = config.path.empty() ? std::string::npos : message.find(prefix);
-  if (at == std::string::npos) return message;
-  const std::string rest = message.substr(at + prefix.size());
-  for (const auto& key : controller_overrides) {
-    const bool match = rest.rfind(key, 0) == 0 && (rest.size() == key.size() || rest[key.size()] == ':' ||
-                                                   rest[key.size()] == '.' || rest[key.size()] == '[');
-    if (match) return message.substr(0, at) + file + ": --set controller." + rest;
+namespace {
+
+// "KEY: problem" -> the origin of KEY (or of the nearest map above it) with
+// the rest of KEY, then ": problem"; "" if no part of KEY has an origin.
+std::string attributed(const std::map<std::string, std::string>& origins, const std::string& rest) {
+  const std::size_t colon = rest.find(": ");
+  const std::string key = rest.substr(0, colon);
+  for (std::string prefix = key;;) {
+    if (auto it = origins.find(prefix); it != origins.end())
+      return it->second + key.substr(prefix.size()) + (colon == std::string::npos ? "" : rest.substr(colon));
+    const std::size_t cut = prefix.find_last_of(".[");
+    if (cut == std::string::npos) return "";
+    prefix.resize(cut);
   }
-  return message;
+}
+
+}  // namespace
+
+std::string Scenario::attributeConfigError(const ControllerConfig& config, const std::string& message,
+                                           bool* bad_config) const {
+  if (bad_config) *bad_config = false;
+  // Where the plugin's own text starts: after the file it names, or without a file after its
+  // host's "create failed: " and the name it gives its configuration ("joint_pd config: ").
+  std::size_t at = std::string::npos, rest_at = 0;
+  if (!config.path.empty()) {
+    at = message.find(config.path + ": ");
+    rest_at = at + config.path.size() + 2;
+  } else if (const std::size_t cf = message.find("create failed: "); cf != std::string::npos) {
+    const std::size_t name_end = message.find(": ", cf + 15);
+    if (name_end != std::string::npos && message.compare(name_end - 7, 7, " config") == 0) {
+      at = cf + 15;
+      rest_at = name_end + 2;
+    }
+  }
+  if (at == std::string::npos) return message;
+  if (bad_config) *bad_config = true;
+  const std::string place = attributed(config.origins, message.substr(rest_at));
+  return place.empty() ? message : message.substr(0, at) + place;
 }
 
 namespace {
@@ -150,8 +177,6 @@ Scenario parseScenario(const std::string& text, const std::string& file, const s
     Scenario s = parseDocument(doc, pb::config::Source(file, overridden), base_dir);
     s.file = file;
     s.name = fs::path(file).stem().string();
-    for (const auto& key : overridden)
-      if (key.rfind("controller.", 0) == 0) s.controller_overrides.push_back(key.substr(11));
     return s;
   } catch (const pb::config::ConfigError& e) {
     throw ScenarioError(e.what());

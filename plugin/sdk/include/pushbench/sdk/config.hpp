@@ -20,6 +20,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -97,9 +98,20 @@ class Source {
     return false;
   }
 
+  // The --set key that made the map at `path` ("" if none): a node without a
+  // position on the way to an overridden key was created by that --set
+  // (`--set physic.friction=1` makes `physic`), not read from the file.
+  std::string createdBy(const YAML::Node& node, const std::string& path) const {
+    if (path.empty() || (node.IsDefined() && !node.Mark().is_null())) return "";
+    for (const auto& o : overridden_)
+      if (o.rfind(path + ".", 0) == 0) return o;
+    return "";
+  }
+
   std::string where(const YAML::Node& node, const std::string& path) const {
     const std::string key = path.empty() ? std::string("(top level)") : path;
     if (fromOverride(path)) return file_ + ": --set " + key;
+    if (const std::string set = createdBy(node, path); !set.empty()) return file_ + ": --set " + set;
     if (lines_ && node.IsDefined() && !node.Mark().is_null())
       return file_ + ":" + std::to_string(node.Mark().line + 1) + ": " + key;
     return file_ + ": " + key;
@@ -395,7 +407,14 @@ inline std::string applySet(YAML::Node& root, const std::string& spec, const Sou
         cur[part] = value;
         return key;
       }
-      if (!cur[part].IsDefined() || cur[part].IsNull()) cur[part] = YAML::Node(YAML::NodeType::Map);
+      if (!cur[part].IsDefined() || cur[part].IsNull()) {
+        // A missing map is made; a missing list is not (its element would become a map key "0").
+        const std::string& next_part = parts[i + 1];
+        if (next_part.find_first_not_of("0123456789") == std::string::npos)
+          src.failFile("--set " + key + ": there is no list '" + joinKey(walked, part) + "' (so no element " + next_part +
+                       "); set the whole list, e.g. --set " + joinKey(walked, part) + "=[...]");
+        cur[part] = YAML::Node(YAML::NodeType::Map);
+      }
       next.reset(cur[part]);
     } else {
       src.failFile("--set " + key + ": '" + walked + "' is " + describe(cur) + ", not a map or list");
@@ -425,22 +444,74 @@ inline std::string readFile(const std::string& path) {
   return text;
 }
 
+// Where each key of a composed configuration came from: dotted key -> the
+// place a message about it names, "FILE:LINE: key" or "FILE: --set key"
+// (Source::where), with the key as its reader would write it.
+using Origins = std::map<std::string, std::string>;
+
+// Records the place of every key and list element of `node` (the document at
+// `path` of `src`) under `prefix` + its dotted path; what a later layer
+// replaces is re-recorded (a map merges, anything else replaces the subtree).
+inline void recordOrigins(const YAML::Node& node, const std::string& path, const std::string& key_prefix,
+                          const Source& src, Origins& out) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  for (std::size_t i = 0; node.IsSequence() && i < node.size(); ++i) {
+    const std::string p = joinKey(path, std::to_string(i));
+    out[p] = src.where(node[i], joinKey(key_prefix, p));
+    recordOrigins(node[i], p, key_prefix, src, out);
+  }
+  for (const auto& kv : node) {
+    if (!node.IsMap() || !kv.first.IsScalar()) continue;
+    const std::string p = joinKey(path, kv.first.Scalar());
+    if (!kv.second.IsMap())
+      for (auto it = out.lower_bound(p + "."); it != out.end() && it->first.rfind(p + ".", 0) == 0;) it = out.erase(it);
+    out[p] = src.where(kv.first, joinKey(key_prefix, p));
+    recordOrigins(kv.second, p, key_prefix, src, out);
+  }
+}
+
+// How many files a chain of `base:` may hold below the file named.
+constexpr int kMaxBaseDepth = 8;
+
 // A configuration file as one document: when its top level has `base: FILE`
-// (relative to the file), that file's document with this one deep-merged over
-// it, without the `base` key. One level: a base may not name a base.
-inline YAML::Node loadComposed(const std::string& path) {
-  YAML::Node doc = parse(readFile(path), path);
-  if (!doc.IsMap() || !doc["base"].IsDefined()) return doc;
-  const Source src(path);
-  const Value base_key = Value(doc, "", src)["base"];
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  const std::string base_path = resolvePath(dir.empty() ? "." : dir, base_key.name());
-  std::string base_text, problem;
-  if (!pb::sdk::readInputFile(base_path, base_text, problem)) base_key.fail("cannot read '" + base_path + "': " + problem);
-  const YAML::Node base = parse(base_text, base_path);
-  if (base.IsMap() && base["base"].IsDefined()) Source(base_path).fail(base["base"], "base", "a base may not name another base");
-  doc.remove("base");
-  return merge(base, doc);
+// (relative to the file), that file's document (itself composed the same way)
+// with this one deep-merged over it, without the `base` key. A chain is at
+// most kMaxBaseDepth bases deep; a file that is its own base, directly or
+// further down, is refused. `origins`, when given, receives the place of every
+// key of the result (the file that set it last).
+inline YAML::Node loadComposed(const std::string& path, Origins* origins = nullptr) {
+  std::vector<std::pair<std::string, YAML::Node>> chain;  // the file, its base, its base's base, ...
+  std::vector<std::string> seen;                            // their canonical paths
+  std::string file = path, text = readFile(path);
+  for (;;) {
+    YAML::Node doc = parse(text, file);
+    std::error_code ec;
+    const std::filesystem::path canon = std::filesystem::weakly_canonical(file, ec);
+    seen.push_back(ec ? file : canon.string());
+    chain.emplace_back(file, doc);
+    if (!doc.IsMap() || !doc["base"].IsDefined()) break;
+    const Source src(file);
+    const Value base_key = Value(doc, "", src)["base"];
+    const std::string dir = std::filesystem::path(file).parent_path().string();
+    const std::string base_path = resolvePath(dir.empty() ? "." : dir, base_key.name());
+    const std::filesystem::path base_canon = std::filesystem::weakly_canonical(base_path, ec);
+    const std::string base_id = ec ? base_path : base_canon.string();
+    for (const auto& s : seen)
+      if (s == base_id) base_key.fail("'" + base_path + "' is already in this chain of bases (a cycle)");
+    if (static_cast<int>(chain.size()) > kMaxBaseDepth)
+      base_key.fail("more than " + std::to_string(kMaxBaseDepth) + " bases in a chain (" + path + " and below)");
+    std::string problem;
+    if (!pb::sdk::readInputFile(base_path, text, problem)) base_key.fail("cannot read '" + base_path + "': " + problem);
+    file = base_path;
+  }
+  YAML::Node out;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    YAML::Node doc = it->second;
+    if (doc.IsMap()) doc.remove("base");
+    if (origins) recordOrigins(doc, "", "", Source(it->first), *origins);
+    out = it == chain.rbegin() ? doc : merge(out, doc);
+  }
+  return out;
 }
 
 }  // namespace pb::config

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,8 @@ struct ChildRun;
 
 struct BatchOptions {
   std::string scenario;                  // scenario file
-  std::vector<std::string> controllers;  // names or .so paths, in table order
-  std::vector<std::string> sets;         // --set KEY=VALUE (sweep: KEY=V1,V2,...)
+  std::vector<std::string> controllers;  // PLUGIN[@LABEL]: a name or .so path, in table order (controllerEntries)
+  std::vector<std::string> sets;         // --set [LABEL:]KEY=VALUE (sweep: KEY=V1,V2,...)
   std::string out_dir;                   // "" -> runs/compare-<scenario> / runs/sweep-<scenario>
   int parallel = 2;                      // child runs at once
   RunLimits limits;                      // passed on to every child run
@@ -35,16 +36,21 @@ struct BatchOptions {
 // One child run and what it left behind.
 struct ChildRun {
   std::string label;                // folder-safe controller label, table row
-  std::string controller;           // as given
+  std::string controller;           // the plugin as given (without @LABEL)
   std::vector<std::string> sets;    // the --set it ran with
+  std::string configuration;        // the controller configuration it got (configurationOf), for the reports
   std::string dir;                  // its run folder
   RunResult result;                 // its summary.json (outcome "crashed" if it died from a signal)
   std::string run_id;               // given to the child; a summary.json without it is not this run's
   std::string identity;             // run_store.hpp runIdentity ("": not resumable); with it the run's folder
                                     // gets `identity` before and `exit_status` after the run
   bool reused = false;              // finished by an earlier sweep (--resume): not run again
+  bool bad_input = false;           // the child exited 2: its inputs (e.g. its configuration) were refused
   bool failed() const { return result.outcome == outcome::kFailed || result.outcome == outcome::kCrashed; }
 };
+
+// The exit code of a batch (docs/cli.md): 2 if a child refused its input, 1 if a run failed or crashed, else 0.
+int batchExitCode(const std::vector<ChildRun>& runs);
 
 struct CompareResult {
   Scenario scenario;
@@ -68,8 +74,38 @@ void runChildRuns(std::vector<ChildRun>& runs, const BatchOptions& options);
 // Folder-safe label of one controller argument: "joint_pd", "/x/my.so" -> "my".
 std::string controllerLabel(const std::string& controller);
 // The labels of a list of controllers, each unique: a repeated one gets
-// "_2", "_3", ..., never a label another argument already has.
-std::vector<std::string> controllerLabels(const std::vector<std::string>& controllers);
+// "_2", "_3", ..., never a label another argument already has nor one in `taken`.
+std::vector<std::string> controllerLabels(const std::vector<std::string>& controllers,
+                                          const std::set<std::string>& taken = {});
+
+// One controller of a compare, sweep or threshold: `--controller PLUGIN[@LABEL]`
+// and the `--set LABEL:KEY=VALUE` that apply to its runs only (the command
+// line's form of a campaign's `controllers: [{plugin, label, set}]`).
+struct ControllerEntry {
+  std::string plugin;             // name or .so path, as the child run gets it
+  std::string label;              // unique, folder-safe: table row and run folder
+  std::vector<std::string> sets;  // its own KEY=VALUE, applied after the shared --set
+};
+
+struct ControllerEntries {
+  std::vector<ControllerEntry> entries;  // in the order given
+  std::vector<std::string> shared;       // the --set without a label: every run
+};
+
+// Splits `--controller` and `--set` arguments. A label after the last '@'
+// (letters, digits, '_', '-') names the controller; without one the label is
+// controllerLabels' (made unique, never an explicit one). A `--set` whose key
+// (the text before '=') holds ':' belongs to the controller labelled by what
+// precedes it. Throws UsageError for a bad or repeated label and for a
+// `LABEL:` no controller has.
+ControllerEntries controllerEntries(const std::vector<std::string>& controllers, const std::vector<std::string>& sets);
+
+// Which configuration a controller gets in `sc` (the scenario with that
+// controller's --set applied), in one line: the configuration file (relative
+// to the working folder when below it) or "scenario `controller:` only", then
+// every `controller*` override of `sets`: "robots/x/wblc_adaptive.yaml +
+// controller.adaptation.law=invariant".
+std::string configurationOf(const Scenario& sc, const std::string& plugin_name, const std::vector<std::string>& sets);
 
 // Throws ScenarioError / PluginError / HostError for bad input, checked once
 // before any child starts.

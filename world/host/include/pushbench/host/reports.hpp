@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "pushbench/host/compare.hpp"
 
@@ -13,6 +14,11 @@ void writeCompareReport(const CompareResult& c);
 
 // sweep.csv, sweep.md.
 void writeSweepReport(const SweepResult& s);
+
+// Which configuration each controller got (ChildRun::configuration), one row
+// per label: a Markdown table, and the indented lines the commands print.
+std::string configurationMarkdown(const std::vector<ChildRun>& runs);
+std::string configurationText(const std::vector<ChildRun>& runs);
 
 // A CSV cell: quoted when it holds a comma, a quote or a newline.
 std::string csvCell(const std::string& s);

@@ -50,6 +50,7 @@ struct RunResult {
   double end_time = NAN;   // [s] simulation time the run stopped (NaN: unknown, it did not finish)
   double fall_time = NAN;  // [s] first fall detection (also when end_on_fall is false)
   std::string out_dir;     // not serialised: where the record is
+  bool bad_config = false; // not serialised: failed because the plugin refused its configuration (bad input, exit 2)
   std::string controller_name, controller_version, controller_file;
   long ticks = 0;
   double tick_median_us = NAN, tick_p99_us = NAN, tick_max_us = NAN, real_time_factor = NAN;

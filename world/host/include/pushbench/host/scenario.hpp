@@ -61,6 +61,10 @@ struct MetricsSettings {
 struct ControllerConfig {
   std::string path;  // absolute, "" if none
   std::string text;  // YAML
+  // Where each dotted key of `text` came from, as a message names it:
+  // "FILE:LINE: key" (the file, one of its bases, or the scenario's
+  // `controller.key`) or "SCENARIO: --set controller.key" (pb::config::Origins).
+  std::map<std::string, std::string> origins;
 };
 
 struct Scenario {
@@ -74,7 +78,6 @@ struct Scenario {
   // `controller_config` is the default, `controller_configs` names them; with
   // neither, the default is the `controller:` map alone.
   std::map<std::string, ControllerConfig> controller_configs;
-  std::vector<std::string> controller_overrides;  // keys under `controller.` that --set replaced
   double duration = 5.0;     // [s]
   Eigen::Vector3d base_position = Eigen::Vector3d(0, 0, 1);
   Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
@@ -96,9 +99,15 @@ struct Scenario {
   long ticks() const;
   // The configuration for a controller (by plugin name), else the default.
   const ControllerConfig& configFor(const std::string& controller_name) const;
-  // A plugin names a bad key as "CONFIG_PATH: KEY: problem"; when KEY came
-  // from --set, the message names "SCENARIO: --set controller.KEY" instead.
-  std::string attributeConfigError(const ControllerConfig& config, const std::string& message) const;
+  // A plugin names a bad key of its configuration as "SOURCE: KEY: problem",
+  // SOURCE the configuration's file (no line: it reads the composed text) or,
+  // without one, a name of its own. Returns the message with "SOURCE: KEY"
+  // replaced by where KEY (or the nearest map above it) came from
+  // (ControllerConfig::origins); unchanged if it names no configuration
+  // source. `bad_config`, when given, is set to whether it does: the
+  // configuration was refused, which is bad input.
+  std::string attributeConfigError(const ControllerConfig& config, const std::string& message,
+                                   bool* bad_config = nullptr) const;
 };
 
 // Read and validate a scenario file, applying `--set key=value` overrides
