@@ -121,7 +121,7 @@ std::set<std::string> filesUnder(const fs::path& dir) {
 // changed. Each example writes its own output folder (a `--resume` one
 // extends an earlier sweep's), and no example removes a file an earlier one
 // wrote: the examples are safe to run in the order they are shown.
-void runInPrintedOrder(const std::vector<std::string>& examples, const std::string& name) {
+fs::path runInPrintedOrder(const std::vector<std::string>& examples, const std::string& name) {
   const fs::path dir = kScratch.fresh(name);
   fs::create_directories(dir);
   for (const char* tree : {"scenarios", "robots"}) fs::create_directory_symlink(fs::path(kSrc) / tree, dir / tree);
@@ -150,6 +150,23 @@ void runInPrintedOrder(const std::vector<std::string>& examples, const std::stri
     for (const auto& f : before) EXPECT_TRUE(after.count(f)) << "removed " << f << ", written by an earlier example";
     before = after;
   }
+  return dir;
+}
+
+// The ```python block of docs/cli.md.
+std::string docPython(const std::string& doc) {
+  const std::size_t at = doc.find("```python\n");
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + 10;
+  return doc.substr(from, doc.find("```", from) - from);
+}
+
+// Runs `script` with `python` in `dir`; its exit status and output.
+Proc python(const std::string& python, const fs::path& dir, const std::string& script) {
+  std::ofstream(dir / "snippet.py") << script;
+  const std::string cmd = "cd '" + dir.string() + "' && '" + python + "' snippet.py > py.txt 2>&1";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, slurp((dir / "py.txt").string())};
 }
 
 }  // namespace
@@ -169,7 +186,23 @@ TEST(CliExamples, HelpExamplesRunInPrintedOrder) {
 TEST(CliExamples, DocExamplesRunInPrintedOrder) {
   const auto doc = docExamples(slurp(kSrc + "/docs/cli.md"));
   EXPECT_GE(doc.size(), kCommands.size());
-  runInPrintedOrder(doc, "doc");
+  const fs::path dir = runInPrintedOrder(doc, "doc");
+  // The pandas snippet, as printed, on the run the first example wrote: with Debian's interpreter,
+  // and from a virtual environment made from it with its packages visible (docs/cli.md "Run log").
+  const std::string script = docPython(slurp(kSrc + "/docs/cli.md"));
+  ASSERT_NE(script.find("runs/draco2_hang-joint_pd/log.h5"), std::string::npos) << script;
+  const std::string debian = "/usr/bin/python3";
+  if (python(debian, dir, "import h5py, pandas\n").status != 0) {
+    GTEST_SKIP() << debian << " has no h5py/pandas (Debian python3-h5py, python3-pandas): the snippet is not run";
+  }
+  const Proc direct = python(debian, dir, script);
+  EXPECT_EQ(direct.status, 0) << direct.out;
+  EXPECT_NE(direct.out.find("base.pos.z"), std::string::npos) << direct.out;
+  const fs::path venv = dir / "venv";
+  ASSERT_EQ(std::system((debian + " -m venv --system-site-packages --without-pip '" + venv.string() + "'").c_str()), 0);
+  const Proc in_venv = python((venv / "bin" / "python").string(), dir, script);
+  EXPECT_EQ(in_venv.status, 0) << in_venv.out;
+  EXPECT_EQ(in_venv.out, direct.out);
 }
 
 // The output folder the order check assigns each example.
