@@ -16,6 +16,9 @@
 #include <thread>
 
 #include "pushbench/host/campaign.hpp"
+#include "pushbench/host/campaign_report.hpp"
+#include "pushbench/host/compare.hpp"
+#include "pushbench/host/reports.hpp"
 #include "pushbench/host/campaign_stats.hpp"
 #include "campaign_test_util.hpp"
 
@@ -499,4 +502,112 @@ TEST(RandomPushes, SeededAndAppendedToTheTimeline) {
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("random_pushes.magnitude"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// A finished campaign made up in memory: wblc_fixed and wblc_adaptive on pushes of 10 and 20 N at 0 and
+// 90 degrees; `survive` says whether every run completed (else every run fell).
+Campaign syntheticCampaign(const fs::path& out, bool survive) {
+  Campaign c;
+  c.spec.file = (out / "synthetic.yaml").string();
+  c.spec.scenario = "draco2_push_stand.yaml";
+  c.spec.magnitude_key = "disturbances.0.force";
+  c.spec.controllers = {{"wblc_fixed", "wblc_fixed", {}}, {"wblc_adaptive", "wblc_adaptive", {}}};
+  c.axis_keys = {"disturbances.0.force"};
+  c.out_dir = out.string();
+  for (double magnitude : {10.0, 20.0})
+    for (double direction : {0.0, 90.0}) {
+      CampaignSample s;
+      s.index = c.samples.size();
+      s.values = {"[...]"};
+      s.magnitude = magnitude;
+      s.direction_deg = direction;
+      c.samples.push_back(s);
+      for (std::size_t k = 0; k < 2; ++k) {
+        CampaignRun r;
+        r.sample = s.index;
+        r.controller = k;
+        r.hash = std::to_string(s.index) + std::to_string(k);
+        r.outcome = survive ? "completed" : "fell";
+        r.result.outcome = r.outcome;
+        r.result.metrics.iae = survive ? 0.001 * (1 + s.index + k) : NAN;
+        c.runs.push_back(r);
+      }
+    }
+  return c;
+}
+
+}  // namespace
+
+// The campaign's figures as they come: the direction plot shows two controllers that both survive
+// every push (drawn wide, then thin and dashed, each in its colour), with its caption inside the
+// figure; the IAE CDF is a step function on a y axis from 0 to 1; campaign.md lists only the plots
+// that were written.
+TEST(CampaignReport, FiguresAreUsableAsTheyCome) {
+  const fs::path d = scratch("report_figures");
+  writeCampaignReport(syntheticCampaign(d, true));
+  const std::string polar = slurp(d / "survival_direction.svg");
+  EXPECT_NE(polar.find("stroke=\"#1f77b4\" stroke-width=\"6\""), std::string::npos) << polar;
+  EXPECT_NE(polar.find("stroke=\"#d62728\" stroke-width=\"4\" stroke-opacity=\"0.85\" stroke-dasharray"), std::string::npos);
+  // The caption in two lines, each short enough for the 700 px figure at 12 px (about 7 px a character).
+  const std::size_t width = std::stoul(polar.substr(polar.find("width=\"") + 7));
+  for (const char* caption : {"survival rate per 30° sector", "(world xy seen from above"}) {
+    const std::size_t at = polar.find(caption);
+    ASSERT_NE(at, std::string::npos) << caption;
+    const std::size_t end = polar.find("</text>", at);
+    const std::size_t x_at = polar.rfind("x=\"", at) + 3;
+    const double x = std::stod(polar.substr(x_at));
+    EXPECT_LT(x + 3.5 * static_cast<double>(end - at), static_cast<double>(width)) << caption;
+    EXPECT_GT(x - 3.5 * static_cast<double>(end - at), 0.0) << caption;
+  }
+  const std::string cdf = slurp(d / "iae_cdf.svg");
+  EXPECT_NE(cdf.find("stroke=\"#d62728\""), std::string::npos);
+  EXPECT_NE(cdf.find(">0</text>"), std::string::npos) << "the y axis starts at 0";
+  const std::string md = slurp(d / "campaign.md");
+  for (const char* f : {"survival_magnitude.svg", "survival_direction.svg", "iae_cdf.svg"}) {
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+    EXPECT_NE(md.find(f), std::string::npos) << f;
+  }
+  EXPECT_NE(slurp(d / "survival_magnitude.svg").find("disturbances.0.force [N]"), std::string::npos);
+
+  // No run survived: no IAE to plot, and campaign.md does not name the plot (an earlier one is gone).
+  writeCampaignReport(syntheticCampaign(d, false));
+  EXPECT_FALSE(fs::exists(d / "iae_cdf.svg"));
+  EXPECT_EQ(slurp(d / "campaign.md").find("iae_cdf.svg"), std::string::npos) << slurp(d / "campaign.md");
+  EXPECT_NE(slurp(d / "campaign.md").find("survival_direction.svg"), std::string::npos);
+}
+
+// The sweep plot's x axis names the swept key and its unit; each controller keeps its palette colour.
+TEST(SweepReport, AmplitudeAxisHasItsUnitAndControllersTheirColour) {
+  const fs::path d = scratch("sweep_report");
+  fs::create_directories(d);
+  SweepResult s;
+  s.scenario.name = "synthetic";
+  s.out_dir = d.string();
+  s.keys = {"disturbances.0.force"};
+  s.values = {{"[0,-10,0]", "[0,-20,0]"}};
+  s.grid = {{0}, {1}};
+  s.amplitude = {10, 20};
+  s.point_name = {"force_0_-10_0", "force_0_-20_0"};
+  for (const char* label : {"wblc_adaptive", "wblc_fixed"})
+    for (std::size_t p = 0; p < 2; ++p) {
+      ChildRun r;
+      r.label = label;
+      r.controller = label;
+      r.configuration = "x.yaml";
+      r.reused = true;  // a result already: nothing is run
+      r.result.outcome = "completed";
+      r.result.end_time = 1.0;
+      r.result.metrics.peak_deviation = 0.01 * static_cast<double>(p + 1);
+      s.runs.push_back(r);
+      s.point_of.push_back(p);
+    }
+  runSweep(s, BatchOptions{});  // every run reused: ranks only
+  writeSweepReport(s);
+  const std::string svg = slurp(d / "sweep_peak_deviation.svg");
+  EXPECT_NE(svg.find("amplitude |disturbances.0.force| [N]"), std::string::npos);
+  EXPECT_NE(svg.find("stroke=\"#d62728\""), std::string::npos);  // wblc_adaptive, listed first
+  EXPECT_NE(svg.find("stroke=\"#1f77b4\""), std::string::npos);
+  EXPECT_NE(slurp(d / "sweep.md").find("| wblc_adaptive | wblc_adaptive | x.yaml |"), std::string::npos);
 }

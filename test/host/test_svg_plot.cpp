@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <string>
 
+#include "pushbench/host/plot_style.hpp"
 #include "pushbench/host/svg_plot.hpp"
 
 namespace {
@@ -110,6 +112,72 @@ TEST(SvgPlot, NoFiniteDataNoPlot) {
   nan.x = {0, 1};
   nan.y = {NAN, NAN};
   EXPECT_EQ(svgPlot("t", "x", "y", {nan}), "");
+}
+
+// One colour per controller label, whatever the company or order: the project's controllers keep
+// theirs, others are separated within a figure.
+TEST(Palette, OneColourPerLabelInEveryFigure) {
+  using pb::host::Palette;
+  const Palette ab({"wblc_adaptive", "wblc_fixed"}), ba({"wblc_fixed", "joint_pd", "wblc_adaptive"});
+  EXPECT_EQ(ab.color("wblc_fixed"), "#1f77b4");
+  EXPECT_EQ(ab.color("wblc_adaptive"), "#d62728");
+  EXPECT_EQ(ba.color("wblc_adaptive"), ab.color("wblc_adaptive"));
+  EXPECT_EQ(ba.color("joint_pd"), "#2ca02c");
+  // Other labels: the same colour in both orders, never a fixed one, all distinct within one figure.
+  const std::vector<std::string> labels = {"inv", "paper", "stiff", "soft", "a", "b", "c"};
+  std::vector<std::string> reversed(labels.rbegin(), labels.rend());
+  reversed.push_back("wblc_fixed");
+  const Palette p(labels), q(reversed);
+  std::set<std::string> seen;
+  for (const auto& l : labels) {
+    EXPECT_EQ(p.color(l), q.color(l)) << l;
+    EXPECT_NE(p.color(l), "#1f77b4");
+    EXPECT_NE(p.color(l), "#d62728");
+    EXPECT_NE(p.color(l), "#2ca02c");
+    EXPECT_TRUE(seen.insert(p.color(l)).second) << l << " shares " << p.color(l);
+  }
+  // A label alone has the colour it has in company when nothing collides with it.
+  EXPECT_EQ(Palette({}).color("wblc_adaptive"), "#d62728");
+}
+
+TEST(SvgPlot, SeriesColourStepsAndAFixedYRange) {
+  Series cdf;
+  cdf.label = "cdf";
+  cdf.x = {1, 1, 2, 4};
+  cdf.y = {0, 0.5, 0.75, 1};
+  cdf.color = "#123456";
+  cdf.steps = true;
+  const std::string svg = svgPlot("t", "x", "y", {cdf}, {}, pb::host::PlotRange{0.0, 1.0});
+  EXPECT_NE(svg.find("stroke=\"#123456\""), std::string::npos);
+  // The y axis is [0, 1] exactly: the tick 0 is drawn at the bottom of the frame (y pixel 370).
+  EXPECT_NE(svg.find("y=\"374\" text-anchor=\"end\">0<"), std::string::npos) << svg;
+  EXPECT_EQ(polylineYRange(svg), std::make_pair(40.0, 370.0));
+  // Steps: every level is held to the next x (horizontal, then vertical), so 4 points draw 7 vertices.
+  const std::size_t at = svg.find("points=\"") + 8;
+  const std::string pts = svg.substr(at, svg.find('"', at) - at);
+  EXPECT_EQ(std::count(pts.begin(), pts.end(), ','), 7) << pts;
+  cdf.steps = false;
+  const std::string lines = svgPlot("t", "x", "y", {cdf}, {}, pb::host::PlotRange{0.0, 1.0});
+  const std::size_t at2 = lines.find("points=\"") + 8;
+  const std::string pts2 = lines.substr(at2, lines.find('"', at2) - at2);
+  EXPECT_EQ(std::count(pts2.begin(), pts2.end(), ','), 4) << pts2;
+}
+
+TEST(SvgPlot, StackedPanelsShareOneDocument) {
+  const std::string a = svgPlot("a", "x", "y", {impactSeries(10, 1, 2)});
+  const std::string stack = pb::host::svgStack({a, "", a});
+  EXPECT_EQ(stack.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"900\" height=\"840\"", 0), 0u) << stack.substr(0, 120);
+  EXPECT_NE(stack.find("<svg y=\"0\" xmlns="), std::string::npos);
+  EXPECT_NE(stack.find("<svg y=\"420\" xmlns="), std::string::npos);
+  EXPECT_EQ(pb::host::svgStack({"", ""}), "");
+}
+
+TEST(PlotStyle, ScenarioKeysHaveTheirUnitOnAnAxis) {
+  EXPECT_EQ(pb::host::keyAxisLabel("amplitude |disturbances.0.force|", "disturbances.0.force"),
+            "amplitude |disturbances.0.force| [N]");
+  EXPECT_EQ(pb::host::scenarioKeyUnit("harness.stiffness"), "N/m");
+  EXPECT_EQ(pb::host::scenarioKeyUnit("disturbances.1.duration"), "s");
+  EXPECT_EQ(pb::host::keyAxisLabel("x", "sensors.seed"), "x");
 }
 
 }  // namespace

@@ -149,6 +149,8 @@ test('single run: no push arrow outside the window', async () => {
 test('two runs side by side, synchronised', async () => {
   const { st, img } = await show(both, 't=1.5&mode=side', 'side_by_side.png');
   assert.deepEqual(st.runs.map((r) => r.label).sort(), ['wblc_adaptive', 'wblc_fixed']);
+  // The host's palette: each controller in the colour of the compare and campaign plots, whatever its place.
+  assert.deepEqual(Object.fromEntries(st.runs.map((r) => [r.label, r.color])), { wblc_fixed: '#1f77b4', wblc_adaptive: '#d62728' });
   assert.equal(st.views.length, 2);
   for (const v of st.views) {
     assert.equal(v.runs.length, 1);

@@ -25,6 +25,7 @@
 
 #include "pushbench/host/errors.hpp"
 #include "pushbench/host/log_reader.hpp"
+#include "pushbench/host/plot_style.hpp"
 #include "pushbench/host/text_file.hpp"
 #include "pushbench/host/trajectory.hpp"
 
@@ -120,6 +121,27 @@ std::map<std::string, std::string> meshesOf(const std::string& urdf_text, const 
   return out;
 }
 
+// The controller label a run is drawn in the colour of (plot_style.hpp), as the batch that made it
+// names it: OUT/<label>/ of a compare, OUT/<label>/<point>/ of a sweep or threshold,
+// OUT/runs/<label>/<hash>/ of a campaign; a run of its own by its controller's name.
+std::string colorKey(const fs::path& run_dir) {
+  const fs::path d = fs::absolute(run_dir).lexically_normal();
+  std::error_code ec;
+  const auto has = [&](const fs::path& dir, const char* file) { return fs::is_regular_file(dir / file, ec); };
+  if (has(d.parent_path(), "compare.csv")) return d.filename().string();
+  const fs::path batch = d.parent_path().parent_path();
+  if (has(batch, "sweep.csv") || has(batch, "threshold.csv") || has(batch.parent_path(), "campaign.csv"))
+    return d.parent_path().filename().string();
+  // summary.json's controller.name, read as JSON: run_record.hpp would bring Eigen into this file,
+  // after httplib.h, whose system headers define `_res`, a name Eigen uses.
+  try {
+    std::ifstream in(d / "summary.json");
+    return nlohmann::json::parse(in).at("controller").at("name").get<std::string>();
+  } catch (const std::exception&) {
+    return d.filename().string();
+  }
+}
+
 std::string buildPage(const std::vector<fs::path>& dirs, const std::string& robot, const pb::host::TrajectoryOptions& opt) {
   std::string page = pb::host::readTextFile(findViewerPage().string());
   const std::size_t at = page.find(kDataMarker);
@@ -130,6 +152,9 @@ std::string buildPage(const std::vector<fs::path>& dirs, const std::string& robo
   for (std::size_t i = 0; i < dirs.size(); ++i)
     if (std::count(labels.begin(), labels.end(), fs::absolute(dirs[i]).lexically_normal().filename().string()) > 1)
       labels[i] = fs::absolute(dirs[i]).lexically_normal().parent_path().filename().string() + "/" + labels[i];
+  std::vector<std::string> keys;
+  for (const auto& d : dirs) keys.push_back(colorKey(d));
+  const pb::host::Palette palette(keys);
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const pb::host::RunForView run = pb::host::describeRun(dirs[i], robot, labels[i]);
@@ -139,7 +164,7 @@ std::string buildPage(const std::vector<fs::path>& dirs, const std::string& robo
     nlohmann::ordered_json meshes = nlohmann::ordered_json::object();
     for (const auto& [name, bytes] : meshesOf(urdf, run.urdf_path)) meshes[name] = base64(bytes);
     runs.push_back(nlohmann::ordered_json{
-        {"label", run.label}, {"urdf", base64(urdf)}, {"trajectory", base64(traj)}, {"meshes", meshes}});
+        {"label", run.label}, {"color", palette.color(keys[i])}, {"urdf", base64(urdf)}, {"trajectory", base64(traj)}, {"meshes", meshes}});
   }
   // Invalid UTF-8 in a label or a mesh name is replaced: the page must still load.
   std::string data = nlohmann::ordered_json{{"version", 1}, {"runs", runs}}.dump(

@@ -32,6 +32,7 @@ add_library(pb_host_core STATIC
   src/text_file.cpp
   src/trajectory.cpp
   src/svg_plot.cpp
+  src/plot_style.cpp
   src/threshold.cpp
   src/campaign_stats.cpp
   src/sensor_model.cpp

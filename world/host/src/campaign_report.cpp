@@ -15,6 +15,7 @@
 #include "pushbench/host/campaign_stats.hpp"
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/reports.hpp"
+#include "pushbench/host/plot_style.hpp"
 #include "pushbench/host/svg_plot.hpp"
 
 namespace fs = std::filesystem;
@@ -89,13 +90,15 @@ std::string csv(const Campaign& c) {
   return o.str();
 }
 
-// Polar plot: survival rate (radius 0..1) per direction sector, one closed line per controller.
+// Polar plot: survival rate (radius 0..1) per direction sector, one closed line per controller in its
+// colour. Lines that coincide (two controllers surviving every push of a sector) stay visible: each
+// later controller is drawn thinner and dashed over the wider earlier ones, with a marker per sector.
 std::string polarSvg(const std::string& title, const std::vector<std::string>& labels,
                      const std::vector<std::vector<double>>& rate, int sectors) {
-  static const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
-  const double cx = 260, cy = 250, R = 180;
+  const Palette palette(labels);
+  const double cx = 270, cy = 260, R = 180;
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"560\" height=\"500\" font-family=\"sans-serif\" font-size=\"12\">\n"
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"700\" height=\"540\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     << "<text x=\"" << cx << "\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">" << title << "</text>\n";
   for (int ring = 1; ring <= 4; ++ring)
@@ -108,18 +111,30 @@ std::string polarSvg(const std::string& title, const std::vector<std::string>& l
       << "\" stroke=\"#ddd\"/>\n<text x=\"" << cx + (R + 16) * std::cos(a) << "\" y=\"" << cy - (R + 16) * std::sin(a) + 4
       << "\" text-anchor=\"middle\">" << deg << "°</text>\n";
   }
+  const char* const kDashes[] = {"", "10 5", "3 3", "10 3 3 3"};
   for (std::size_t k = 0; k < labels.size(); ++k) {
-    const char* color = kColors[k % 6];
-    o << "<polygon fill=\"none\" stroke=\"" << color << "\" stroke-width=\"2\" points=\"";
+    const std::string color = palette.color(labels[k]);
+    const double width = std::max(1.5, 6.0 - 2.0 * static_cast<double>(k));
+    const std::string dash = k ? std::string(" stroke-dasharray=\"") + kDashes[k % 4 ? k % 4 : 1] + "\"" : "";
+    std::ostringstream pts, dots;
     for (int s = 0; s < sectors; ++s) {
       const double v = std::isfinite(rate[k][static_cast<std::size_t>(s)]) ? rate[k][static_cast<std::size_t>(s)] : 0.0;
       const double a = (s + 0.5) * 2 * M_PI / sectors;
-      o << formatNumber(cx + R * v * std::cos(a), "%.1f") << "," << formatNumber(cy - R * v * std::sin(a), "%.1f") << " ";
+      const std::string x = formatNumber(cx + R * v * std::cos(a), "%.1f"), y = formatNumber(cy - R * v * std::sin(a), "%.1f");
+      pts << x << "," << y << " ";
+      dots << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"" << std::max(2.0, width / 2 + 1) << "\" fill=\"" << color
+           << "\"/>\n";
     }
-    o << "\"/>\n<text x=\"470\" y=\"" << 60 + 18 * k << "\" fill=\"" << color << "\">" << labels[k] << "</text>\n";
+    o << "<polygon fill=\"none\" stroke=\"" << color << "\" stroke-width=\"" << width << "\" stroke-opacity=\"0.85\"" << dash
+      << " points=\"" << pts.str() << "\"/>\n" << dots.str();
+    // Legend: the line as drawn, then the label.
+    const double ly = 60 + 20 * static_cast<double>(k);
+    o << "<line x1=\"490\" y1=\"" << ly - 4 << "\" x2=\"520\" y2=\"" << ly - 4 << "\" stroke=\"" << color << "\" stroke-width=\""
+      << width << "\"" << dash << "/>\n<text x=\"528\" y=\"" << ly << "\">" << labels[k] << "</text>\n";
   }
-  o << "<text x=\"" << cx << "\" y=\"490\" text-anchor=\"middle\" fill=\"#555\">survival rate per "
-    << 360 / sectors << "° sector of push direction (world xy, 0° = +x forward, 90° = +y left)</text>\n</svg>\n";
+  o << "<text x=\"" << cx << "\" y=\"" << cy + R + 44 << "\" text-anchor=\"middle\" fill=\"#555\">survival rate per " << 360 / sectors
+    << "° sector of push direction</text>\n<text x=\"" << cx << "\" y=\"" << cy + R + 62
+    << "\" text-anchor=\"middle\" fill=\"#555\">(world xy seen from above: 0° = +x forward, 90° = +y left)</text>\n</svg>\n";
   return o.str();
 }
 
@@ -181,7 +196,7 @@ CampaignSummary summarizeCampaign(const Campaign& c) {
 
 namespace {
 
-std::string campaignMarkdown(const Campaign& c, const CampaignSummary& S) {
+std::string campaignMarkdown(const Campaign& c, const CampaignSummary& S, const std::vector<std::string>& plots) {
   std::ostringstream md;
   md << "# Campaign " << fs::path(c.spec.file).stem().string() << "\n\n";
   if (!c.spec.description.empty()) md << c.spec.description << "\n\n";
@@ -221,19 +236,29 @@ std::string campaignMarkdown(const Campaign& c, const CampaignSummary& S) {
        << ") = " << formatOrNa(p.iae_ratio.ratio) << ", 95 % bootstrap CI [" << formatOrNa(p.iae_ratio.lo) << ", "
        << formatOrNa(p.iae_ratio.hi) << "] over " << p.iae_ratio.pairs << " pairs\n";
   }
-  md << "\nFiles: campaign.csv (one row per run), survival_magnitude.svg, survival_direction.svg, iae_cdf.svg; "
-        "run folders runs/<controller>/<hash>/.\n";
+  md << "\nFiles: campaign.csv (one row per run)";
+  for (const auto& p : plots) md << ", " << p;
+  md << "; run folders runs/<controller>/<hash>/.\n";
+  for (const auto& p : plots) md << "\n![" << p.substr(0, p.size() - 4) << "](" << p << ")\n";
   return md.str();
 }
 
-// Survival against magnitude, with the interval as dashed lines of the same controller.
-void writeSurvivalMagnitudePlot(const fs::path& out, const Campaign& c, const CampaignSummary& S) {
+std::vector<std::string> labelsOf(const CampaignSummary& S) {
+  std::vector<std::string> labels;
+  for (const auto& s : S.controllers) labels.push_back(s.label);
+  return labels;
+}
+
+// Survival against magnitude, with the interval as dashed lines of the same controller; true if written.
+bool writeSurvivalMagnitudePlot(const fs::path& out, const Campaign& c, const CampaignSummary& S) {
   std::vector<Series> surv;
+  const Palette palette(labelsOf(S));
   for (const auto& s : S.controllers) {
     Series rate, lo, hi;
     rate.label = s.label;
     rate.markers = true;
     lo.dashed = hi.dashed = true;
+    rate.color = lo.color = hi.color = palette.color(s.label);
     for (std::size_t b = 0; b < S.bin_centre.size(); ++b) {
       if (s.bin_runs[b] == 0) continue;
       const auto ci = wilsonInterval(s.bin_survived[b], s.bin_runs[b]);
@@ -248,13 +273,14 @@ void writeSurvivalMagnitudePlot(const fs::path& out, const Campaign& c, const Ca
     lo.label = s.label + " 95 % CI (lower)";
     surv.insert(surv.end(), {rate, lo, hi});
   }
-  const std::string sm = svgPlot("Survival rate against push magnitude", c.spec.magnitude_key, "survival rate", surv);
+  const std::string sm = svgPlot("Survival rate against push magnitude", keyAxisLabel(c.spec.magnitude_key, c.spec.magnitude_key),
+                                 "survival rate", surv, {}, PlotRange{0.0, 1.0});
   if (!sm.empty()) writeText(out / "survival_magnitude.svg", sm);
-
+  return !sm.empty();
 }
 
-// Survival per direction sector, when the magnitude axis is a planar force.
-void writeSurvivalDirectionPlot(const fs::path& out, const Campaign& c) {
+// Survival per direction sector, when the magnitude axis is a planar force; true if written.
+bool writeSurvivalDirectionPlot(const fs::path& out, const Campaign& c) {
   constexpr int kSectors = 12;
   bool any_direction = false;
   std::vector<std::string> labels;
@@ -274,23 +300,33 @@ void writeSurvivalDirectionPlot(const fs::path& out, const Campaign& c) {
     for (int s = 0; s < kSectors; ++s) rate.back().push_back(n[s] ? double(ok[s]) / n[s] : NAN);
   }
   if (any_direction) writeText(out / "survival_direction.svg", polarSvg("Survival per push direction", labels, rate, kSectors));
-
+  return any_direction;
 }
 
-// IAE distribution of the runs that survived: the empirical CDF per controller.
-void writeIaeCdfPlot(const fs::path& out, const CampaignSummary& S) {
+// IAE distribution of the runs that survived: the empirical CDF per controller, a step function from 0
+// (below the smallest IAE) to 1, on a y axis of [0, 1]; true if written.
+bool writeIaeCdfPlot(const fs::path& out, const CampaignSummary& S) {
   std::vector<Series> cdf;
+  const Palette palette(labelsOf(S));
   for (const auto& s : S.controllers) {
     Series e;
     e.label = s.label + " (" + std::to_string(s.iae.size()) + " runs)";
+    e.color = palette.color(s.label);
+    e.steps = true;
+    if (!s.iae.empty()) {
+      e.x.push_back(s.iae[0]);
+      e.y.push_back(0.0);
+    }
     for (std::size_t i = 0; i < s.iae.size(); ++i) {
       e.x.push_back(s.iae[i]);
       e.y.push_back(double(i + 1) / s.iae.size());
     }
     cdf.push_back(e);
   }
-  const std::string ic = svgPlot("IAE of the runs that survived (empirical CDF)", "IAE [m s]", "fraction of runs", cdf);
+  const std::string ic = svgPlot("IAE of the runs that survived (empirical CDF)", "IAE [m s]", "fraction of runs", cdf, {},
+                                 PlotRange{0.0, 1.0});
   if (!ic.empty()) writeText(out / "iae_cdf.svg", ic);
+  return !ic.empty();
 }
 
 }  // namespace
@@ -300,10 +336,20 @@ void writeCampaignReport(const Campaign& c) {
   fs::create_directories(out);
   writeText(out / "campaign.csv", csv(c));
   const CampaignSummary S = summarizeCampaign(c);
-  writeText(out / "campaign.md", campaignMarkdown(c, S));
-  writeSurvivalMagnitudePlot(out, c, S);
-  writeSurvivalDirectionPlot(out, c);
-  writeIaeCdfPlot(out, S);
+  // The plots first, so that campaign.md lists only those written (and a rerun drops a stale one).
+  std::vector<std::string> plots;
+  const std::pair<const char*, bool> written[] = {{"survival_magnitude.svg", writeSurvivalMagnitudePlot(out, c, S)},
+                                                  {"survival_direction.svg", writeSurvivalDirectionPlot(out, c)},
+                                                  {"iae_cdf.svg", writeIaeCdfPlot(out, S)}};
+  for (const auto& [file, ok] : written) {
+    if (ok) {
+      plots.push_back(file);
+    } else {
+      std::error_code ec;
+      fs::remove(out / file, ec);
+    }
+  }
+  writeText(out / "campaign.md", campaignMarkdown(c, S, plots));
 }
 
 }  // namespace pb::host

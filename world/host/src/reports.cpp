@@ -3,13 +3,16 @@
 #include <pushbench/telemetry_names.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/log_table.hpp"
+#include "pushbench/host/plot_style.hpp"
 #include "pushbench/host/svg_plot.hpp"
 #include "pushbench/host/walking_report.hpp"
 
@@ -70,18 +73,38 @@ std::string plotFile(const CompareResult& c, const std::string& file, const std:
   return "![" + alt + "](" + file + ")\n\n";
 }
 
-// CoM per axis, every controller (dashed: its com.des if published).
+// The palette of a batch's controller labels (plot_style.hpp).
+Palette paletteOf(const std::vector<ChildRun>& runs) {
+  std::vector<std::string> labels;
+  for (const auto& r : runs) labels.push_back(r.label);
+  return Palette(labels);
+}
+
+Series line(const std::string& label, const std::vector<double>& x, const std::vector<double>& y, const std::string& color,
+            bool dashed = false) {
+  Series s;
+  s.label = label;
+  s.x = x;
+  s.y = y;
+  s.dashed = dashed;
+  s.color = color;
+  return s;
+}
+
+// CoM per axis, every controller (dashed: its com.des if published), in the controller's colour.
 std::string comPlots(const CompareResult& c, const std::vector<LogTable>& logs) {
   std::string md;
+  const Palette palette = paletteOf(c.runs);
   const std::pair<const char*, const char*> axes[] = {{"y", PB_TM_COM_DES_Y}, {"x", PB_TM_COM_DES_X}, {"z", PB_TM_COM_DES_Z}};
   for (const auto& [axis, des] : axes) {
     std::vector<Series> ss;
     for (std::size_t i = 0; i < c.runs.size(); ++i) {
+      const std::string color = palette.color(c.runs[i].label);
       const auto* t = logs[i].column("time");
       const auto* v = logs[i].column(std::string("com.") + axis);
-      if (t && v) ss.push_back({c.runs[i].label, *t, *v, false});
+      if (t && v) ss.push_back(line(c.runs[i].label, *t, *v, color));
       const auto* d = logs[i].column(std::string("tm.") + des);
-      if (t && d) ss.push_back({c.runs[i].label + " desired", *t, *d, true});
+      if (t && d) ss.push_back(line(c.runs[i].label + " desired", *t, *d, color, true));
     }
     md += plotFile(c, std::string("com_") + axis + ".svg", "CoM " + std::string(axis),
                    svgPlot("CoM " + std::string(axis) + " - " + c.scenario.name, "time [s]", std::string("CoM ") + axis + " [m]",
@@ -90,18 +113,62 @@ std::string comPlots(const CompareResult& c, const std::vector<LogTable>& logs) 
   return md;
 }
 
-// Every gain channel of each controller that publishes any.
+// "gain.kp.lKnee" -> {"kp", "Knee", left}: the gain's kind, its joint without the side, and the side
+// ('l'/'r' or "left"/"right" before an upper-case letter; none: 0).
+struct GainName {
+  std::string kind, joint;
+  int side = 0;  // 1 left, 2 right
+};
+
+GainName gainName(const std::string& channel) {
+  GainName g;
+  const std::string rest = channel.substr(channel.find('.') + 1);  // after "gain."
+  const std::size_t dot = rest.find('.');
+  g.kind = dot == std::string::npos ? "" : rest.substr(0, dot);
+  g.joint = dot == std::string::npos ? rest : rest.substr(dot + 1);
+  for (const auto& [prefix, side] : {std::pair<const char*, int>{"left", 1}, {"right", 2}, {"l", 1}, {"r", 2}}) {
+    const std::size_t n = std::string(prefix).size();
+    if (g.joint.size() > n && g.joint.compare(0, n, prefix) == 0 && std::isupper(static_cast<unsigned char>(g.joint[n]))) {
+      g.joint = g.joint.substr(n);
+      g.side = side;
+      break;
+    }
+  }
+  return g;
+}
+
+// Every gain channel of each controller that publishes any: one panel per kind of gain (kp, kd, ...),
+// stacked; in a panel one colour per joint, left solid, right dashed.
 std::string gainPlots(const CompareResult& c, const std::vector<LogTable>& logs) {
   std::string md;
   const std::string prefix = std::string("tm.") + PB_TM_GAIN_PREFIX;
   for (std::size_t i = 0; i < c.runs.size(); ++i) {
-    std::vector<Series> ss;
     const auto* t = logs[i].column("time");
-    for (std::size_t k = 0; t && k < logs[i].header.size(); ++k)
-      if (logs[i].header[k].rfind(prefix, 0) == 0) ss.push_back({logs[i].header[k].substr(3), *t, logs[i].columns[k], false});
-    if (ss.empty()) continue;
-    md += plotFile(c, "gains_" + c.runs[i].label + ".svg", "gains " + c.runs[i].label,
-                   svgPlot("gains - " + c.runs[i].label, "time [s]", "gain", ss, pushWindows(c)));
+    std::vector<std::string> kinds, joints;
+    std::vector<std::pair<GainName, std::size_t>> gains;  // name, column
+    for (std::size_t k = 0; t && k < logs[i].header.size(); ++k) {
+      if (logs[i].header[k].rfind(prefix, 0) != 0) continue;
+      const GainName g = gainName(logs[i].header[k].substr(3));
+      if (std::find(kinds.begin(), kinds.end(), g.kind) == kinds.end()) kinds.push_back(g.kind);
+      if (std::find(joints.begin(), joints.end(), g.joint) == joints.end()) joints.push_back(g.joint);
+      gains.push_back({g, k});
+    }
+    if (gains.empty()) continue;
+    std::vector<std::string> panels;
+    for (const auto& kind : kinds) {
+      std::vector<Series> ss;
+      for (const auto& [g, k] : gains) {
+        if (g.kind != kind) continue;
+        const std::size_t j = static_cast<std::size_t>(std::find(joints.begin(), joints.end(), g.joint) - joints.begin());
+        Series s = line(logs[i].header[k].substr(3), *t, logs[i].columns[k], paletteColors()[j % paletteColors().size()]);
+        if (g.side == 2) s.dash = "6 3";
+        ss.push_back(s);
+      }
+      panels.push_back(svgPlot("gains " + (kind.empty() ? std::string() : kind + " ") + "- " + c.runs[i].label +
+                                   " (colour: joint; solid: left, dashed: right)",
+                               "time [s]", kind.empty() ? "gain" : kind, ss, pushWindows(c)));
+    }
+    md += plotFile(c, "gains_" + c.runs[i].label + ".svg", "gains " + c.runs[i].label, svgStack(panels));
   }
   return md;
 }
@@ -124,18 +191,28 @@ bool trueForce(const LogTable& log, const char* axis, std::vector<double>& sum) 
 std::string forcePlot(const CompareResult& c, const std::vector<LogTable>& logs) {
   std::vector<Series> ss;
   bool any_estimate = false;
-  const std::pair<const char*, const char*> axes[] = {{"x", PB_TM_EST_FORCE_X}, {"y", PB_TM_EST_FORCE_Y}, {"z", PB_TM_EST_FORCE_Z}};
-  for (const auto& [axis, est] : axes) {
+  const Palette palette = paletteOf(c.runs);
+  // The controller by colour, the axis by line style; the true force in black.
+  const struct {
+    const char *axis, *est, *dash;
+  } axes[] = {{"x", PB_TM_EST_FORCE_X, ""}, {"y", PB_TM_EST_FORCE_Y, "8 3"}, {"z", PB_TM_EST_FORCE_Z, "2 2"}};
+  for (const auto& a : axes) {
     for (std::size_t i = 0; i < c.runs.size(); ++i) {
       const auto* t = logs[i].column("time");
       if (!t) continue;
       std::vector<double> sum(t->size(), 0.0);
-      const bool any = trueForce(logs[i], axis, sum);
-      if (const auto* e = logs[i].column(std::string("tm.") + est)) {
-        ss.push_back({c.runs[i].label + " est " + axis, *t, *e, false});
+      const bool any = trueForce(logs[i], a.axis, sum);
+      if (const auto* e = logs[i].column(std::string("tm.") + a.est)) {
+        Series s = line(c.runs[i].label + " est " + a.axis, *t, *e, palette.color(c.runs[i].label));
+        s.dash = a.dash;
+        ss.push_back(s);
         any_estimate = true;
       }
-      if (any && i == 0) ss.push_back({std::string("true ") + axis, *t, sum, true});
+      if (any && i == 0) {
+        Series s = line(std::string("true ") + a.axis, *t, sum, "#000000");
+        s.dash = *a.dash ? a.dash : "1 0";
+        ss.push_back(s);
+      }
     }
   }
   // While the harness holds the robot the estimate contains the harness force (it is an
@@ -205,9 +282,12 @@ std::string sweepPlots(const SweepResult& s) {
   std::string md = "\n";
   const std::pair<const char*, const char*> plots[] = {{"sweep_peak_deviation.svg", "peak CoM deviation [m]"},
                                                        {"sweep_end_time.svg", "end time [s]"}};
+  const Palette palette = paletteOf(s.runs);
+  const char* const kDashes[] = {"", "8 3", "2 2", "8 3 2 3"};  // the other axes' combinations of one controller
   for (const auto& [file, metric] : plots) {
     const bool end_time = std::string(file) == "sweep_end_time.svg";
     std::vector<Series> ss;
+    std::map<std::string, int> combination;  // per label: how many of its rows are drawn
     for (const auto& b : s.best) {
       std::vector<std::pair<double, double>> pts;
       for (const std::size_t i : b.run_of) {
@@ -215,14 +295,19 @@ std::string sweepPlots(const SweepResult& s) {
         pts.push_back({s.amplitude[s.point_of[i]], end_time ? r.end_time : r.metrics.peak_deviation});
       }
       std::sort(pts.begin(), pts.end());
-      Series series{b.at.empty() ? b.label : b.label + " " + b.at, {}, {}, false, true};
+      Series series;
+      series.label = b.at.empty() ? b.label : b.label + " " + b.at;
+      series.markers = true;
+      series.color = palette.color(b.label);
+      series.dash = kDashes[combination[b.label]++ % 4];
       for (const auto& p : pts) {
         series.x.push_back(p.first);
         series.y.push_back(p.second);
       }
       ss.push_back(series);
     }
-    const std::string svg = svgPlot(std::string(metric) + " - " + s.scenario.name, "amplitude |" + s.keys[0] + "|", metric, ss);
+    const std::string svg =
+        svgPlot(std::string(metric) + " - " + s.scenario.name, keyAxisLabel("amplitude |" + s.keys[0] + "|", s.keys[0]), metric, ss);
     if (svg.empty()) continue;
     writeText(fs::path(s.out_dir) / file, svg);
     md += "![" + std::string(metric) + "](" + file + ")\n\n";

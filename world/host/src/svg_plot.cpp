@@ -1,17 +1,17 @@
 #include "pushbench/host/svg_plot.hpp"
 
 #include "pushbench/host/format.hpp"
+#include "pushbench/host/plot_style.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace pb::host {
 
 namespace {
 
-const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
-                         "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 const char* kBandColor = "#ff00ff";  // the push colour of the viewer too
 
 std::string esc(const std::string& s) {
@@ -96,8 +96,9 @@ struct Canvas {
   }
 };
 
-// The finite data range of every series, padded by 5 %; false if there is no finite point.
-bool fitRange(const std::vector<Series>& series, Canvas& c) {
+// The finite data range of every series, padded by 5 % (a given end is kept as it is); false if there is no
+// finite point.
+bool fitRange(const std::vector<Series>& series, const PlotRange& range, Canvas& c) {
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
@@ -117,6 +118,9 @@ bool fitRange(const std::vector<Series>& series, Canvas& c) {
     c.y0 -= pad;
     c.y1 += pad;
   }
+  if (std::isfinite(range.y0)) c.y0 = range.y0;
+  if (std::isfinite(range.y1)) c.y1 = range.y1;
+  if (!(c.y1 > c.y0)) c.y1 = c.y0 + 1;
   return true;
 }
 
@@ -156,11 +160,15 @@ void drawAxes(const std::string& x_label, const std::string& y_label, const Canv
 
 // Series k: its polylines (broken at non-finite points), markers and legend entry.
 void drawSeries(const Series& s, std::size_t k, const Canvas& c, std::string& o) {
-  constexpr std::size_t kNColors = sizeof(kColors) / sizeof(kColors[0]);
-  const std::string color = kColors[k % kNColors];
+  const std::size_t n_colors = paletteColors().size();
+  const std::string color = s.color.empty() ? paletteColors()[k % n_colors] : s.color;
   // Past the palette, solid lines become dotted so that no two series look alike.
-  const std::string dash = s.dashed ? " stroke-dasharray=\"6 4\"" : (k / kNColors) % 2 ? " stroke-dasharray=\"2 2\"" : "";
+  const std::string dash = !s.dash.empty()          ? " stroke-dasharray=\"" + s.dash + "\""
+                           : s.dashed                ? " stroke-dasharray=\"6 4\""
+                           : s.color.empty() && (k / n_colors) % 2 ? " stroke-dasharray=\"2 2\""
+                                                     : "";
   std::string pts, dots;
+  double prev_y = NAN;
   auto flush = [&]() {
     if (!pts.empty())
       o += "<polyline fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.5\"" + dash + " points=\"" + pts + "\"/>\n";
@@ -169,9 +177,13 @@ void drawSeries(const Series& s, std::size_t k, const Canvas& c, std::string& o)
   for (std::size_t i : reducePoints(s, c.x0, c.x1, static_cast<int>(c.W - c.L - c.R))) {
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
       flush();
+      prev_y = NAN;
       continue;
     }
+    // A step holds the previous level up to this x.
+    if (s.steps && !pts.empty() && std::isfinite(prev_y)) pts += num(c.px(s.x[i])) + "," + num(c.py(prev_y)) + " ";
     pts += num(c.px(s.x[i])) + "," + num(c.py(s.y[i])) + " ";
+    prev_y = s.y[i];
     if (s.markers)
       dots += "<circle cx=\"" + num(c.px(s.x[i])) + "\" cy=\"" + num(c.py(s.y[i])) + "\" r=\"3\" fill=\"" + color + "\"/>\n";
   }
@@ -187,9 +199,9 @@ void drawSeries(const Series& s, std::size_t k, const Canvas& c, std::string& o)
 }  // namespace
 
 std::string svgPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                    const std::vector<Series>& series, const std::vector<Band>& bands) {
+                    const std::vector<Series>& series, const std::vector<Band>& bands, const PlotRange& range) {
   Canvas c;
-  if (!fitRange(series, c)) return "";
+  if (!fitRange(series, range, c)) return "";
   // The legend takes as many columns as it needs; the plot area stays the same.
   const int legend_cols = std::max(1, static_cast<int>((series.size() + 1 + Canvas::kLegendRows - 1) / Canvas::kLegendRows));
   c.R = 200.0 * legend_cols;
@@ -208,6 +220,25 @@ std::string svgPlot(const std::string& title, const std::string& x_label, const 
          "\" fill-opacity=\"0.25\"/>\n<text x=\"" + num(lx + 30) + "\" y=\"" + num(ly) + "\">push window</text>\n";
   }
   return o + "</svg>\n";
+}
+
+std::string svgStack(const std::vector<std::string>& plots) {
+  double width = 0, height = 0;
+  std::string body;
+  const std::string head = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"";
+  for (const auto& p : plots) {
+    if (p.rfind(head, 0) != 0) continue;  // empty (or not ours)
+    const double w = std::strtod(p.c_str() + head.size(), nullptr);
+    const std::size_t hat = p.find("height=\"");
+    const double h = std::strtod(p.c_str() + hat + 8, nullptr);
+    // The plot as a nested <svg> placed below the previous ones.
+    body += "<svg y=\"" + num(height) + "\"" + p.substr(p.find(' ', 4));
+    width = std::max(width, w);
+    height += h;
+  }
+  if (body.empty()) return "";
+  return head + num(width) + "\" height=\"" + num(height) + "\" font-family=\"sans-serif\" font-size=\"12\">\n" + body +
+         "</svg>\n";
 }
 
 }  // namespace pb::host

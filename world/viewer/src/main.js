@@ -57,7 +57,8 @@ function loadRuns() {
       info: traj.run,
       urdf: new TextDecoder().decode(base64ToBytes(d.urdf)),
       meshes,
-      color: RUN_COLORS[i % RUN_COLORS.length],
+      // The host's palette (one colour per controller label, as in the compare and campaign plots).
+      color: d.color ?? RUN_COLORS[i % RUN_COLORS.length],
       t0: traj.time[0],
       t1: endTime(traj),
     };
@@ -617,7 +618,7 @@ function main() {
     status.canvas = { x: c.left, y: c.top, w: c.width, h: c.height };
     status.colors = { sky: SKY, ground: GROUND, push: PUSH, contact: CONTACT };
     status.runs = runs.map((r) => ({
-      label: r.label, controller: r.info.controller, outcome: r.info.outcome, frames: r.traj.frames,
+      label: r.label, color: r.color, controller: r.info.controller, outcome: r.info.outcome, frames: r.traj.frames,
       ticks: r.traj.ticks, stride: r.traj.stride, t0: r.t0, t1: r.t1, control_period: r.traj.controlPeriod,
     }));
     status.views = views.map((v, k) => {
