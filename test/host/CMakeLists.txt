@@ -40,14 +40,14 @@ gtest_discover_tests(test_host DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 add_executable(test_cli_examples test_cli_examples.cpp)
 target_link_libraries(test_cli_examples PRIVATE pb_test_common GTest::gtest_main)
 target_compile_definitions(test_cli_examples PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
-add_dependencies(test_cli_examples pushbench)
+add_dependencies(test_cli_examples pushbench joint_pd wblc_fixed wblc_adaptive)
 gtest_discover_tests(test_cli_examples DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 
 # The error rule: a table of bad inputs, each error naming its origin, exit 2.
 add_executable(test_cli_errors test_cli_errors.cpp)
 target_link_libraries(test_cli_errors PRIVATE pb_test_common GTest::gtest_main)
 target_compile_definitions(test_cli_errors PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
-add_dependencies(test_cli_errors pushbench joint_pd)
+add_dependencies(test_cli_errors pushbench joint_pd wblc_fixed wblc_adaptive)
 gtest_discover_tests(test_cli_errors DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 
 # The run log (formats, determinism with wall-clock channels apart, no allocation

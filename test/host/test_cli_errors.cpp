@@ -87,6 +87,13 @@ std::vector<Row> rows() {
       {"--set of an unknown controller section", {{"s.yaml", hangScenario(kJointPd)}},
        run + "--set controller.joint_pd.kp.lKnee=200",
        {"s.yaml: --set controller.joint_pd.kp.lKnee: unknown key (allowed: kd, kp, target)"}},
+      // The allowed keys of an adaptive configuration include its adaptation section; a fixed one's do not.
+      {"unknown key of wblc_adaptive", {}, "run " + kSrc + "/scenarios/draco2_push_stand.yaml --controller wblc_adaptive "
+       "--out out --quiet --set duration=0.01 --set controller.qpp.w=1",
+       {"draco2_push_stand.yaml: --set controller.qpp.w: unknown key (allowed: adaptation, contacts, ik, "}},
+      {"adaptation given to wblc_fixed", {}, "run " + kSrc + "/scenarios/draco2_push_stand.yaml --controller wblc_fixed "
+       "--out out --quiet --set duration=0.01 --set controller.adaptation.xi=100",
+       {"draco2_push_stand.yaml: --set controller.adaptation.xi: unknown key (allowed: contacts, ik, "}},
       // The scenario's `controller:` section.
       {"unknown key in controller:", {{"s.yaml", hangScenario(kJointPd, "controller:\n  kpp: {lKnee: 1}\n")}}, run,
        {"s.yaml:7: controller.kpp: unknown key (allowed: kd, kp, target)"}},

@@ -234,3 +234,38 @@ TEST(CliExamples, EveryOptionInHelpIsInTheDocs) {
     }
   }
 }
+
+// The comparison docs/cli.md shows: one plugin twice under two labels, one of them with its own --set,
+// the configuration of each in the table and compare.md; each controller in its palette colour, and the
+// adaptive gains as panels per gain kind.
+TEST(CliExamples, OnePluginTwiceWithItsOwnSet) {
+  const fs::path out = kScratch.fresh("laws");
+  const Proc p = pushbench("compare scenarios/draco2_push_stand.yaml --controller wblc_adaptive --controller wblc_fixed "
+                           "--controller wblc_adaptive@inv --set inv:controller.adaptation.law=invariant --set duration=0.2 "
+                           "--out " + out.string());
+  ASSERT_EQ(p.status, 0) << p.out;
+  EXPECT_NE(p.out.find("wblc_adaptive: robots/draco2/paper/wblc_adaptive.yaml + controller.adaptation.law=invariant"),
+            std::string::npos) << p.out;
+  EXPECT_NE(slurp((out / "inv" / "controller.yaml").string()).find("law: invariant"), std::string::npos);
+  EXPECT_EQ(slurp((out / "wblc_adaptive" / "controller.yaml").string()).find("law: invariant"), std::string::npos);
+  const std::string md = slurp((out / "compare.md").string());
+  EXPECT_NE(md.find("| inv | wblc_adaptive | robots/draco2/paper/wblc_adaptive.yaml + controller.adaptation.law=invariant |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| wblc_fixed | wblc_fixed | robots/draco2/paper/wblc.yaml |"), std::string::npos) << md;
+  // The legend of com_y.svg: wblc_adaptive red and wblc_fixed blue although listed first and second.
+  const std::string com = slurp((out / "com_y.svg").string());
+  for (const auto& [label, color] : {std::pair<std::string, std::string>{"wblc_adaptive", "#d62728"}, {"wblc_fixed", "#1f77b4"}}) {
+    const std::size_t at = com.find(">" + label + "</text>");
+    ASSERT_NE(at, std::string::npos) << label;
+    const std::size_t line = com.rfind("<line", at);
+    EXPECT_NE(com.substr(line, at - line).find("stroke=\"" + color + "\""), std::string::npos) << label;
+  }
+  // Gains: one panel per gain kind (kp_h, kd_h), the right leg dashed.
+  const std::string gains = slurp((out / "gains_wblc_adaptive.svg").string());
+  std::size_t panels = 0;
+  for (std::size_t at = gains.find("<svg y=\""); at != std::string::npos; at = gains.find("<svg y=\"", at + 1)) ++panels;
+  EXPECT_EQ(panels, 2u);
+  EXPECT_NE(gains.find("gains kp_h - wblc_adaptive"), std::string::npos);
+  EXPECT_NE(gains.find("gains kd_h - wblc_adaptive"), std::string::npos);
+  EXPECT_NE(gains.find("stroke-dasharray=\"6 3\""), std::string::npos);
+}

@@ -34,7 +34,7 @@ SplitConfig splitConfig(const std::string& text, const std::string& path) {
 AdaptiveController::AdaptiveController(const pb::wblc::CreateContext& ctx) {
   const SplitConfig sc = splitConfig(ctx.config_text, ctx.config_path);
   wblc_ = pb::wblc::makeWblc(sc.wblc_text, ctx.config_path, ctx.urdf_text, ctx.urdf_path, pb::wblc::gravityOf(ctx),
-                             ctx.control_period);
+                             ctx.control_period, {"adaptation"});
   const pb::model::Model& m = wblc_->model();
   // The contacts in the order of the QP's forces (TickOutput::contacts), for the support weight.
   std::vector<pa::SupportContact> support;

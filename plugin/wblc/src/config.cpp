@@ -257,14 +257,16 @@ void parseReference(const Node& r, WblcConfig& cfg) {
   }
 }
 
-WblcConfig parseDocument(const std::string& yaml_text, const std::string& source) {
+WblcConfig parseDocument(const std::string& yaml_text, const std::string& source, const std::set<std::string>& plugin_keys) {
   WblcConfig cfg;
   cfg.source = source;
   // The text was composed and re-emitted by the host: its lines are not the file's.
   const pc::Source src(source, {}, false);
   const YAML::Node root = pc::parse(yaml_text, source);
   const Node r(pc::Value(root, "", src));
-  r.allowKeys({"model", "joint_pd", "qp", "ik", "tasks", "contacts", "reference", "walking", "walking_map"});
+  std::set<std::string> allowed = {"model", "joint_pd", "qp", "ik", "tasks", "contacts", "reference", "walking", "walking_map"};
+  allowed.insert(plugin_keys.begin(), plugin_keys.end());
+  r.v.allowKeys(allowed);
 
   if (r.has("model")) {
     const Node m = r.child("model");
@@ -379,9 +381,9 @@ WblcConfig parseDocument(const std::string& yaml_text, const std::string& source
 
 }  // namespace
 
-WblcConfig parseConfig(const std::string& yaml_text, const std::string& source) {
+WblcConfig parseConfig(const std::string& yaml_text, const std::string& source, const std::set<std::string>& plugin_keys) {
   try {
-    return parseDocument(yaml_text, source);
+    return parseDocument(yaml_text, source, plugin_keys);
   } catch (const pc::ConfigError& e) {
     throw ConfigError(e.what());
   }

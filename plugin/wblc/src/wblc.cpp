@@ -496,9 +496,10 @@ void Wblc::publish() {
 }
 
 std::unique_ptr<Wblc> makeWblc(const std::string& config_text, const std::string& config_path, const std::string& urdf_text,
-                               const std::string& urdf_path, const Eigen::Vector3d& gravity, double control_period) {
+                               const std::string& urdf_path, const Eigen::Vector3d& gravity, double control_period,
+                               const std::set<std::string>& plugin_keys) {
   const std::string source = config_path.empty() ? std::string("wblc config") : config_path;
-  WblcConfig cfg = parseConfig(config_text, source);
+  WblcConfig cfg = parseConfig(config_text, source, plugin_keys);
   pm::Model model;
   if (!cfg.model_urdf.empty()) {
     std::string path = cfg.model_urdf;

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <stdexcept>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -138,8 +139,11 @@ struct WblcConfig {
   ComReferenceConfig com;
 };
 
-// Parse YAML text. `source` names the file in messages.
-WblcConfig parseConfig(const std::string& yaml_text, const std::string& source);
+// Parse YAML text. `source` names the file in messages. `plugin_keys`: top-level keys the calling
+// plugin reads itself (wblc_adaptive's `adaptation`): not read here, but listed among the allowed keys
+// of an "unknown key" message, which must name every key the plugin accepts.
+WblcConfig parseConfig(const std::string& yaml_text, const std::string& source,
+                       const std::set<std::string>& plugin_keys = {});
 WblcConfig loadConfigFile(const std::string& path);
 
 // GainSpec -> vector in `joint_names` order; unknown joint names throw

@@ -235,8 +235,10 @@ class Wblc {
 
 // Build from the plugin's inputs: the model from `urdf_text` (or from the
 // config's model.urdf, resolved relative to config_path), gravity overridden.
+// `plugin_keys`: as parseConfig's.
 std::unique_ptr<Wblc> makeWblc(const std::string& config_text, const std::string& config_path,
                                const std::string& urdf_text, const std::string& urdf_path,
-                               const Eigen::Vector3d& gravity, double control_period);
+                               const Eigen::Vector3d& gravity, double control_period,
+                               const std::set<std::string>& plugin_keys = {});
 
 }  // namespace pb::wblc
