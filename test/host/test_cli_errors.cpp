@@ -94,6 +94,17 @@ std::vector<Row> rows() {
       {"adaptation given to wblc_fixed", {}, "run " + kSrc + "/scenarios/draco2_push_stand.yaml --controller wblc_fixed "
        "--out out --quiet --set duration=0.01 --set controller.adaptation.xi=100",
        {"draco2_push_stand.yaml: --set controller.adaptation.xi: unknown key (allowed: contacts, ik, "}},
+      {"--set of a configuration's key as a file", {{"s.yaml", hangScenario(kJointPd)}},
+       run + "--set controller_configs.wblc_fixed.qp.kp_h=200",
+       {"s.yaml: --set controller_configs.wblc_fixed.qp.kp_h: must be a file path, got a map; a key of one controller's "
+        "configuration is --set controller.KEY=VALUE (run), or --set LABEL:controller.KEY=VALUE"}},
+      {"unknown key in controller: without a configuration file",
+       {{"s.yaml", "robot: " + kSrc + "/robots/draco2/draco2.urdf\nduration: 0.005\n"
+                   "initial: {base_position: [0, 0, 1.1], q: {lAnkle: 1.0, rAnkle: 1.0}}\n"
+                   "harness: {enabled: true, release_time: .inf}\ncontroller:\n  kp: {lKnee: 1}\n  kpp: 1\n"}},
+       run, {"s.yaml:7: controller.kpp: unknown key (allowed: kd, kp, target)"}},
+      {"a bad grid point", {{"s.yaml", hangScenario(kJointPd)}}, "sweep s.yaml --controller joint_pd --out out --set duration=0.01,-1",
+       {"s.yaml: --set duration: must be > 0, got -1"}},
       // The scenario's `controller:` section.
       {"unknown key in controller:", {{"s.yaml", hangScenario(kJointPd, "controller:\n  kpp: {lKnee: 1}\n")}}, run,
        {"s.yaml:7: controller.kpp: unknown key (allowed: kd, kp, target)"}},

@@ -269,3 +269,42 @@ TEST(CliExamples, OnePluginTwiceWithItsOwnSet) {
   EXPECT_NE(gains.find("gains kd_h - wblc_adaptive"), std::string::npos);
   EXPECT_NE(gains.find("stroke-dasharray=\"6 3\""), std::string::npos);
 }
+
+// What the command line prints, as docs/cli.md says it: `run`'s four-line summary with `n/a` and no
+// unit for a metric that is not available, `campaign`'s required CAMPAIGN, `export`'s exit codes and
+// its refusal of a time range without a row, and every inline example in its command's section.
+TEST(CliExamples, PrintedTextIsAsDocumented) {
+  const fs::path out = kScratch.fresh("short_run");
+  const Proc r = pushbench("run scenarios/draco2_hang.yaml --controller joint_pd --set duration=0.5 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(lines(r.out).size(), 4u) << r.out;
+  EXPECT_NE(r.out.find("IAE n/a, d_max n/a, peak deviation n/a, settling n/a,"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("n/a m"), std::string::npos) << r.out;
+  const std::string doc = slurp(kSrc + "/docs/cli.md");
+  EXPECT_NE(doc.find("prints a four-line summary"), std::string::npos);
+
+  // export: a range with no row is refused (exit 2, nothing written); the help says the exit codes.
+  const Proc e = pushbench("export " + out.string() + " --csv --from 3 --to 4 --out " + (out / "late.csv").string());
+  EXPECT_EQ(e.status, 2) << e.out;
+  EXPECT_NE(e.out.find("export: --from 3 --to 4: no row of " + out.string() + " in that range (its log covers [0, 0.499] s)"),
+            std::string::npos) << e.out;
+  EXPECT_FALSE(fs::exists(out / "late.csv"));
+  EXPECT_NE(pushbench("export --help").out.find("exit codes: 0 written, 2 bad input"), std::string::npos);
+
+  // campaign's usage: CAMPAIGN is required (the hidden --task form aside).
+  const std::string campaign = pushbench("campaign --help").out;
+  EXPECT_NE(campaign.find("Usage: pushbench campaign CAMPAIGN [OPTIONS]"), std::string::npos) << campaign;
+  EXPECT_EQ(campaign.find("[CAMPAIGN]"), std::string::npos) << campaign;
+
+  // Each inline "Example: `pushbench CMD ...`" of docs/cli.md stands in the section of CMD.
+  std::string section;
+  for (const auto& l : lines(doc)) {
+    if (l.rfind("## `", 0) == 0) section = l.substr(4, l.find('`', 4) - 4);
+    for (std::size_t at = l.find("xample: `pushbench "); at != std::string::npos; at = l.find("xample: `pushbench ", at + 1)) {
+      const std::string cmd = l.substr(at + 19, l.find(' ', at + 19) - at - 19);
+      EXPECT_EQ(cmd, section) << "an example of `" << cmd << "` in the section of `" << section << "`: " << l;
+    }
+  }
+  // docs/abi.md says what compare plots of the gains.
+  EXPECT_EQ(slurp(kSrc + "/docs/abi.md").find("plots the first ten"), std::string::npos);
+}

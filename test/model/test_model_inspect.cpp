@@ -108,6 +108,14 @@ TEST(ModelInspect, TextAndHelp) {
   const InspectRun h = inspect({"--help"});
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("usage: pushbench model inspect"), std::string::npos);
+  // Numbers for reading: the fewest digits that give the value back (0.1 + 0.2 is 0.30000000000000004,
+  // 0.3 is 0.3, never 0.29999999999999999).
+  const std::string masses = writeTemp("inspect_mass.urdf",
+                                       "<robot name=\"m\"><link name=\"base\"><inertial><mass value=\"36.21\"/>"
+                                       "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link></robot>\n");
+  const InspectRun m = inspect({masses});
+  EXPECT_EQ(m.code, 0) << m.out;
+  EXPECT_NE(m.out.find("total mass 36.21 kg\n"), std::string::npos) << m.out;
 }
 
 TEST(ModelInspect, BadInputIsOneLineExitTwo) {

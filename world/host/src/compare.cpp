@@ -475,12 +475,9 @@ SweepResult planSweep(const BatchOptions& o) {
   s.scenario = loadScenario(o.scenario, axes.fixed);
   const std::vector<CheckedController> checked = checkControllers(ce, axes.fixed, o.scenario);
   s.out_dir = o.out_dir.empty() ? (fs::path("runs") / ("sweep-" + s.scenario.name)).string() : o.out_dir;
-  const std::string id = newRunId();
-  const bool resumed = o.resume && keepOutputFolder(s.out_dir, "sweep", id);
-  if (!resumed) prepareOutputFolder(s.out_dir, "sweep", id, o.force);
   for (const auto& point : s.grid) s.amplitude.push_back(amplitudeOf(s.values[0][point[0]]));
   s.point_name = sweepPointNames(s.keys, s.values, s.grid);
-  std::set<std::string> dirs;
+  // Every run planned, and its effective scenario validated, before the output folder is touched.
   for (const auto& ctrl : checked)
     for (std::size_t p = 0; p < s.grid.size(); ++p) {
       ChildRun run;
@@ -493,12 +490,18 @@ SweepResult planSweep(const BatchOptions& o) {
       run.configuration = ctrl.configuration;
       run.dir = (fs::path(s.out_dir) / run.label / s.point_name[p]).string();
       run.identity = runIdentity(loadScenario(o.scenario, run.sets), run.controller, ctrl.plugin_name);
-      if (resumed) reuseFinished(run);
-      s.reused += run.reused;
-      dirs.insert(run.dir);
       s.runs.push_back(run);
       s.point_of.push_back(p);
     }
+  const std::string id = newRunId();
+  const bool resumed = o.resume && keepOutputFolder(s.out_dir, "sweep", id);
+  if (!resumed) prepareOutputFolder(s.out_dir, "sweep", id, o.force);
+  std::set<std::string> dirs;
+  for (ChildRun& run : s.runs) {
+    if (resumed) reuseFinished(run);
+    s.reused += run.reused;
+    dirs.insert(run.dir);
+  }
   if (resumed) s.removed_stale = removeStaleRuns(s.out_dir, dirs);
   return s;
 }

@@ -28,7 +28,10 @@ void overlayOrigins(const Value& root, const YAML::Node& overlay, pb::config::Or
 // The file named at `file` (over its `base:`), with the `controller:` map deep-merged over it.
 ControllerConfig compose(const Value& root, const Value& file, const YAML::Node& overlay, const std::string& base_dir) {
   if (!file.isScalar() || file.node().Scalar().empty())
-    file.fail("must be a file path, got " + pb::config::describe(file.node()));
+    file.fail("must be a file path, got " + pb::config::describe(file.node()) +
+              (file.isMap() ? "; a key of one controller's configuration is --set controller.KEY=VALUE (run), or "
+                              "--set LABEL:controller.KEY=VALUE (compare, sweep, threshold)"
+                            : ""));
   ControllerConfig out;
   out.path = pb::config::resolvePath(base_dir, file.text());
   std::string text, problem;
