@@ -330,7 +330,7 @@ TEST(Fault, CompareNeverReadsAStaleSummary) {
   auto bad = base;
   bad.insert(bad.end(), {"--set", "initial.q.no_such_joint=0.1"});  // found by the child only, before any summary
   const Proc p = pushbench(bad, "stale2");
-  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_EQ(p.code(), 2) << p.err;  // the child refused its input: bad input (docs/cli.md), its run `failed`
   const std::string csv = slurp(out / "compare.csv");
   EXPECT_TRUE(contains(csv, "\njoint_pd,failed,")) << csv;
   EXPECT_TRUE(contains(csv, "initial.q.no_such_joint: no actuated joint")) << csv;
