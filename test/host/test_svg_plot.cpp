@@ -124,7 +124,7 @@ TEST(Palette, OneColourPerLabelInEveryFigure) {
   EXPECT_EQ(ba.color("wblc_adaptive"), ab.color("wblc_adaptive"));
   EXPECT_EQ(ba.color("joint_pd"), "#2ca02c");
   // Other labels: the same colour in both orders, never a fixed one, all distinct within one figure.
-  const std::vector<std::string> labels = {"inv", "paper", "stiff", "soft", "a", "b", "c"};
+  const std::vector<std::string> labels = {"inv", "paper", "stiff", "soft", "a", "b"};  // as many as the free colours
   std::vector<std::string> reversed(labels.rbegin(), labels.rend());
   reversed.push_back("wblc_fixed");
   const Palette p(labels), q(reversed);

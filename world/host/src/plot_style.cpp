@@ -30,9 +30,10 @@ std::size_t ownIndex(const std::string& label) {
 }  // namespace
 
 const std::vector<std::string>& paletteColors() {
-  // The first three: the fixed colours; then well separated hues (a colour-blind safe order first).
+  // The first three: the fixed colours; then hues that stay apart from them and from each other on
+  // white (no grey or pale olive, which read as each other and as the grid).
   static const std::vector<std::string> colors = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
-                                                  "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+                                                  "#8c564b", "#e377c2", "#17becf", "#b8860b"};
   return colors;
 }
 
