@@ -308,3 +308,29 @@ TEST(CliExamples, PrintedTextIsAsDocumented) {
   // docs/abi.md says what compare plots of the gains.
   EXPECT_EQ(slurp(kSrc + "/docs/abi.md").find("plots the first ten"), std::string::npos);
 }
+
+// `sweep` and `threshold` take the same per-controller forms as `compare`: the labelled controller's
+// runs, and only they, get its --set, and the reports say so.
+TEST(CliExamples, PerControllerSetOnSweepAndThreshold) {
+  const fs::path sweep = kScratch.fresh("label_sweep");
+  const Proc s = pushbench("sweep scenarios/draco2_hang.yaml --controller joint_pd --controller joint_pd@soft "
+                           "--set soft:controller.kp.lKnee=100 --set duration=0.01,0.02 --out " + sweep.string());
+  ASSERT_EQ(s.status, 0) << s.out;
+  for (const char* point : {"duration_0.01", "duration_0.02"}) {
+    EXPECT_NE(slurp((sweep / "soft" / point / "controller.yaml").string()).find("lKnee: 100"), std::string::npos) << point;
+    EXPECT_EQ(slurp((sweep / "joint_pd" / point / "controller.yaml").string()).find("lKnee: 100"), std::string::npos) << point;
+  }
+  EXPECT_NE(slurp((sweep / "sweep.md").string()).find("| soft | joint_pd | robots/draco2/joint_pd.yaml + controller.kp.lKnee=100 |"),
+            std::string::npos);
+
+  const fs::path threshold = kScratch.fresh("label_threshold");
+  const Proc t = pushbench("threshold scenarios/draco2_hang.yaml --controller joint_pd@stiff --controller joint_pd@soft "
+                           "--set soft:controller.kp.lKnee=100 --along harness.stiffness --max 2000 --tol 1000 "
+                           "--set duration=0.01 --out " + threshold.string());
+  ASSERT_EQ(t.status, 0) << t.out;
+  const std::string md = slurp((threshold / "threshold.md").string());
+  EXPECT_NE(md.find("| soft | joint_pd | robots/draco2/joint_pd.yaml + controller.kp.lKnee=100 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| stiff | joint_pd | robots/draco2/joint_pd.yaml |"), std::string::npos) << md;
+  EXPECT_NE(slurp((threshold / "soft" / "a2000.0000" / "controller.yaml").string()).find("lKnee: 100"), std::string::npos);
+  EXPECT_EQ(slurp((threshold / "stiff" / "a2000.0000" / "controller.yaml").string()).find("lKnee: 100"), std::string::npos);
+}
