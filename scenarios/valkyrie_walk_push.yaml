@@ -15,6 +15,10 @@
 # ([6.775, 7.525] s) and the fourth left-foot swing until 8.5 s, the phases the
 # paper describes for the fixed-gain fall.
 #   pushbench compare scenarios/valkyrie_walk_push.yaml --controller wblc_fixed --controller wblc_adaptive
+# Here the paper's adaptive law does not walk through it; with the estimate from the dynamics and
+# the plan leaning into it (robots/valkyrie/wblc_adaptive_lean.yaml) the adaptive controller does:
+#   pushbench compare scenarios/valkyrie_walk_push.yaml --controller wblc_fixed --controller wblc_adaptive \
+#     --controller wblc_adaptive@lean --set lean:controller_configs.wblc_adaptive=../robots/valkyrie/wblc_adaptive_lean.yaml
 description: Valkyrie - five steps forward, 100 N lateral push (world -y) on the pelvis in [6.5, 8.5] s (paper 4.3.2)
 robot: ../robots/valkyrie/valkyrie.urdf
 controller_config: ../robots/valkyrie/wblc.yaml
