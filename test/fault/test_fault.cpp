@@ -68,8 +68,8 @@ struct Proc {
   int code() const { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
 };
 
-// Starts `pushbench ARGS...` without a shell; stdout and stderr to files.
-Proc start(const std::vector<std::string>& args, const std::string& name) {
+// Starts `pushbench ARGS...` without a shell, in `cwd` if given; stdout and stderr to files.
+Proc start(const std::vector<std::string>& args, const std::string& name, const fs::path& cwd = {}) {
   Proc p;
   p.err_file = outDir(name + ".stderr");
   p.out_file = outDir(name + ".stdout");
@@ -82,6 +82,7 @@ Proc start(const std::vector<std::string>& args, const std::string& name) {
     const int out = ::open(p.out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(err, STDERR_FILENO);
     dup2(out, STDOUT_FILENO);
+    if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) _exit(126);
     std::vector<char*> argv{const_cast<char*>(PB_PUSHBENCH)};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -108,8 +109,8 @@ void finish(Proc& p, double limit = 60) {
   p.out = slurp(p.out_file);
 }
 
-Proc pushbench(const std::vector<std::string>& args, const std::string& name, double limit = 60) {
-  Proc p = start(args, name);
+Proc pushbench(const std::vector<std::string>& args, const std::string& name, double limit = 60, const fs::path& cwd = {}) {
+  Proc p = start(args, name, cwd);
   finish(p, limit);
   return p;
 }
@@ -342,7 +343,8 @@ TEST(Fault, CompareNeverReadsAStaleSummary) {
 // prepared for one id is left alone by the run with that id only.
 TEST(Fault, TheRunIdIsRecordedAndOwnsItsFolder) {
   const fs::path out = outDir("run_id");
-  pb::host::prepareOutputFolder(out.string(), "run", "id-one", false);
+  pb::host::prepareOutputFolder(out.string(), "run", "id-one", false, false);  // as a batch does for its child
+  pb::host::claimOutputFile((out / "run.log").string());
   std::ofstream(out / "run.log") << "captured by the batch\n";
   ASSERT_EQ(pushbench(runArgs("joint_pd", out, {"--run-id", "id-one"}), "run_id1").code(), 0);
   EXPECT_EQ(record(out).run_id, "id-one");
@@ -370,8 +372,8 @@ TEST(Fault, AForeignNonEmptyFolderIsRefusedUnlessForced) {
   const Proc p = pushbench(runArgs("joint_pd", out), "foreign1");
   EXPECT_EQ(p.code(), 2);
   EXPECT_EQ(p.err, "pushbench: " + out.string() +
-                       ": the output folder holds files pushbench did not write; choose another --out, empty it, or pass "
-                       "--force (which replaces only pushbench's own files)\n");
+                       ": the output folder holds files pushbench did not write (notes.txt); choose another --out, empty "
+                       "it, or pass --force (which replaces only pushbench's own files)\n");
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   EXPECT_EQ(pushbench(runArgs("joint_pd", out, {"--force"}), "foreign2").code(), 0);
   EXPECT_EQ(slurp(out / "notes.txt"), "mine\n");
@@ -565,4 +567,228 @@ TEST(Fault, ABadFileOnThePluginPathIsListedAsBroken) {
   // The build's own plugins are still listed.
   EXPECT_TRUE(contains(p.out, "  joint_pd         1.0.0    joint-space PD")) << p.out;
   EXPECT_EQ(processesMentioning(dir.string()), 0);
+}
+
+// ---- issue 24: folder ownership, locking, a protected state, faults outside step() ----
+
+namespace {
+
+// The values of one log channel of a run folder (empty if the log or the channel is missing).
+std::vector<double> logColumn(const fs::path& run_dir, const std::string& channel) {
+  try {
+    const auto log = pb::host::openRunLog(run_dir);
+    const long c = log->find(channel);
+    return c < 0 ? std::vector<double>{} : log->column(static_cast<std::size_t>(c));
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+std::string refusal(const fs::path& dir, const std::string& what) {
+  return "pushbench: " + dir.string() + ": the output folder holds files pushbench did not write (" + what +
+         "); choose another --out, empty it, or pass --force (which replaces only pushbench's own files)\n";
+}
+
+}  // namespace
+
+// 1: only what a manifest lists is pushbench's. A user's *.h5, the run folders
+// of a pushbench without manifests, and a user's file or folder inside an old
+// run folder are all refused before anything is removed, and kept with --force.
+TEST(Fault, OnlyWhatPushbenchWroteIsEverRemoved) {
+  const fs::path user = outDir("own_user");
+  fs::create_directories(user);
+  const std::string data(5000, '\x7f');
+  std::ofstream(user / "exp.h5", std::ios::binary) << data;
+  Proc p = pushbench(runArgs("joint_pd", user), "own_user");
+  EXPECT_EQ(p.code(), 2) << p.err;
+  EXPECT_EQ(p.err, refusal(user, "exp.h5"));
+  EXPECT_EQ(slurp(user / "exp.h5"), data);
+  EXPECT_FALSE(fs::exists(user / "summary.json"));
+
+  // Two run folders as a pushbench before manifests left them: a marker, no manifest.
+  const fs::path parent = outDir("own_parent");
+  for (const char* run : {"a", "b"}) {
+    fs::create_directories(parent / run);
+    std::ofstream(parent / run / ".pushbench") << "pushbench run old-" << run << "\n";
+    std::ofstream(parent / run / "log.h5") << "an old log\n";
+  }
+  p = pushbench(runArgs("joint_pd", parent), "own_parent");
+  EXPECT_EQ(p.code(), 2) << p.err;
+  EXPECT_EQ(p.err, refusal(parent, "a and 1 more"));
+  EXPECT_EQ(slurp(parent / "a" / "log.h5"), "an old log\n");
+  EXPECT_EQ(slurp(parent / "b" / "log.h5"), "an old log\n");
+
+  // A compare folder pushbench wrote, then a note and a folder of the user's inside one of its runs.
+  const fs::path cmp = outDir("own_compare");
+  ASSERT_EQ(pushbench({"compare", kHang, "--controller", "joint_pd", "--set", "duration=0.05", "--out", cmp.string()}, "own_c1").code(), 0);
+  std::ofstream(cmp / "joint_pd" / "notes.txt") << "mine\n";
+  fs::create_directories(cmp / "joint_pd" / "mine");
+  std::ofstream(cmp / "joint_pd" / "mine" / "x.csv") << "1\n";
+  p = pushbench({"compare", kHang, "--controller", "joint_pd", "--set", "duration=0.05", "--out", cmp.string()}, "own_c2");
+  EXPECT_EQ(p.code(), 2) << p.err;
+  EXPECT_EQ(p.err, refusal(cmp, "joint_pd/mine and 1 more"));
+  EXPECT_TRUE(fs::exists(cmp / "joint_pd" / "log.h5"));  // refused before anything was removed
+  p = pushbench({"compare", kHang, "--controller", "joint_pd", "--set", "duration=0.05", "--out", cmp.string(), "--force"}, "own_c3");
+  EXPECT_EQ(p.code(), 0) << p.err;
+  EXPECT_EQ(slurp(cmp / "joint_pd" / "notes.txt"), "mine\n");
+  EXPECT_EQ(slurp(cmp / "joint_pd" / "mine" / "x.csv"), "1\n");
+  EXPECT_EQ(record(cmp / "joint_pd").outcome, "completed");
+  // A run folder pushbench wrote, and nothing else in it, is replaced without --force.
+  const fs::path again = outDir("own_again");
+  ASSERT_EQ(pushbench(runArgs("joint_pd", again), "own_a1").code(), 0);
+  const std::string first_id = record(again).run_id;
+  ASSERT_EQ(pushbench(runArgs("joint_pd", again), "own_a2").code(), 0);
+  EXPECT_NE(record(again).run_id, first_id);
+}
+
+// 2: a folder is written by one process at a time (flock on .pushbench.lock).
+TEST(Fault, ASecondWriterOfAFolderIsRefused) {
+  const fs::path out = outDir("lock");
+  // fault_sleep: ticks 10..49 take 60 ms each, about 2.4 s in all.
+  Proc a = start(runArgs(fault("sleep"), out, {"--tick-limit", "0"}), "lock_a");
+  for (int i = 0; i < 500 && !fs::exists(out / "summary.json"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  const Proc b = pushbench(runArgs("joint_pd", out), "lock_b");
+  const Proc c = pushbench({"compare", kHang, "--controller", "joint_pd", "--set", "duration=0.05", "--out", out.string(), "--force"}, "lock_c");
+  finish(a);
+  EXPECT_EQ(b.code(), 2) << b.err;
+  EXPECT_EQ(b.err, "pushbench: " + out.string() +
+                       ": another pushbench process is writing this folder (it holds .pushbench.lock); wait for it to end "
+                       "or choose another --out\n");
+  EXPECT_EQ(c.code(), 2) << c.err;  // --force does not take a locked folder
+  EXPECT_EQ(a.code(), 0) << a.err;
+  const auto r = record(out);
+  EXPECT_EQ(r.outcome, "completed");
+  EXPECT_EQ(r.controller_name, "fault_sleep");
+  EXPECT_EQ(pb::host::folderRunId(out.string()), r.run_id);
+  EXPECT_EQ(logRows(out), 50u);
+}
+
+// 3: the log records the host's own state, and a plugin writing its const input fails its run.
+TEST(Fault, AForgedInputStateIsAFailureAndNeverLogged) {
+  const fs::path out = outDir("forge");
+  const Proc p = pushbench(runArgs(fault("forge_state"), out), "forge");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_EQ(record(out).reason, "controller step wrote into its input state (const pb_state) at t=0.010");
+  const auto time = logColumn(out, "time");
+  ASSERT_EQ(time.size(), 10u);
+  EXPECT_DOUBLE_EQ(time.back(), 0.009);
+  for (double z : logColumn(out, "base.pos.z")) EXPECT_GT(z, 0.0);
+}
+
+// 4: a plugin changing the working folder (in create and in step) moves no output.
+TEST(Fault, AChdirInThePluginMovesNoOutput) {
+  const fs::path top = outDir("chdir");
+  const fs::path cwd = top / "a" / "b";
+  fs::create_directories(cwd);
+  const Proc p = pushbench(runArgs(fault("chdir"), "rel", {}), "chdir", 60, cwd);
+  EXPECT_EQ(p.code(), 0) << p.err;
+  EXPECT_EQ(record(cwd / "rel").outcome, "completed");
+  EXPECT_EQ(logRows(cwd / "rel"), 50u);
+  EXPECT_FALSE(fs::exists(top / "a" / "rel"));
+  EXPECT_FALSE(fs::exists(top / "rel"));
+  // The default folder too (runs/<scenario>-<controller>, named after loading).
+  std::vector<std::string> def = runArgs(fault("chdir"), "x");
+  def.erase(def.begin() + 4, def.begin() + 6);  // no --out
+  const Proc d = pushbench(def, "chdir_default", 60, cwd);
+  EXPECT_EQ(d.code(), 0) << d.err;
+  EXPECT_EQ(record(cwd / "runs" / "draco2_hang-fault_chdir").outcome, "completed");
+  EXPECT_FALSE(fs::exists(top / "a" / "runs"));
+}
+
+// 5: the exit code is settled with the record, before destroy(): exit(0) there cannot turn a failure into success.
+TEST(Fault, ExitInDestroyCannotChangeTheResult) {
+  const fs::path out = outDir("destroy_exit0");
+  const Proc p = pushbench(runArgs(fault("destroy_exit0"), out), "destroy_exit0");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_EQ(p.err,
+            "pushbench: run failed: controller step failed at t=0.010: fault_plugin: step fails on purpose\n"
+            "pushbench: warning: the controller called exit() in destroy(); the run's result stands\n");
+  EXPECT_EQ(record(out).outcome, "failed");
+  EXPECT_EQ(logRows(out), 10u);
+}
+
+// 6: both ends of every buffer the plugin writes are guarded: tau, and create's error text.
+TEST(Fault, WritingBeforeTauOrOutsideTheErrorBufferFailsTheRun) {
+  const fs::path out = outDir("tau_under");
+  const Proc p = pushbench(runArgs(fault("tau_underflow"), out), "tau_under");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_TRUE(contains(record(out).reason, "controller wrote before the start of tau (num_joints = ")) << record(out).reason;
+  EXPECT_TRUE(contains(record(out).reason, ") at t=0.010")) << record(out).reason;
+  EXPECT_EQ(logRows(out), 10u);
+  const fs::path err = outDir("error_overrun");
+  const Proc e = pushbench(runArgs(fault("error_overrun"), err), "error_overrun");
+  EXPECT_EQ(e.code(), 1) << e.err;
+  EXPECT_TRUE(contains(record(err).reason, "fault_error_overrun.so: create wrote outside its error buffer (512 bytes")) << record(err).reason;
+}
+
+// 7: telemetry names are copied and checked before destroy() may free them
+// (here: unmap them); a name used twice is refused as well.
+TEST(Fault, BadTelemetryNamesAreRefusedWithoutReadingFreedMemory) {
+  const fs::path out = outDir("name_uaf");
+  const Proc p = pushbench(runArgs(fault("name_uaf"), out), "name_uaf");
+  EXPECT_EQ(p.code(), 1) << p.status << " " << p.err;
+  EXPECT_TRUE(contains(record(out).reason, "telemetry(): channel 'a,b' holds a comma, a quote or a control character")) << record(out).reason;
+  const fs::path dup = outDir("dup_names");
+  const Proc d = pushbench(runArgs(fault("dup_names"), dup), "dup_names");
+  EXPECT_EQ(d.code(), 1) << d.err;
+  EXPECT_TRUE(contains(record(dup).reason, "telemetry(): channel 'tick' is named twice")) << record(dup).reason;
+}
+
+// 8: destroy() and the loading of the file are under the limits too.
+TEST(Fault, AnEndlessDestroyOrConstructorEndsAtTheLimits) {
+  const fs::path out = outDir("destroy_hang");
+  Proc p = pushbench(runArgs(fault("destroy_hang"), out, {"--time-limit", "2"}), "destroy_hang", 30);
+  EXPECT_EQ(p.code(), 0) << p.status << " " << p.err;
+  EXPECT_LT(p.seconds, 10.0);
+  EXPECT_TRUE(contains(p.err, "pushbench: warning: the controller did not return in destroy() (wall-clock limit of 2 s exceeded "
+                              "(--time-limit)); the run's result stands\n"))
+      << p.err;
+  EXPECT_EQ(record(out).outcome, "completed");
+  const fs::path hang = outDir("destroy_hang_limit");
+  p = pushbench(runArgs(fault("destroy_hang"), hang, {"--time-limit", "0", "--hang-limit", "1"}), "destroy_hang_limit", 30);
+  EXPECT_EQ(p.code(), 0) << p.status << " " << p.err;
+  EXPECT_LT(p.seconds, 10.0);
+  EXPECT_TRUE(contains(p.err, "(the controller hung in destroy(): no return within 1 s (--hang-limit))")) << p.err;
+  // The constructor of the file never returns: no folder is made, exit 1 at the limit.
+  const fs::path load = outDir("load_hang");
+  p = pushbench(runArgs(fault("load_hang"), load, {"--time-limit", "1"}), "load_hang", 30);
+  EXPECT_EQ(p.code(), 1) << p.status << " " << p.err;
+  EXPECT_LT(p.seconds, 10.0);
+  EXPECT_EQ(p.err, "pushbench: run failed: wall-clock limit of 1 s exceeded (--time-limit)\n");
+  EXPECT_FALSE(fs::exists(load));
+}
+
+// The hang limit: a step that has not returned for --hang-limit s fails the run
+// long before the wall-clock limit, with the log of the ticks before.
+TEST(Fault, AHungStepEndsAtTheHangLimit) {
+  const fs::path out = outDir("hang_limit");
+  const Proc p = pushbench(runArgs(fault("loop"), out, {"--hang-limit", "1"}), "hang_limit", 30);
+  EXPECT_EQ(p.code(), 1) << p.err;
+  EXPECT_LT(p.seconds, 10.0);
+  EXPECT_EQ(record(out).reason, "the controller hung in step(): no return within 1 s (--hang-limit) at t=0.010 s");
+  EXPECT_EQ(record(out).limits.hang_s, 1.0);
+  EXPECT_EQ(logRows(out), 10u);
+  EXPECT_EQ(pb::host::resolveLimits({}, 5.0).hang_s, pb::host::kDefaultHangLimit);
+}
+
+// One truth: a crash in destroy() after the record is final ends with the record's exit code.
+TEST(Fault, ACrashInDestroyKeepsTheRecordedResult) {
+  const fs::path out = outDir("destroy_segv");
+  const Proc p = pushbench(runArgs(fault("destroy_segv"), out), "destroy_segv");
+  EXPECT_EQ(p.code(), 0) << p.status << " " << p.err;
+  EXPECT_TRUE(contains(p.err, "pushbench: warning: the controller crashed with SIGSEGV after the run's record was final (in "
+                              "destroy()); the run's result stands\n"))
+      << p.err;
+  EXPECT_EQ(record(out).outcome, "completed");
+}
+
+// 10: text that is not UTF-8 from a plugin is written into summary.json all the same.
+TEST(Fault, ALastErrorThatIsNotUtf8IsAControllerFailure) {
+  const fs::path out = outDir("bad_utf8");
+  const Proc p = pushbench(runArgs(fault("bad_utf8"), out), "bad_utf8");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  const auto r = record(out);
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_EQ(r.reason, "controller step failed at t=0.010: fault_plugin: \xEF\xBF\xBD\xEF\xBF\xBD not UTF-8");
 }

@@ -55,15 +55,16 @@ int run(const RunArgs& a) {
   if (pb::host::allocationsCounted())
     pb::host::setStepAllocationCounter({pb::host::startCountingAllocations,
                                         [] { return static_cast<long>(pb::host::stopCountingAllocations()); }});
-  if (opt.out_dir.empty()) {
-    // Named after the plugin's own name, as the runner does; known before the run for the crash report.
-    auto plugin = pb::host::Plugin::load(pb::host::resolveController(a.controller));
-    opt.out_dir = pb::host::defaultRunFolder(sc, plugin->name());
-  }
-  installCrashReport(opt.out_dir);
+  installCrashReport();  // the folder is named once the run has one
+  opt.on_folder = [](const std::string& dir) { setCrashReportFolder(dir); };
+  // Printed before the controller is destroyed: the result stands whatever destroy() does.
+  opt.on_result = [&a](const pb::host::RunResult& r) {
+    if (!a.quiet) printResult(r);
+    if (r.outcome == pb::host::outcome::kFailed) std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
+    std::fflush(stdout);
+    std::fflush(stderr);
+  };
   const pb::host::RunResult r = pb::host::runScenario(sc, opt);
-  if (!a.quiet) printResult(r);
-  if (r.outcome == pb::host::outcome::kFailed) std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
   return r.outcome == pb::host::outcome::kFailed ? kFailed : kOk;
 }
 

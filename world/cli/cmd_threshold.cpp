@@ -242,6 +242,8 @@ void writeReport(const std::vector<Search>& searches, const ThresholdOptions& o,
       rows.push_back(s.label + " " + fmt(s.amplitudes[i]));
     }
   md += "\n" + pb::host::walkingMarkdown(all, rows);
+  pb::host::claimOutputFile((dir / "threshold.md").string());
+  pb::host::claimOutputFile((dir / "threshold.csv").string());
   std::ofstream(dir / "threshold.md") << md;
   std::ofstream(dir / "threshold.csv") << csv;
   std::printf("written: %s/{threshold.md, threshold.csv}\n", dir.string().c_str());

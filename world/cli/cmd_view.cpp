@@ -24,6 +24,7 @@
 #endif
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/run_folder.hpp"
 #include "pushbench/host/log_reader.hpp"
 #include "pushbench/host/text_file.hpp"
 #include "pushbench/host/trajectory.hpp"
@@ -173,6 +174,7 @@ int runView(const ViewOptions& o) {
 
   if (static_page) {
     const fs::path file = out.empty() ? fs::path(paths[0]) / "view.html" : fs::path(out);
+    pb::host::claimOutputFile(file.string());
     std::ofstream f(file, std::ios::binary);
     if (!f || !f.write(page.data(), static_cast<std::streamsize>(page.size())))
       throw HostError(file.string() + ": cannot write the page");

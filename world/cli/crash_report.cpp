@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "pushbench/host/run_guard.hpp"
 #include "pushbench/host/run_log.hpp"
 #include "pushbench/host/runner.hpp"
 
@@ -53,13 +54,24 @@ const char* formatTime(double t, char* buf, std::size_t size) {
 void crashHandler(int sig) {
   const char* name = sig == SIGSEGV ? "SIGSEGV" : sig == SIGBUS ? "SIGBUS" : sig == SIGFPE ? "SIGFPE"
                    : sig == SIGILL ? "SIGILL" : sig == SIGABRT ? "SIGABRT" : "signal";
+  if (const int code = pb::host::settledExitCode(); code >= 0) {
+    // One truth: the record is final, and the exit code is the record's.
+    writeAll("pushbench: warning: the controller crashed with ");
+    writeAll(name);
+    writeAll(" after the run's record was final (in destroy()); the run's result stands\n");
+    _exit(code);
+  }
   char buf[64];
   writeAll("pushbench: run crashed with ");
   writeAll(name);
   writeAll(" at t=");
   writeAll(formatTime(pb::host::currentRunTime(), buf, sizeof buf));
-  writeAll(" s; log kept in ");
-  writeAll(g_crash_log);
+  if (g_crash_log[0] != '\0') {
+    writeAll(" s; log kept in ");
+    writeAll(g_crash_log);
+  } else {
+    writeAll(" s, before the run folder was made");
+  }
   writeAll("\n");
   // Not async-signal-safe (HDF5 allocates): bounded by an alarm, whose default
   // action ends the process should the dying heap hang it.
@@ -71,8 +83,12 @@ void crashHandler(int sig) {
 
 }  // namespace
 
-void installCrashReport(const std::string& log_dir) {
+void setCrashReportFolder(const std::string& log_dir) {
   std::snprintf(g_crash_log, sizeof g_crash_log, "%s", log_dir.c_str());
+}
+
+void installCrashReport() {
+  g_crash_log[0] = '\0';
   stack_t ss{};
   ss.ss_sp = g_signal_stack;
   ss.ss_size = sizeof g_signal_stack;

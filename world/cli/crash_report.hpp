@@ -8,7 +8,12 @@
 namespace pb::cli {
 
 // Installs handlers for SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT that print
-// "pushbench: run crashed with SIG at t=T s; log kept in DIR" and re-raise.
-void installCrashReport(const std::string& log_dir);
+// "pushbench: run crashed with SIG at t=T s; log kept in DIR" and re-raise
+// ("... before the run folder was made" until setCrashReportFolder). Once the
+// run's record is final (pb::host::settledExitCode), a crash (in destroy())
+// ends the process with the record's exit code instead, and says so.
+void installCrashReport();
+// The run folder the crash message names.
+void setCrashReportFolder(const std::string& log_dir);
 
 }  // namespace pb::cli

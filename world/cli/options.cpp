@@ -31,6 +31,11 @@ void addRunSafetyOptions(CLI::App& cmd, pb::host::RunLimits& limits, bool& force
                  "a controller step longer than this is counted and warned about (default 0.02; 0: none)")
       ->type_name("SECONDS")
       ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--hang-limit", limits.hang_s,
+                 "a controller call (step, create, destroy, loading the file) that has not returned after this long "
+                 "is hung: the run is stopped and failed (default 10; 0: none)")
+      ->type_name("SECONDS")
+      ->check(CLI::NonNegativeNumber);
   cmd.add_option("--memory-limit", limits.memory_mib, "address-space limit of a run process (default 4096; 0: none)")
       ->type_name("MIB")
       ->check(CLI::NonNegativeNumber);

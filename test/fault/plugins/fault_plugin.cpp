@@ -10,6 +10,16 @@
 //   PB_FAULT_TAU_OVERFLOW  step writes tau[num_joints] and tau[num_joints + 1]
 //   PB_FAULT_ALLOC         step allocates (and frees) a std::vector every tick
 //   PB_FAULT_STACK         step recurses without end (stack overflow)
+//   PB_FAULT_FORGE_STATE   step casts away const and overwrites its input: time, q, base z
+//   PB_FAULT_CHDIR         create and step change the working directory to ".."
+//   PB_FAULT_DESTROY_EXIT0 step returns PB_ERROR, then destroy calls exit(0)
+//   PB_FAULT_TAU_UNDERFLOW step writes tau[-1] and tau[-2]
+//   PB_FAULT_NAME_UAF      a telemetry name holds a comma; the names live in a page destroy unmaps
+//   PB_FAULT_DESTROY_HANG  destroy never returns
+//   PB_FAULT_DESTROY_SEGV  destroy dereferences NULL (after a completed run)
+//   PB_FAULT_ERROR_OVERRUN create writes before and past its error buffer, then fails
+//   PB_FAULT_DUP_NAMES     two telemetry channels share a name
+//   PB_FAULT_BAD_UTF8      step returns PB_ERROR with a last_error that is not UTF-8
 // and three that misbehave as soon as the file is loaded (dlopen runs their
 // constructor), for `pushbench list`:
 //   PB_FAULT_LOAD_SEGV     the constructor dereferences NULL
@@ -19,6 +29,7 @@
 // plugin's would, without the SDK glue that catches them.
 #include <pushbench/controller_abi.h>
 
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -29,7 +40,10 @@
 struct pb_controller {
   uint32_t num_joints = 0;
   double tick = 0;
+  double values[2] = {0, 0};
   std::vector<char*> leaked;
+  const char* names[2] = {"tick", "tick2"};
+  void* names_page = nullptr;  // PB_FAULT_NAME_UAF: where the names live
 };
 
 namespace {
@@ -67,12 +81,32 @@ pb_controller* create(const pb_create_info* info, char* error, uint32_t cap) {
   (void)error;
   (void)cap;
   throw std::logic_error("fault_plugin: create throws on purpose");
+#elif defined(PB_FAULT_ERROR_OVERRUN)
+  (void)info;
+  error[-1] = 'x';
+  std::memset(error, 'y', cap);
+  error[cap] = '\0';
+  return nullptr;
 #else
   (void)error;
   (void)cap;
   auto* c = new pb_controller;
   c->num_joints = info->robot->num_joints;
   c->leaked.reserve(4096);
+#ifdef PB_FAULT_CHDIR
+  if (chdir("..") != 0) return nullptr;
+#endif
+#ifdef PB_FAULT_NAME_UAF
+  c->names_page = mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  char* text = static_cast<char*>(c->names_page);
+  std::strcpy(text, "tick");
+  std::strcpy(text + 16, "a,b");
+  c->names[0] = text;
+  c->names[1] = text + 16;
+#endif
+#ifdef PB_FAULT_DUP_NAMES
+  c->names[1] = "tick";
+#endif
   return c;
 #endif
 }
@@ -85,7 +119,24 @@ int32_t reset(pb_controller* c, const pb_state*) {
 int32_t step(pb_controller* c, const pb_state* s, pb_command* cmd) {
   for (uint32_t i = 0; i < cmd->num_joints; ++i) cmd->tau[i] = 0.0;
   c->tick += 1;
+  c->values[0] = c->tick;
   if (!faulty(s)) return PB_OK;
+#ifdef PB_FAULT_FORGE_STATE
+  auto* forged = const_cast<pb_state*>(s);
+  forged->time = 1e9;
+  forged->base_position[2] = -50.0;
+  const_cast<double*>(s->q)[0] = 2.5;
+#endif
+#ifdef PB_FAULT_CHDIR
+  if (chdir("..") != 0) return PB_ERROR;
+#endif
+#if defined(PB_FAULT_DESTROY_EXIT0) || defined(PB_FAULT_BAD_UTF8)
+  return PB_ERROR;
+#endif
+#ifdef PB_FAULT_TAU_UNDERFLOW
+  cmd->tau[-1] = 1.0;
+  cmd->tau[-2] = 2.0;
+#endif
 #ifdef PB_FAULT_LOOP
   for (volatile unsigned long k = 0;; k = k + 1) {
   }
@@ -119,18 +170,38 @@ int32_t step(pb_controller* c, const pb_state* s, pb_command* cmd) {
 }
 
 void destroy(pb_controller* c) {
+#ifdef PB_FAULT_DESTROY_HANG
+  for (volatile unsigned long k = 0;; k = k + 1) {
+  }
+#endif
+#ifdef PB_FAULT_DESTROY_SEGV
+  volatile int* p = nullptr;
+  *p = 1;
+#endif
+  if (c->names_page) munmap(c->names_page, 4096);
   for (char* b : c->leaked) delete[] b;
   delete c;
+#ifdef PB_FAULT_DESTROY_EXIT0
+  std::exit(0);
+#endif
 }
 
-const char* last_error(const pb_controller*) { return ""; }
-
-const char* const kNames[] = {"tick"};
+const char* last_error(const pb_controller*) {
+#ifdef PB_FAULT_BAD_UTF8
+  return "fault_plugin: \xff\xfe not UTF-8";
+#else
+  return "fault_plugin: step fails on purpose";
+#endif
+}
 
 int32_t telemetry(const pb_controller* c, pb_telemetry* out) {
+#if defined(PB_FAULT_NAME_UAF) || defined(PB_FAULT_DUP_NAMES)
+  out->count = 2;
+#else
   out->count = 1;
-  out->names = kNames;
-  out->values = &c->tick;
+#endif
+  out->names = c->names;
+  out->values = c->values;
   return PB_OK;
 }
 

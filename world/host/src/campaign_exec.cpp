@@ -42,11 +42,12 @@ void finishRun(const std::string& dir, int status, bool keep_log) {
 // (otherwise its own preparation would empty it, run.log included).
 ChildJob childJob(const std::string& dir, std::vector<std::string> args) {
   const std::string id = newRunId();
-  prepareOutputFolder(dir, "run", id, false);
+  prepareOutputFolder(dir, "run", id, false, false);  // the child locks it for its run
   ChildJob j;
   j.args = std::move(args);
   j.args.insert(j.args.end(), {"--run-id", id});
   j.output = (fs::path(dir) / "run.log").string();
+  claimOutputFile(j.output);
   return j;
 }
 

@@ -87,13 +87,14 @@ void runChildRuns(std::vector<ChildRun>& runs, const BatchOptions& o) {
     if (r.reused) continue;
     run_of.push_back(static_cast<std::size_t>(&r - runs.data()));
     r.run_id = newRunId();
-    prepareOutputFolder(r.dir, "run", r.run_id, o.force);
+    prepareOutputFolder(r.dir, "run", r.run_id, o.force, false);  // the child locks it for its run
     if (!r.identity.empty()) writeRunIdentity(r.dir, r.identity);
     ChildJob j;
     j.args = {"run", o.scenario, "--controller", r.controller, "--out", r.dir, "--run-id", r.run_id, "--quiet"};
     for (const auto& s : r.sets) j.args.insert(j.args.end(), {"--set", s});
     j.args.insert(j.args.end(), limit_args.begin(), limit_args.end());
     j.output = (fs::path(r.dir) / "run.log").string();
+    claimOutputFile(j.output);
     const double limit = resolveLimits(o.limits, loadScenario(o.scenario, r.sets).duration).wall_clock_s;
     j.time_limit_s = limit + kBatchKillGrace;
     jobs.push_back(j);

@@ -5,6 +5,7 @@
 #include <limits.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -34,6 +35,33 @@ std::string dlReason(const std::string& path) {
 }
 
 bool isNonEmpty(const char* s) { return s != nullptr && s[0] != '\0'; }
+
+// Bytes of pattern on either side of a buffer the plugin writes: a write just
+// before or after it changes the pattern instead of the host's memory.
+constexpr std::size_t kGuardBytes = 64;
+constexpr unsigned char kGuardByte = 0xA5;
+
+// `T` between two guard areas, checked after each call that writes it.
+template <class T>
+struct Guarded {
+  unsigned char before[kGuardBytes];
+  T value;
+  unsigned char after[kGuardBytes];
+  Guarded() : value() {
+    std::memset(before, kGuardByte, kGuardBytes);
+    std::memset(after, kGuardByte, kGuardBytes);
+  }
+  bool intact() const {
+    for (std::size_t i = 0; i < kGuardBytes; ++i)
+      if (before[i] != kGuardByte || after[i] != kGuardByte) return false;
+    return true;
+  }
+};
+
+constexpr uint32_t kErrorCapacity = 512;
+struct ErrorText {
+  char text[kErrorCapacity];
+};
 
 }  // namespace
 
@@ -134,38 +162,54 @@ std::string resolveController(const std::string& name_or_path) {
 }
 
 Controller::Controller(std::shared_ptr<Plugin> plugin, const pb_create_info& info) : plugin_(std::move(plugin)) {
-  char error[512] = {0};
-  handle_ = plugin_->api().create(&info, error, sizeof(error));
-  error[sizeof(error) - 1] = '\0';
+  Guarded<ErrorText> error;
+  std::memset(error.value.text, 0, kErrorCapacity);
+  handle_ = plugin_->api().create(&info, error.value.text, kErrorCapacity);
+  if (!error.intact()) {
+    if (handle_) plugin_->api().destroy(handle_);
+    throw PluginError(plugin_->path() + ": create wrote outside its error buffer (" + std::to_string(kErrorCapacity) +
+                      " bytes, error_capacity)");
+  }
+  error.value.text[kErrorCapacity - 1] = '\0';
   if (!handle_) {
-    std::string msg = error[0] ? error : "no reason given";
+    std::string msg = error.value.text[0] ? error.value.text : "no reason given";
     for (char& c : msg)
       if (c == '\n') c = ' ';
     throw PluginError(plugin_->path() + ": create failed: " + msg);
   }
-  pb_telemetry t{};
-  t.struct_size = sizeof(t);
-  if (plugin_->api().telemetry(handle_, &t) != PB_OK) {
+  // The names are copied and checked before destroy() can free them.
+  const std::string problem = readTelemetryNames();
+  if (!problem.empty()) {
     plugin_->api().destroy(handle_);
-    throw PluginError(plugin_->path() + ": telemetry() failed");
+    throw PluginError(plugin_->path() + ": telemetry(): " + problem);
   }
-  if (t.count > 0 && t.names == nullptr) {
-    plugin_->api().destroy(handle_);
-    throw PluginError(plugin_->path() + ": telemetry(): " + std::to_string(t.count) + " channels but names is NULL");
+}
+
+std::string Controller::readTelemetryNames() {
+  Guarded<pb_telemetry> t;
+  t.value.struct_size = sizeof(pb_telemetry);
+  if (plugin_->api().telemetry(handle_, &t.value) != PB_OK) return "failed";
+  if (!t.intact()) return "wrote outside its pb_telemetry";
+  if (t.value.count > 0 && t.value.names == nullptr)
+    return std::to_string(t.value.count) + " channels but names is NULL";
+  if (t.value.count > kMaxTelemetryChannels)
+    return std::to_string(t.value.count) + " channels, beyond the limit of " + std::to_string(kMaxTelemetryChannels);
+  for (uint32_t i = 0; i < t.value.count; ++i) {
+    if (t.value.names[i] == nullptr) return "channel " + std::to_string(i) + " has no name";
+    telemetry_names_.emplace_back(t.value.names[i]);
   }
-  for (uint32_t i = 0; i < t.count; ++i) {
-    if (!isNonEmpty(t.names[i])) {
-      plugin_->api().destroy(handle_);
-      throw PluginError(plugin_->path() + ": telemetry(): channel " + std::to_string(i) + " has no name");
-    }
-    for (const char* ch = t.names[i]; *ch; ++ch)
-      if (*ch == ',' || *ch == '"' || static_cast<unsigned char>(*ch) < 0x20) {
-        plugin_->api().destroy(handle_);
-        throw PluginError(plugin_->path() + ": telemetry(): channel '" + t.names[i] +
-                          "' holds a comma, a quote or a control character (it names a log.csv column)");
-      }
-    telemetry_names_.emplace_back(t.names[i]);
+  for (std::size_t i = 0; i < telemetry_names_.size(); ++i) {
+    const std::string& name = telemetry_names_[i];
+    if (name.empty()) return "channel " + std::to_string(i) + " has no name";
+    for (char ch : name)
+      if (ch == ',' || ch == '"' || static_cast<unsigned char>(ch) < 0x20)
+        return "channel '" + name + "' holds a comma, a quote or a control character (it names a log.csv column)";
   }
+  std::vector<std::string> sorted = telemetry_names_;
+  std::sort(sorted.begin(), sorted.end());
+  if (auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+    return "channel '" + *twice + "' is named twice (each name is one log column)";
+  return "";
 }
 
 Controller::~Controller() { plugin_->api().destroy(handle_); }
@@ -179,10 +223,11 @@ std::string Controller::lastError() const {
 }
 
 const double* Controller::telemetryValues() const {
-  pb_telemetry t{};
-  t.struct_size = sizeof(t);
-  if (plugin_->api().telemetry(handle_, &t) != PB_OK || t.count != telemetry_names_.size()) return nullptr;
-  return t.values;
+  Guarded<pb_telemetry> t;
+  t.value.struct_size = sizeof(pb_telemetry);
+  if (plugin_->api().telemetry(handle_, &t.value) != PB_OK || !t.intact() || t.value.count != telemetry_names_.size())
+    return nullptr;
+  return t.value.values;
 }
 
 }  // namespace pb::host

@@ -9,6 +9,7 @@
 
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/log_table.hpp"
+#include "pushbench/host/run_folder.hpp"
 #include "pushbench/host/svg_plot.hpp"
 #include "pushbench/host/walking_report.hpp"
 
@@ -19,6 +20,7 @@ namespace pb::host {
 namespace {
 
 void writeText(const fs::path& p, const std::string& s) {
+  claimOutputFile(p.string());
   std::ofstream out(p, std::ios::binary);
   if (!out) throw HostError(p.string() + ": cannot write");
   out << s;

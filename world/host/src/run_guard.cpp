@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -22,6 +23,8 @@ namespace pb::host {
 namespace {
 
 std::atomic<RunGuard*> g_active{nullptr};
+std::atomic<int> g_settled_code{-1};
+static_assert(std::atomic<int>::is_always_lock_free, "the crash handler reads the settled exit code");
 
 enum Phase : int { kInHost = 0, kInController = 1, kLogTaken = 2 };
 
@@ -29,15 +32,27 @@ enum Phase : int { kInHost = 0, kInController = 1, kLogTaken = 2 };
 // enter the controller (each tick does; a run stuck in the world's step never
 // does, and ends without the rows its log still buffers).
 constexpr auto kLogTakeWait = std::chrono::seconds(1);
+// How often the guard looks at the clock: the limits are met to within this.
+constexpr auto kPoll = std::chrono::milliseconds(20);
 
-// A plugin calling exit() ends the process through here while the run is in
-// progress; without it the run would end with exit code 0 and no word.
+// A plugin calling exit() ends the process through here; without it the run
+// would end with the exit code the plugin chose and no word.
 void onExit() {
-  if (RunGuard* g = g_active.load()) g->failNow("the controller called exit() during the run");
+  if (RunGuard* g = g_active.load()) g->exitCalled();
 }
 
 double orDefault(double v, double def) { return std::isnan(v) ? def : v; }
 double noneIfZero(double v) { return v > 0 ? v : NAN; }
+
+long long nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// "step()", "create()", or the loading of the file.
+std::string callName(const char* what) {
+  const std::string w = what ? what : "";
+  return w == kCallLoad ? "while it was being loaded (dlopen)" : "in " + w + "()";
+}
 
 }  // namespace
 
@@ -45,6 +60,7 @@ AppliedLimits resolveLimits(const RunLimits& l, double duration) {
   AppliedLimits a;
   a.wall_clock_s = noneIfZero(orDefault(l.wall_clock_s, std::max(kMinWallClockLimit, kWallClockPerSimSecond * duration)));
   a.tick_s = noneIfZero(orDefault(l.tick_s, kDefaultTickLimit));
+  a.hang_s = noneIfZero(orDefault(l.hang_s, kDefaultHangLimit));
   a.memory_mib = noneIfZero(orDefault(l.memory_mib, kDefaultMemoryLimitMiB));
 #if PB_HAVE_SHADOW_MEMORY
   a.memory_mib = NAN;
@@ -54,8 +70,10 @@ AppliedLimits resolveLimits(const RunLimits& l, double duration) {
 
 std::vector<std::string> limitArgs(const RunLimits& l) {
   std::vector<std::string> args;
-  const std::pair<const char*, double> opts[] = {
-      {"--time-limit", l.wall_clock_s}, {"--tick-limit", l.tick_s}, {"--memory-limit", l.memory_mib}};
+  const std::pair<const char*, double> opts[] = {{"--time-limit", l.wall_clock_s},
+                                                 {"--tick-limit", l.tick_s},
+                                                 {"--hang-limit", l.hang_s},
+                                                 {"--memory-limit", l.memory_mib}};
   for (const auto& [flag, v] : opts)
     if (!std::isnan(v)) args.insert(args.end(), {flag, formatNumber(v, "%.17g")});
   return args;
@@ -74,32 +92,53 @@ void applyMemoryLimit(double memory_mib) {
 #endif
 }
 
-RunGuard::RunGuard(double wall_clock_s, RunResult record, std::string summary_path,
-                   std::function<void(const std::string&)> on_fail)
-    : limit_s_(wall_clock_s), record_(std::move(record)), summary_path_(std::move(summary_path)), on_fail_(std::move(on_fail)) {
+int settledExitCode() { return g_settled_code.load(std::memory_order_relaxed); }
+
+RunGuard::RunGuard(double wall_clock_s, double hang_s, std::function<void(const std::string&)> on_fail,
+                   std::function<void(const std::string&)> on_warning)
+    : limit_s_(wall_clock_s), hang_s_(hang_s), on_fail_(std::move(on_fail)), on_warning_(std::move(on_warning)) {
   static const bool registered = std::atexit(onExit) == 0;
   (void)registered;
   run_thread_ = std::this_thread::get_id();
   g_active.store(this);
-  if (!std::isnan(limit_s_)) thread_ = std::thread([this] { watch(); });
+  if (!std::isnan(limit_s_) || !std::isnan(hang_s_)) thread_ = std::thread([this] { watch(); });
 }
 
 RunGuard::~RunGuard() {
-  disarm();
+  RunGuard* self = this;
+  g_active.compare_exchange_strong(self, nullptr);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopped_ = true;
+    wake_.notify_all();
+  }
   if (thread_.joinable()) thread_.join();
+  g_settled_code.store(-1);
+}
+
+void RunGuard::attach(RunResult record, std::string summary_path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  record_ = std::move(record);
+  summary_path_ = std::move(summary_path);
 }
 
 void RunGuard::disarm() {
-  RunGuard* self = this;
-  g_active.compare_exchange_strong(self, nullptr);
   std::lock_guard<std::mutex> lock(mutex_);
-  disarmed_ = true;
-  wake_.notify_all();
+  mode_ = kPaused;
+}
+
+void RunGuard::settle(int exit_code) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  exit_code_ = exit_code;
+  g_settled_code.store(exit_code);
+  mode_ = kSettled;
 }
 
 RunGuard* RunGuard::active() { return g_active.load(); }
 
-RunGuard::ControllerCall::ControllerCall(RunGuard& g) noexcept : guard_(g) {
+RunGuard::ControllerCall::ControllerCall(RunGuard& g, const char* what) noexcept : guard_(g) {
+  guard_.call_what_.store(what, std::memory_order_relaxed);
+  guard_.call_start_ns_.store(nowNs(), std::memory_order_relaxed);
   // Release: the log rows written so far are visible to the guard once it takes the log.
   guard_.phase_.store(kInController, std::memory_order_release);
 }
@@ -116,42 +155,90 @@ bool RunGuard::takeLog() noexcept {
   return phase_.compare_exchange_strong(in, kLogTaken, std::memory_order_acq_rel);
 }
 
-void RunGuard::watch() {
-  std::unique_lock<std::mutex> lock(mutex_);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s_);
-  if (wake_.wait_until(lock, deadline, [this] { return disarmed_; })) return;
-  const auto give_up = std::chrono::steady_clock::now() + kLogTakeWait;
-  bool taken = false;
-  while (!(taken = takeLog()) && std::chrono::steady_clock::now() < give_up)
-    if (wake_.wait_for(lock, std::chrono::milliseconds(1), [this] { return disarmed_; })) return;
-  lock.unlock();
-  fail(kTimeLimitReason + formatNumber(limit_s_, "%g") + " s exceeded (--time-limit)", taken);
+// The call in progress has run past the hang limit: its reason, else "".
+std::string RunGuard::hungCall(long long now_ns) const {
+  if (std::isnan(hang_s_) || phase_.load(std::memory_order_acquire) != kInController) return "";
+  const double s = static_cast<double>(now_ns - call_start_ns_.load(std::memory_order_relaxed)) * 1e-9;
+  if (s <= hang_s_) return "";
+  const char* what = call_what_.load(std::memory_order_relaxed);
+  return "the controller hung " + callName(what) + ": no return within " + formatNumber(hang_s_, "%g") +
+         " s (--hang-limit)";
 }
 
-// exit() called by the plugin inside the controller, or on the run's own thread: either way
-// the run's thread is not writing the log.
+void RunGuard::watch() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const long long deadline = std::isnan(limit_s_) ? 0 : nowNs() + static_cast<long long>(limit_s_ * 1e9);
+  while (!stopped_) {
+    if (wake_.wait_for(lock, kPoll, [this] { return stopped_; })) return;
+    if (mode_ == kPaused) continue;
+    const long long now = nowNs();
+    std::string why = hungCall(now);
+    if (why.empty() && deadline != 0 && now >= deadline)
+      why = kTimeLimitReason + formatNumber(limit_s_, "%g") + " s exceeded (--time-limit)";
+    if (why.empty()) continue;
+    if (mode_ == kSettled) {
+      // The record is final: only a controller call (destroy) can be what runs late.
+      if (phase_.load(std::memory_order_acquire) != kInController) continue;
+      const char* what = call_what_.load(std::memory_order_relaxed);
+      lock.unlock();
+      endSettled(std::string("the controller did not return ") + callName(what) + " (" + why + ")");
+    }
+    const auto give_up = std::chrono::steady_clock::now() + kLogTakeWait;
+    bool taken = false;
+    while (!(taken = takeLog()) && std::chrono::steady_clock::now() < give_up)
+      if (wake_.wait_for(lock, std::chrono::milliseconds(1), [this] { return stopped_ || mode_ != kRun; })) break;
+    if (stopped_ || mode_ != kRun) continue;
+    lock.unlock();
+    fail(why, taken);
+  }
+}
+
+void RunGuard::exitCalled() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const Mode mode = mode_;
+  const bool in_controller = phase_.load(std::memory_order_acquire) == kInController;
+  const char* what = call_what_.load(std::memory_order_relaxed);
+  lock.unlock();
+  if (mode == kSettled && in_controller) endSettled("the controller called exit() " + callName(what));
+  if (mode != kRun) return;  // the host's own exit
+  const std::string w = what ? what : "";
+  fail(w == kCallStep || !in_controller ? std::string("the controller called exit() during the run")
+                                        : "the controller called exit() " + callName(what),
+       takeLog() || std::this_thread::get_id() == run_thread_);
+}
+
 void RunGuard::failNow(const std::string& reason) {
   fail(reason, takeLog() || std::this_thread::get_id() == run_thread_);
 }
 
+void RunGuard::endSettled(const std::string& what) {
+  std::fflush(stdout);
+  if (on_warning_) on_warning_(what + "; the run's result stands");
+  std::fflush(stderr);
+  _exit(exit_code_);
+}
+
 void RunGuard::fail(const std::string& reason, bool save_log) {
   std::unique_lock<std::mutex> lock(mutex_);
-  if (disarmed_) return;  // the run's own record is (being) written
-  disarmed_ = true;
-  g_active.store(nullptr);
+  if (mode_ != kRun || failing_) return;  // the run's own record is (being) written
+  failing_ = true;
   const double t = currentRunTime();
   record_.outcome = outcome::kFailed;
   record_.reason = reason + (std::isnan(t) ? std::string() : " at t=" + formatNumber(t, "%.3f") + " s");
   record_.end_time = t;
-  record_.ticks = std::isnan(t) ? 0 : std::lround(t / record_.scenario.control_period);
+  record_.ticks = std::isnan(t) || !(record_.scenario.control_period > 0) ? 0 : std::lround(t / record_.scenario.control_period);
   // The rows the log still buffers, with the run's thread held inside the controller (takeLog).
   if (save_log) saveRunLogAfterCrash();
-  try {
-    writeRunRecord(summary_path_, record_);
-  } catch (const std::exception& e) {
-    record_.reason += "; " + std::string(e.what());
+  if (!summary_path_.empty()) {
+    try {
+      writeRunRecord(summary_path_, record_);
+    } catch (const std::exception& e) {
+      record_.reason += "; " + std::string(e.what());
+    }
   }
+  std::fflush(stdout);
   if (on_fail_) on_fail_(record_.reason);
+  std::fflush(stderr);
   _exit(1);
 }
 

@@ -2,6 +2,7 @@
 
 #include "pushbench/host/csv_log.hpp"
 #include "pushbench/host/hdf5_log.hpp"
+#include "pushbench/host/run_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -11,6 +12,7 @@ namespace {
 
 void openOne(const LogSettings& s, const fs::path& stem, RunLog& log, const std::vector<LogAttribute>& attributes) {
   if (log.columns().empty()) return;  // e.g. no wall-clock channels, or the group not selected
+  if (s.format != LogFormat::None) claimOutputFile(stem.string() + (s.format == LogFormat::Hdf5 ? ".h5" : ".csv"));
   switch (s.format) {
     case LogFormat::Hdf5:
       log.open(std::make_unique<Hdf5Log>(stem.string() + ".h5", log.groups(), attributes,

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/run_folder.hpp"
 
 namespace pb::host {
 
@@ -266,6 +267,7 @@ void to_json(Json& j, const RunResult& r) {
   j["last_solver_message"] = r.last_solver_message;
   j["limits"] = {{"wall_clock_s", num(r.limits.wall_clock_s)},
                  {"tick_s", num(r.limits.tick_s)},
+                 {"hang_s", num(r.limits.hang_s)},
                  {"memory_mib", num(r.limits.memory_mib)}};
   j["slow_ticks"] = r.slow_ticks;
   j["step_allocations"] = r.step_allocations >= 0 ? Json(r.step_allocations) : Json(nullptr);
@@ -313,6 +315,7 @@ void from_json(const Json& j, RunResult& r) {
   const Json& lim = at(j, "limits", "");
   r.limits.wall_clock_s = getNum(lim, "wall_clock_s", "limits");
   r.limits.tick_s = getNum(lim, "tick_s", "limits");
+  r.limits.hang_s = lim.contains("hang_s") ? getNum(lim, "hang_s", "limits") : NAN;  // records before the hang limit
   r.limits.memory_mib = getNum(lim, "memory_mib", "limits");
   r.slow_ticks = getInt(j, "slow_ticks");
   r.step_allocations = at(j, "step_allocations", "").is_null() ? -1 : getInt(j, "step_allocations");
@@ -325,10 +328,14 @@ void from_json(const Json& j, RunResult& r) {
   r.walking = j.contains("walking") ? walkingFromJson(j["walking"]) : WalkingMetrics();
 }
 
-std::string summaryJson(const RunResult& r) { return Json(r).dump(2) + "\n"; }
+// A string that is not UTF-8 (a plugin's last_error() or name, a file name) is
+// written with U+FFFD for the bytes that are not: the record stays JSON.
+std::string summaryJson(const RunResult& r) { return Json(r).dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
 
 void writeFileAtomically(const std::string& file, const std::string& text) {
   const std::string tmp = file + ".tmp";
+  claimOutputFile(tmp);
+  claimOutputFile(file);
   auto fail = [&](const char* what) {
     const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/run_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,6 +36,8 @@ namespace {
 // `text` into dir/name via a temp file and a rename.
 void writeWhole(const std::string& dir, const char* name, const std::string& text) {
   const fs::path tmp = fs::path(dir) / (std::string(name) + ".tmp");
+  claimOutputFile(tmp.string());
+  claimOutputFile((fs::path(dir) / name).string());
   {
     std::ofstream out(tmp, std::ios::trunc);
     out << text;
@@ -76,9 +79,8 @@ std::size_t removeStaleRuns(const std::string& root, const std::set<std::string>
     if (!label_dir.is_directory()) continue;
     for (const auto& run_dir : fs::directory_iterator(label_dir.path(), ec)) {
       if (keep.count(run_dir.path().string())) continue;
-      fs::remove_all(run_dir.path(), ec);
-      if (ec) throw HostError(run_dir.path().string() + ": cannot remove a stale run: " + ec.message());
-      ++removed;
+      // Only what pushbench wrote: a user's file in a stale run's folder stays, and so does the folder.
+      if (removeOwnedFolder(run_dir.path().string())) ++removed;
     }
     if (fs::is_empty(label_dir.path(), ec)) fs::remove(label_dir.path(), ec);
   }

@@ -13,6 +13,9 @@
 #include <fstream>
 #include <tuple>
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/text_file.hpp"
 #include "pushbench/host/plugin.hpp"
@@ -34,9 +37,9 @@ std::atomic<double> g_run_time{NAN};
 static_assert(std::atomic<double>::is_always_lock_free, "the crash handler reads the run time");
 AllocationCounter g_alloc_counter;
 
-// Doubles after the last torque of the command buffer, checked after every
-// step: a plugin writing past tau[num_joints] fails its run instead of
-// corrupting the host's heap.
+// Doubles before the first and after the last torque of the command buffer,
+// checked after every step: a plugin writing before tau[0] or past
+// tau[num_joints - 1] fails its run instead of corrupting the host's heap.
 constexpr std::size_t kTauCanaries = 8;
 constexpr double kTauCanary = -7.7e307;
 
@@ -57,6 +60,7 @@ std::string thrownBy(const std::string& where) {
 }
 
 void writeFile(const fs::path& p, const std::string& text) {
+  claimOutputFile(p.string());
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
   if (!out) throw HostError(p.string() + ": cannot write: " + std::strerror(errno));
   out << text;
@@ -162,12 +166,18 @@ struct Channel3 {
 };
 
 // What one tick reads and writes, sized once; the log columns point into it.
+// The controller is handed copies (`handed`, `cmd`) and never the host's own
+// state `st`, which the log records: a plugin that writes its const input
+// cannot change what is logged, and is caught doing it.
 struct TickData {
   struct Contact {
     double pos[3], quat[4], force[3], torque[3], active;
   };
-  std::vector<double> q, qd, tau_cmd, tau, telemetry;
+  std::vector<double> q, qd, tau_guarded, tau, telemetry;
+  double* tau_cmd;  // the commanded torques, between kTauCanaries guards on either side in tau_guarded
   pb_state st{};
+  pb_state handed{}, handed_copy{};
+  std::vector<double> q_in, qd_in;  // handed.q, handed.qd
   pb_command cmd{};
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   std::vector<Contact> contacts;
@@ -176,7 +186,8 @@ struct TickData {
   Eigen::VectorXd tau_vec;
 
   TickData(const Scenario& sc, std::size_t nj, std::size_t ncontacts, std::size_t ntelemetry)
-      : q(nj), qd(nj), tau_cmd(nj + kTauCanaries, kTauCanary), tau(nj), telemetry(ntelemetry), contacts(ncontacts),
+      : q(nj), qd(nj), tau_guarded(nj + 2 * kTauCanaries, kTauCanary), tau(nj), telemetry(ntelemetry),
+        tau_cmd(tau_guarded.data() + kTauCanaries), q_in(nj), qd_in(nj), contacts(ncontacts),
         wrenches(sc.disturbances.size()), tau_vec(static_cast<Eigen::Index>(nj)) {
     st.struct_size = sizeof(st);
     st.num_joints = static_cast<uint32_t>(nj);
@@ -184,11 +195,42 @@ struct TickData {
     st.qd = qd.data();
     cmd.struct_size = sizeof(cmd);
     cmd.num_joints = static_cast<uint32_t>(nj);
-    cmd.tau = tau_cmd.data();
+    cmd.tau = tau_cmd;
     for (std::size_t i = 0; i < wrenches.size(); ++i) {
       wrenches[i].link = sc.disturbances[i].link;
       wrenches[i].point_in_link = sc.disturbances[i].point;
     }
+  }
+
+  // `s` copied into the state handed to the controller.
+  const pb_state& hand(const pb_state& s) {
+    handed = s;
+    if (!q_in.empty()) {
+      std::memcpy(q_in.data(), s.q, q_in.size() * sizeof(double));
+      std::memcpy(qd_in.data(), s.qd, qd_in.size() * sizeof(double));
+    }
+    handed.q = q_in.data();
+    handed.qd = qd_in.data();
+    handed_copy = handed;
+    return handed;
+  }
+  // Whether the state handed to the controller still equals `s`, bit for bit.
+  bool untouched(const pb_state& s) const {
+    return std::memcmp(&handed, &handed_copy, sizeof(pb_state)) == 0 &&
+           (q_in.empty() || (std::memcmp(q_in.data(), s.q, q_in.size() * sizeof(double)) == 0 &&
+                             std::memcmp(qd_in.data(), s.qd, qd_in.size() * sizeof(double)) == 0));
+  }
+  // "" or which end of tau the controller wrote beyond.
+  const char* tauOverrun() const {
+    const std::size_t nj = tau.size();
+    for (std::size_t i = 0; i < kTauCanaries; ++i) {
+      if (std::memcmp(&tau_guarded[i], &kTauCanary, sizeof(double)) != 0) return "before the start";
+      if (std::memcmp(&tau_guarded[kTauCanaries + nj + i], &kTauCanary, sizeof(double)) != 0) return "past the end";
+    }
+    return "";
+  }
+  bool commandIntact() const {
+    return cmd.struct_size == sizeof(cmd) && cmd.num_joints == tau.size() && cmd.tau == tau_cmd;
   }
 
   void readState(const pb::world::RobotState& s) {
@@ -220,10 +262,10 @@ void declareColumns(RunLog& log, RunLog& timing, TickData& d, const std::vector<
   log.addXyz("base.vel", d.st.base_linear_velocity, "m/s");
   log.addXyz("base.angvel", d.st.base_angular_velocity, "rad/s");
   log.group("joints", "actuated joints (URDF order): position, velocity, commanded and applied (clamped) torque");
-  const std::tuple<const char*, std::vector<double>*, const char*> groups[] = {
-      {"q", &d.q, "rad"}, {"qd", &d.qd, "rad/s"}, {"tau_cmd", &d.tau_cmd, "N m"}, {"tau", &d.tau, "N m"}};
+  const std::tuple<const char*, double*, const char*> groups[] = {
+      {"q", d.q.data(), "rad"}, {"qd", d.qd.data(), "rad/s"}, {"tau_cmd", d.tau_cmd, "N m"}, {"tau", d.tau.data(), "N m"}};
   for (const auto& [group, values, unit] : groups)
-    for (std::size_t j = 0; j < joints.size(); ++j) log.add(std::string(group) + "." + joints[j], &(*values)[j], unit);
+    for (std::size_t j = 0; j < joints.size(); ++j) log.add(std::string(group) + "." + joints[j], &values[j], unit);
   log.group("com", "centre of mass of the simulated bodies, world frame");
   log.addXyz("com", d.com.data(), "m");
   log.group("contacts", "contact bodies: link pose before the step, ground-truth wrench about the link origin over the step, active flag");
@@ -316,11 +358,13 @@ class RunLoop {
     g_run_time.store(rs.time);
     try {
       int32_t rc = PB_OK;
+      const pb_state& measured = sensors_.measure(data_.st, 0);
       {
-        const RunGuard::ControllerCall call(guard_);
-        rc = ctrl_.reset(sensors_.measure(data_.st, 0));
+        const RunGuard::ControllerCall call(guard_, kCallReset);
+        rc = ctrl_.reset(data_.hand(measured));
       }
-      if (rc != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + ctrl_.lastError());
+      if (!data_.untouched(measured)) return finish(outcome::kFailed, "controller reset wrote into its input state (const pb_state)");
+      if (rc != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + lastError());
     } catch (...) {
       return finish(outcome::kFailed, thrownBy("controller reset"));
     }
@@ -374,14 +418,15 @@ class RunLoop {
     const double t = data_.st.time;
     g_run_time.store(t);
     // NaN first: a joint the plugin forgets to write is caught as non-finite.
-    std::fill(data_.tau_cmd.begin(), data_.tau_cmd.begin() + static_cast<std::ptrdiff_t>(data_.tau.size()), NAN);
+    std::fill(data_.tau_cmd, data_.tau_cmd + data_.tau.size(), NAN);
     auto at = [t] { return " at t=" + formatNumber(t, "%.3f"); };  // built on failure only: no allocation per tick
     int32_t rc = PB_OK;
     if (g_alloc_counter.start) g_alloc_counter.start();
+    const pb_state& measured = sensors_.measure(data_.st, std::lround(t / sc_.physics.control_period));
     const auto c0 = std::chrono::steady_clock::now();
     try {
-      const RunGuard::ControllerCall call(guard_);
-      rc = ctrl_.step(sensors_.measure(data_.st, std::lround(t / sc_.physics.control_period)), data_.cmd);
+      const RunGuard::ControllerCall call(guard_, kCallStep);
+      rc = ctrl_.step(data_.hand(measured), data_.cmd);
     } catch (...) {
       if (g_alloc_counter.stop) g_alloc_counter.stop();
       return thrownBy("controller step") + at();
@@ -390,10 +435,12 @@ class RunLoop {
     if (g_alloc_counter.stop) countAllocations(g_alloc_counter.stop(), t);
     tick_us_.push_back(us);
     if (us > tick_limit_us_) slowTick(us, t);
-    for (std::size_t i = data_.tau.size(); i < data_.tau_cmd.size(); ++i)
-      if (std::memcmp(&data_.tau_cmd[i], &kTauCanary, sizeof(double)) != 0)
-        return "controller wrote past the end of tau (num_joints = " + std::to_string(data_.tau.size()) + ")" + at();
-    if (rc != PB_OK) return "controller step failed" + at() + ": " + ctrl_.lastError();
+    if (const std::string where = data_.tauOverrun(); !where.empty())
+      return "controller wrote " + where + " of tau (num_joints = " + std::to_string(data_.tau.size()) + ")" + at();
+    if (!data_.commandIntact())
+      return "controller changed its pb_command (struct_size, num_joints or the tau pointer)" + at();
+    if (!data_.untouched(measured)) return "controller step wrote into its input state (const pb_state)" + at();
+    if (rc != PB_OK) return "controller step failed" + at() + ": " + lastError();
     const std::vector<std::string>& joints = world_.jointNames();
     for (std::size_t j = 0; j < joints.size(); ++j) {
       if (!std::isfinite(data_.tau_cmd[j])) return "controller returned non-finite torque on joint " + joints[j] + at();
@@ -406,6 +453,7 @@ class RunLoop {
       data_.tau_vec[static_cast<Eigen::Index>(j)] = data_.tau[j];
     }
     try {
+      const RunGuard::ControllerCall call(guard_, kCallTelemetry);
       telemetry_ = ctrl_.telemetryValues();
     } catch (...) {
       return thrownBy("controller telemetry") + at();
@@ -415,6 +463,16 @@ class RunLoop {
       std::memcpy(data_.telemetry.data(), telemetry_, data_.telemetry.size() * sizeof(double));
     }
     return "";
+  }
+
+  // The plugin's last_error(), as a call like any other.
+  std::string lastError() {
+    try {
+      const RunGuard::ControllerCall call(guard_, kCallLastError);
+      return ctrl_.lastError();
+    } catch (...) {
+      return thrownBy("controller last_error");
+    }
   }
 
   // Torques and disturbances in, one world step, the log row and the metric sample out.
@@ -525,7 +583,9 @@ class RunLoop {
 };
 
 // The URDF the world is built from: the scenario's, or with `model_mismatch:`
-// its perturbed copy, kept in the run folder as world_robot.urdf.
+// its perturbed copy, kept in the run folder as world_robot.urdf. The world
+// reads the copy from a temporary file: the run folder is prepared only once
+// all input is known good, and nothing is written into it before.
 struct WorldRobot {
   std::string path, text;  // text: the perturbed URDF (empty without model_mismatch)
   void writeInto(const fs::path& dir) const {
@@ -533,14 +593,37 @@ struct WorldRobot {
   }
 };
 
-WorldRobot worldRobot(const Scenario& sc, const std::string& out_dir) {
+// A file in the temporary folder holding `text`, removed with the object.
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) {
+    std::string name = (fs::temp_directory_path() / "pushbench-world-XXXXXX.urdf").string();
+    const int fd = ::mkstemps(name.data(), 5);
+    if (fd < 0) throw HostError(name + ": cannot create a temporary file: " + std::strerror(errno));
+    path_ = name;
+    const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    const int err = errno;
+    ::close(fd);
+    if (!ok) throw HostError(path_ + ": cannot write: " + std::strerror(err));
+  }
+  ~TempFile() { ::unlink(path_.c_str()); }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+WorldRobot worldRobot(const Scenario& sc) {
   if (!sc.model_mismatch.enabled()) return {sc.robot, ""};
-  WorldRobot w{(fs::path(out_dir) / "world_robot.urdf").string(),
-               perturbUrdf(readTextFile(sc.robot), fs::path(sc.robot).parent_path().string(), sc.model_mismatch, sc.file)};
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  w.writeInto(out_dir);  // the world reads it from there; written again once the folder is prepared
-  return w;
+  return {"", perturbUrdf(readTextFile(sc.robot), fs::path(sc.robot).parent_path().string(), sc.model_mismatch, sc.file)};
+}
+
+std::unique_ptr<pb::world::World> buildWorld(const Scenario& sc, const WorldRobot& robot) {
+  if (robot.text.empty()) return std::make_unique<pb::world::World>(robot.path, sc.physics, sc.harness);
+  const TempFile file(robot.text);
+  return std::make_unique<pb::world::World>(file.path(), sc.physics, sc.harness);
 }
 
 RunResult newRecord(const Scenario& sc, const Plugin& plugin, const std::vector<std::string>& joints) {
@@ -554,18 +637,29 @@ RunResult newRecord(const Scenario& sc, const Plugin& plugin, const std::vector<
   return r;
 }
 
-// The run folder with its inputs and a placeholder summary that survives a crash of the run.
-fs::path prepareFolder(const Scenario& sc, const ControllerConfig& config, RunResult& r, const RunOptions& opt) {
-  r.out_dir = opt.out_dir.empty() ? defaultRunFolder(sc, r.controller_name) : opt.out_dir;
+// The run folder `out` with its inputs and a placeholder summary that survives a crash of the run.
+void prepareFolder(const Scenario& sc, const ControllerConfig& config, RunResult& r, const RunOptions& opt, const fs::path& out) {
+  r.out_dir = out.string();
   r.run_id = opt.run_id.empty() ? newRunId() : opt.run_id;
   prepareOutputFolder(r.out_dir, "run", r.run_id, opt.force);
-  const fs::path out(r.out_dir);
   writeFile(out / "scenario.yaml", sc.effective_yaml);
   writeFile(out / "controller.yaml", config.text);
   r.outcome = outcome::kFailed;
   r.reason = "the run did not finish (crashed or was killed)";
   writeRunRecord((out / "summary.json").string(), r);
-  return out;
+}
+
+// The record is final: its exit code is settled before the controller is
+// destroyed, so that nothing destroy() does (exit(), a hang, a crash) can
+// change it, and the caller reports the result before destroy() runs.
+RunResult settleAndDestroy(RunGuard& guard, std::shared_ptr<Plugin> plugin, std::unique_ptr<Controller> ctrl,
+                           const RunResult& r, const RunOptions& opt) {
+  guard.settle(r.outcome == outcome::kFailed ? 1 : 0);
+  if (opt.on_result) opt.on_result(r);
+  const RunGuard::ControllerCall call(guard, kCallDestroy);
+  ctrl.reset();
+  plugin.reset();  // dlclose runs the plugin's destructors: also inside the call
+  return r;
 }
 
 }  // namespace
@@ -583,11 +677,23 @@ std::string defaultRunFolder(const Scenario& sc, const std::string& controller_n
 }
 
 RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
+  // Every path the run writes is made absolute before any code of the plugin
+  // runs: a plugin may change the working folder (when loaded, in create, in step).
+  const fs::path cwd = fs::current_path();
+  const std::string file = fs::absolute(resolveController(opt.controller)).lexically_normal().string();
+  const AppliedLimits limits = resolveLimits(opt.limits, sc.duration);
+  // From before the file is loaded (its constructors run in dlopen) to after destroy().
+  RunGuard guard(limits.wall_clock_s, limits.hang_s, opt.on_guard_fail, opt.on_warning);
+  std::shared_ptr<Plugin> plugin;
+  {
+    const RunGuard::ControllerCall call(guard, kCallLoad);
+    plugin = Plugin::load(file);
+  }
   // Inputs: anything wrong here is bad input (exceptions).
-  std::shared_ptr<Plugin> plugin = Plugin::load(resolveController(opt.controller));
-  const std::string out_dir = opt.out_dir.empty() ? defaultRunFolder(sc, plugin->name()) : opt.out_dir;
-  const WorldRobot world_robot = worldRobot(sc, out_dir);
-  pb::world::World world(world_robot.path, sc.physics, sc.harness);
+  const fs::path out = (cwd / (opt.out_dir.empty() ? defaultRunFolder(sc, plugin->name()) : opt.out_dir)).lexically_normal();
+  const WorldRobot world_robot = worldRobot(sc);
+  const std::unique_ptr<pb::world::World> world_ptr = buildWorld(sc, world_robot);
+  pb::world::World& world = *world_ptr;
   RunResult r = newRecord(sc, *plugin, world.jointNames());
   world.setInitialState(sc.base_position, sc.base_orientation, initialJointPositions(sc, world.jointNames()));
   const std::vector<std::string> contact_bodies = contactBodies(sc, world);
@@ -599,10 +705,11 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     throw ScenarioError(sc.file + ": duration: the log would hold about " + formatNumber(bytes / 1e9, "%.3g") + " GB (" +
                         std::to_string(sc.ticks()) + " ticks x " + std::to_string(columns) + " columns), over the limit of " +
                         formatNumber(kMaxLogBytes / 1e9, "%.3g") + " GB; shorten the run or pass --force");
-  r.limits = resolveLimits(opt.limits, sc.duration);
-  const fs::path out = prepareFolder(sc, config, r, opt);
+  r.limits = limits;
+  prepareFolder(sc, config, r, opt, out);
   world_robot.writeInto(out);
-  RunGuard guard(r.limits.wall_clock_s, r, (out / "summary.json").string(), opt.on_guard_fail);
+  guard.attach(r, (out / "summary.json").string());
+  if (opt.on_folder) opt.on_folder(out.string());
 
   // The controller. From here on, its failures are a result.
   CreateInfo create;
@@ -610,6 +717,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   fillCreateInfo(sc, config, world, create);
   std::unique_ptr<Controller> ctrl;
   try {
+    const RunGuard::ControllerCall call(guard, kCallCreate);
     ctrl = std::make_unique<Controller>(plugin, create.info);
   } catch (...) {
     std::string reason;
@@ -625,10 +733,11 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     r.reason = reason;
     r.end_time = world.time();
     writeRunRecord((out / "summary.json").string(), r);
-    return r;
+    return settleAndDestroy(guard, std::move(plugin), nullptr, r, opt);
   }
   RunLoop loop(sc, world, *ctrl, r, out, contact_bodies, disturbance_end, guard, opt);
-  return loop.run();
+  const RunResult result = loop.run();
+  return settleAndDestroy(guard, std::move(plugin), std::move(ctrl), result, opt);
 }
 
 }  // namespace pb::host

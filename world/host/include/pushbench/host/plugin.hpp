@@ -17,6 +17,9 @@ namespace pb::host {
 // Frozen forever: later minors append fields, so a larger table is fine.
 constexpr std::size_t kMinor0TableSize = offsetof(pb_controller_api, telemetry) + sizeof(void*);
 
+// Telemetry channels a controller may declare (each is a log column).
+constexpr uint32_t kMaxTelemetryChannels = 10000;
+
 // A loaded, checked plugin file. The library stays loaded while the object lives.
 class Plugin {
  public:
@@ -52,7 +55,9 @@ std::string resolveController(const std::string& name_or_path);
 // One controller instance: create() in the constructor, destroy() in the destructor.
 class Controller {
  public:
-  // Throws PluginError "FILE: create failed: <plugin message>" if create returns NULL.
+  // Throws PluginError "FILE: create failed: <plugin message>" if create returns NULL,
+  // "FILE: create wrote outside its error buffer" or "FILE: telemetry(): PROBLEM"
+  // (a name that is missing, repeated, or cannot be a log column; too many channels).
   Controller(std::shared_ptr<Plugin> plugin, const pb_create_info& info);
   ~Controller();
   Controller(const Controller&) = delete;
@@ -65,9 +70,11 @@ class Controller {
   std::string lastError() const;
   // Telemetry names (fixed after create) and a pointer to the current values.
   const std::vector<std::string>& telemetryNames() const { return telemetry_names_; }
+  // NULL if telemetry() fails, changes its channel count or writes outside its pb_telemetry.
   const double* telemetryValues() const;
 
  private:
+  std::string readTelemetryNames();  // "" or the problem
   std::shared_ptr<Plugin> plugin_;
   pb_controller* handle_ = nullptr;
   std::vector<std::string> telemetry_names_;

@@ -39,6 +39,7 @@ struct RunScenarioInfo {
 struct AppliedLimits {
   double wall_clock_s = NAN;  // [s] the run is stopped and failed beyond this
   double tick_s = NAN;        // [s] a controller step longer than this is counted and warned about
+  double hang_s = NAN;        // [s] a controller call that has not returned after this long fails the run
   double memory_mib = NAN;    // [MiB] address-space limit of the run process (NaN: none)
 };
 

@@ -32,8 +32,13 @@ struct RunOptions {
   // Called once, as soon as the first slow or allocating step is seen (the
   // command line prints it); the summary's `warnings` repeat it with counts.
   std::function<void(const std::string&)> on_warning;
-  // Called when the guard stops the run (wall-clock limit, exit() in a plugin), before the process ends.
+  // Called when the guard stops the run (wall-clock or hang limit, exit() in a plugin), before the process ends.
   std::function<void(const std::string&)> on_guard_fail;
+  // Called with the run folder (absolute) once it is prepared, before the controller is created.
+  std::function<void(const std::string&)> on_folder;
+  // Called with the final record, before the controller is destroyed: what
+  // destroy() does after cannot change the result (docs/reliability.md).
+  std::function<void(const RunResult&)> on_result;
 };
 
 // Counts heap allocations of the calling thread between start() and stop().
