@@ -127,17 +127,26 @@ pb::host::RunResult record(const fs::path& out) { return pb::host::readRunRecord
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 // Processes whose command line mentions `needle` (to find leftover children).
-int processesMentioning(const std::string& needle) {
-  int n = 0;
+std::vector<pid_t> pidsMentioning(const std::string& needle) {
+  std::vector<pid_t> pids;
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string pid = e.path().filename().string();
     if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
     std::string cmd = slurp(e.path() / "cmdline");
     for (char& c : cmd)
       if (c == '\0') c = ' ';
-    if (contains(cmd, needle) && std::to_string(::getpid()) != pid) ++n;
+    if (contains(cmd, needle) && std::to_string(::getpid()) != pid) pids.push_back(static_cast<pid_t>(std::stol(pid)));
   }
-  return n;
+  return pids;
+}
+int processesMentioning(const std::string& needle) { return static_cast<int>(pidsMentioning(needle).size()); }
+
+// On a failed check: the processes a test left behind, ended by their pids.
+void killLeftovers(const std::string& needle) {
+  for (int i = 0; i < 100 && processesMentioning(needle) > 0; ++i) {
+    for (pid_t pid : pidsMentioning(needle)) ::kill(pid, SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 }  // namespace
@@ -791,4 +800,36 @@ TEST(Fault, ALastErrorThatIsNotUtf8IsAControllerFailure) {
   const auto r = record(out);
   EXPECT_EQ(r.outcome, "failed");
   EXPECT_EQ(r.reason, "controller step failed at t=0.010: fault_plugin: \xEF\xBF\xBD\xEF\xBF\xBD not UTF-8");
+}
+
+// 9: processes a plugin forks end with the run: a copy that returns into the
+// host ends there, one that never returns is killed when the run ends.
+TEST(Fault, ProcessesThePluginForksEndWithTheRun) {
+  const fs::path out = outDir("fork");
+  const Proc p = pushbench(runArgs(fault("fork"), out), "fork");
+  EXPECT_EQ(p.code(), 0) << p.err;
+  EXPECT_EQ(p.err, "");
+  EXPECT_EQ(record(out).outcome, "completed");
+  EXPECT_EQ(logRows(out), 50u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(processesMentioning(out.string()), 0);
+  killLeftovers(out.string());  // on failure: leave nothing behind
+}
+
+// 12: the children of a batch end with it, SIGKILL included (PR_SET_PDEATHSIG).
+TEST(Fault, ChildrenOfAKilledSweepEndWithIt) {
+  const fs::path out = outDir("sweep_kill");
+  Proc p = start({"sweep", kHang, "--controller", fault("loop"), "--set", "duration=0.03,0.04", "--time-limit", "0", "-j", "2",
+                  "--out", out.string()},
+                 "sweep_kill");
+  for (int i = 0; i < 500 && processesMentioning(out.string()) < 3; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(processesMentioning(out.string()), 3);  // the sweep and its two runs
+  ::kill(p.pid, SIGKILL);
+  finish(p, 10);
+  int left = 0;
+  for (int i = 0; i < 100 && (left = processesMentioning(out.string())) > 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(left, 0);
+  killLeftovers(out.string());
 }

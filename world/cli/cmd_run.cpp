@@ -56,6 +56,7 @@ int run(const RunArgs& a) {
     pb::host::setStepAllocationCounter({pb::host::startCountingAllocations,
                                         [] { return static_cast<long>(pb::host::stopCountingAllocations()); }});
   installCrashReport();  // the folder is named once the run has one
+  pb::host::endStrayProcessesAtTheEnd();
   opt.on_folder = [](const std::string& dir) { setCrashReportFolder(dir); };
   // Printed before the controller is destroyed: the result stands whatever destroy() does.
   opt.on_result = [&a](const pb::host::RunResult& r) {

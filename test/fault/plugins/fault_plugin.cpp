@@ -20,6 +20,7 @@
 //   PB_FAULT_ERROR_OVERRUN create writes before and past its error buffer, then fails
 //   PB_FAULT_DUP_NAMES     two telemetry channels share a name
 //   PB_FAULT_BAD_UTF8      step returns PB_ERROR with a last_error that is not UTF-8
+//   PB_FAULT_FORK          step forks twice: one copy never ends, the other returns into the host
 // and three that misbehave as soon as the file is loaded (dlopen runs their
 // constructor), for `pushbench list`:
 //   PB_FAULT_LOAD_SEGV     the constructor dereferences NULL
@@ -132,6 +133,11 @@ int32_t step(pb_controller* c, const pb_state* s, pb_command* cmd) {
 #endif
 #if defined(PB_FAULT_DESTROY_EXIT0) || defined(PB_FAULT_BAD_UTF8)
   return PB_ERROR;
+#endif
+#ifdef PB_FAULT_FORK
+  if (c->tick == 11 && fork() == 0)
+    for (;;) pause();
+  if (c->tick == 11) (void)fork();
 #endif
 #ifdef PB_FAULT_TAU_UNDERFLOW
   cmd->tau[-1] = 1.0;

@@ -4,6 +4,7 @@
 #include <limits.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,9 +30,14 @@ pid_t spawn(const std::string& exe, const ChildJob& job, const sigset_t& child_m
   argv.push_back(nullptr);
   std::fflush(stdout);
   std::fflush(stderr);
+  const pid_t parent = ::getpid();
   const pid_t pid = fork();
   if (pid < 0) throw HostError(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    // The child ends with the batch, however the batch ends (SIGKILL included):
+    // no run goes on writing a folder nobody collects.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) _exit(127);  // the parent died before the line above
     pthread_sigmask(SIG_SETMASK, &child_mask, nullptr);
     const int fd = ::open(job.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {

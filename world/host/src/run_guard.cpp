@@ -1,7 +1,12 @@
 // Run limits and the guard of a run in progress (run_guard.hpp).
 #include "pushbench/host/run_guard.hpp"
 
+#include <dirent.h>
+#include <signal.h>
+#include <pthread.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -35,11 +40,70 @@ constexpr auto kLogTakeWait = std::chrono::seconds(1);
 // How often the guard looks at the clock: the limits are met to within this.
 constexpr auto kPoll = std::chrono::milliseconds(20);
 
+std::atomic<bool> g_end_strays{false};
+std::atomic<pid_t> g_run_pid{0};
+// Set in a copy of the run process made by fork() (in the plugin): the copy
+// may not go on with the run (it would write the run's log), and ends as soon
+// as its controller call returns.
+std::atomic<bool> g_forked_copy{false};
+void markForkedCopy() { g_forked_copy.store(true); }
+
 // A plugin calling exit() ends the process through here; without it the run
-// would end with the exit code the plugin chose and no word.
-void onExit() {
+// would end with the exit code the plugin chose and no word. A copy of the run
+// process that a plugin forked ends at once with its status: its exit handlers
+// (HDF5's among them) would write the run's files.
+void onExit(int status, void*) {
+  if (g_run_pid.load() != 0 && ::getpid() != g_run_pid.load()) _exit(status);
   if (RunGuard* g = g_active.load()) g->exitCalled();
 }
+
+// The pids of this process's children, from /proc.
+std::vector<pid_t> childrenOfThisProcess() {
+  std::vector<pid_t> kids;
+  const pid_t self = ::getpid();
+  DIR* proc = ::opendir("/proc");
+  if (!proc) return kids;
+  while (const dirent* e = ::readdir(proc)) {
+    char* end = nullptr;
+    const long pid = std::strtol(e->d_name, &end, 10);
+    if (pid <= 0 || *end != '\0') continue;
+    char path[64];
+    std::snprintf(path, sizeof path, "/proc/%ld/stat", pid);
+    FILE* f = std::fopen(path, "r");
+    if (!f) continue;
+    char buf[512];
+    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+    std::fclose(f);
+    buf[n] = '\0';
+    // "pid (comm) state ppid ...": comm may hold spaces and parentheses, so from the last ')'.
+    const char* close = std::strrchr(buf, ')');
+    long ppid = 0;
+    if (close && std::sscanf(close + 1, " %*c %ld", &ppid) == 1 && ppid == self) kids.push_back(static_cast<pid_t>(pid));
+  }
+  ::closedir(proc);
+  return kids;
+}
+
+}  // namespace
+
+void endStrayProcessesAtTheEnd() {
+  g_end_strays.store(true);
+  // Orphans of the plugin's processes become this process's children, to be ended too.
+  ::prctl(PR_SET_CHILD_SUBREAPER, 1);
+}
+
+void endStrayProcesses() {
+  if (!g_end_strays.load()) return;
+  // Each round kills and reaps the children; their own children then come to this process.
+  for (int round = 0; round < 64; ++round) {
+    const std::vector<pid_t> kids = childrenOfThisProcess();
+    if (kids.empty()) return;
+    for (pid_t k : kids) ::kill(k, SIGKILL);
+    for (pid_t k : kids) ::waitpid(k, nullptr, 0);
+  }
+}
+
+namespace {
 
 double orDefault(double v, double def) { return std::isnan(v) ? def : v; }
 double noneIfZero(double v) { return v > 0 ? v : NAN; }
@@ -97,8 +161,9 @@ int settledExitCode() { return g_settled_code.load(std::memory_order_relaxed); }
 RunGuard::RunGuard(double wall_clock_s, double hang_s, std::function<void(const std::string&)> on_fail,
                    std::function<void(const std::string&)> on_warning)
     : limit_s_(wall_clock_s), hang_s_(hang_s), on_fail_(std::move(on_fail)), on_warning_(std::move(on_warning)) {
-  static const bool registered = std::atexit(onExit) == 0;
+  static const bool registered = ::on_exit(onExit, nullptr) == 0 && ::pthread_atfork(nullptr, nullptr, markForkedCopy) == 0;
   (void)registered;
+  g_run_pid.store(::getpid());
   run_thread_ = std::this_thread::get_id();
   g_active.store(this);
   if (!std::isnan(limit_s_) || !std::isnan(hang_s_)) thread_ = std::thread([this] { watch(); });
@@ -144,6 +209,7 @@ RunGuard::ControllerCall::ControllerCall(RunGuard& g, const char* what) noexcept
 }
 
 RunGuard::ControllerCall::~ControllerCall() {
+  if (g_forked_copy.load(std::memory_order_relaxed)) _exit(0);
   int in = kInController;
   if (guard_.phase_.compare_exchange_strong(in, kInHost, std::memory_order_acq_rel)) return;
   // The guard holds the log and ends the process: this thread may not write it any more.
@@ -212,6 +278,7 @@ void RunGuard::failNow(const std::string& reason) {
 }
 
 void RunGuard::endSettled(const std::string& what) {
+  endStrayProcesses();
   std::fflush(stdout);
   if (on_warning_) on_warning_(what + "; the run's result stands");
   std::fflush(stderr);
@@ -236,6 +303,7 @@ void RunGuard::fail(const std::string& reason, bool save_log) {
       record_.reason += "; " + std::string(e.what());
     }
   }
+  endStrayProcesses();
   std::fflush(stdout);
   if (on_fail_) on_fail_(record_.reason);
   std::fflush(stderr);

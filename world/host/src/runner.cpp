@@ -659,6 +659,7 @@ RunResult settleAndDestroy(RunGuard& guard, std::shared_ptr<Plugin> plugin, std:
   const RunGuard::ControllerCall call(guard, kCallDestroy);
   ctrl.reset();
   plugin.reset();  // dlclose runs the plugin's destructors: also inside the call
+  endStrayProcesses();
   return r;
 }
 

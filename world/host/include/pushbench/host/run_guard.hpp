@@ -66,6 +66,13 @@ constexpr const char* kCallTelemetry = "telemetry";
 constexpr const char* kCallLastError = "last_error";
 constexpr const char* kCallDestroy = "destroy";
 
+// A run process (`pushbench run`) calls this once: then endStrayProcesses()
+// kills every process the run left behind (a plugin's fork() included: this
+// process becomes their subreaper), and a guard ending the process does too.
+void endStrayProcessesAtTheEnd();
+// Kills and reaps the descendants of this process; nothing unless enabled above.
+void endStrayProcesses();
+
 // The exit code a settled run ends with (RunGuard::settle), -1 before. Async-signal-safe:
 // the crash handler ends a process whose run is settled with this code.
 int settledExitCode();
