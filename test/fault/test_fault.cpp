@@ -833,3 +833,31 @@ TEST(Fault, ChildrenOfAKilledSweepEndWithIt) {
   EXPECT_EQ(left, 0);
   killLeftovers(out.string());
 }
+
+// SIGINT to a run: the tick ends, every row handed to the log is kept, the
+// record says so, and the process ends by the signal.
+TEST(Fault, SigintToARunKeepsItsLogAndSaysSo) {
+  const fs::path out = outDir("sigint");
+  Proc p = start(runArgs(fault("sleep"), out, {"--tick-limit", "0", "--set", "duration=2"}), "sigint");
+  for (int i = 0; i < 500 && !fs::exists(out / "summary.json"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  ::kill(p.pid, SIGINT);
+  finish(p, 30);
+  ASSERT_TRUE(WIFSIGNALED(p.status)) << p.status << " " << p.err;
+  EXPECT_EQ(WTERMSIG(p.status), SIGINT);
+  const auto r = record(out);
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_TRUE(contains(r.reason, "interrupted by SIGINT at t=0.0")) << r.reason;
+  EXPECT_GT(r.ticks, 10);
+  EXPECT_EQ(logRows(out), static_cast<std::size_t>(r.ticks));
+}
+
+// `export` of a log that is cut short or not a log says so (not a stale errno).
+TEST(Fault, ExportOfAJunkLogSaysWhatItIs) {
+  const fs::path out = outDir("junk_log");
+  fs::create_directories(out);
+  std::ofstream(out / "log.h5", std::ios::binary) << std::string(3000, '\x42');
+  const Proc p = pushbench({"export", out.string(), "--csv"}, "junk_log");
+  EXPECT_EQ(p.code(), 2) << p.err;
+  EXPECT_EQ(p.err, (out / "log.h5").string() + ": cannot read the log: not a readable HDF5 file (truncated, or not a log)\n");
+}

@@ -354,7 +354,8 @@ TEST(Compare, SweepThresholdIsPerValueOfTheOtherAxis) {
   const Proc again = shell(base + " --set 'disturbances.0.force=[0,0,0],[0,0,-20]'", "sweep2d_again");
   EXPECT_EQ(WEXITSTATUS(again.status), 0) << again.err;
   std::vector<std::string> left;
-  for (const auto& e : fs::directory_iterator(out / "joint_pd")) left.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(out / "joint_pd"))
+    if (e.path().filename().string()[0] != '.') left.push_back(e.path().filename().string());  // not the marker and lock
   std::sort(left.begin(), left.end());
   EXPECT_EQ(left, (std::vector<std::string>{"force_0_0_-20", "force_0_0_0"}));
   EXPECT_EQ(slurp(out / "sweep.csv").find("duration"), std::string::npos);

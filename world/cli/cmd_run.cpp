@@ -1,6 +1,7 @@
 // `pushbench run SCENARIO --controller NAME|PATH` (docs/cli.md "run").
 #include <unistd.h>
 
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -56,6 +57,7 @@ int run(const RunArgs& a) {
     pb::host::setStepAllocationCounter({pb::host::startCountingAllocations,
                                         [] { return static_cast<long>(pb::host::stopCountingAllocations()); }});
   installCrashReport();  // the folder is named once the run has one
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, pb::host::requestStop);
   pb::host::endStrayProcessesAtTheEnd();
   opt.on_folder = [](const std::string& dir) { setCrashReportFolder(dir); };
   // Printed before the controller is destroyed: the result stands whatever destroy() does.
@@ -66,6 +68,10 @@ int run(const RunArgs& a) {
     std::fflush(stderr);
   };
   const pb::host::RunResult r = pb::host::runScenario(sc, opt);
+  if (const int sig = pb::host::stopSignal(); sig != 0) {  // interrupted, its log and record kept: end as the signal would
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
   return r.outcome == pb::host::outcome::kFailed ? kFailed : kOk;
 }
 

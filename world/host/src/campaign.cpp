@@ -417,6 +417,8 @@ Campaign planCampaign(const CampaignSpec& spec) {
       // the run's data does not depend on it).
       if (!spec.keep_log) run.args.insert(run.args.end(), {"--set", "log.format=none"});
       run.outcome = readRunOutcome(run.dir, run.result);
+      // A record that cannot be read (cut short) is no result to count: the run runs again.
+      if (run.outcome == outcome::kFailed && run.result.outcome.empty()) run.outcome.clear();
       run.reused = !run.outcome.empty();
       c.runs.push_back(run);
     }

@@ -352,6 +352,8 @@ void reuseFinished(ChildRun& run) {
   try {
     RunResult r = readRunRecord((fs::path(run.dir) / "summary.json").string());
     if (r.run_id.empty() || r.run_id != folderRunId(run.dir)) return;
+    // A crash may not repeat (a machine out of memory, a signal from outside): such a run runs again.
+    if (r.outcome == outcome::kCrashed) return;
     run.result = r;
     run.run_id = r.run_id;
     run.reused = true;

@@ -211,6 +211,9 @@ void Hdf5Log::handOver() {
 
 void Hdf5Log::writerLoop() {
   pthread_setname_np(pthread_self(), "pb-log-writer");  // its own line in top and perf
+  // The error stack's printing is set per thread: this one's too (a full disk
+  // would otherwise print some 200 lines of HDF5-DIAG before the one-line error).
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     wake_writer_.wait(lock, [this] { return stored_ < handed_ || stop_; });
@@ -318,8 +321,18 @@ bool readStrings(hid_t obj, const char* name, std::vector<std::string>& out) {
 std::unique_ptr<LogReader> readHdf5Log(const std::filesystem::path& file) {
   useHdf5();
   const std::string f = file.string();
+  errno = 0;
   const hid_t h = H5Fopen(f.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (h < 0) throw HostError(f + ": cannot read the log: " + hdf5Reason());
+  if (h < 0) {
+    // A file that is there but is no HDF5 file (truncated, junk): HDF5's own
+    // words, not an errno its probing left behind.
+    const int err = errno;
+    std::error_code ec;
+    const bool there = std::filesystem::is_regular_file(file, ec);
+    const std::string reason = hdf5Reason();
+    throw HostError(f + ": cannot read the log: " +
+                    (there && err != EACCES ? std::string("not a readable HDF5 file (truncated, or not a log)") : reason));
+  }
   auto log = std::make_unique<TableLog>();
   // The groups in the writer's order (the root attribute "groups").
   std::vector<std::string> order;

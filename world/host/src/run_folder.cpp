@@ -260,6 +260,13 @@ void prepareOutputFolder(const std::string& dir, const std::string& kind, const 
   keepOrRelease(d, fd, hold_lock);
 }
 
+void releaseFolderLock(const std::string& dir) {
+  const auto it = heldLocks().find(lockKey(dir));
+  if (it == heldLocks().end()) return;
+  ::close(it->second);
+  heldLocks().erase(it);
+}
+
 bool keepOutputFolder(const std::string& dir, const std::string& kind, const std::string& run_id) {
   const fs::path d(dir);
   const Marker marker = readMarker(d);

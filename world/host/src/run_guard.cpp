@@ -19,6 +19,7 @@
 
 #include "pushbench/host/errors.hpp"
 #include "pushbench/host/format.hpp"
+#include "pushbench/host/job_pool.hpp"
 #include "pushbench/host/run_log.hpp"
 #include "pushbench/host/runner.hpp"
 #include "pushbench/host/sanitizers.hpp"
@@ -40,6 +41,10 @@ constexpr auto kLogTakeWait = std::chrono::seconds(1);
 // How often the guard looks at the clock: the limits are met to within this.
 constexpr auto kPoll = std::chrono::milliseconds(20);
 
+std::atomic<int> g_stop_signal{0};
+// How long a stop request waits for the run's thread to leave a controller call
+// (it stops at the end of its tick) before the guard stops the run itself.
+constexpr long long kStopWaitNs = 200'000'000;
 std::atomic<bool> g_end_strays{false};
 std::atomic<pid_t> g_run_pid{0};
 // Set in a copy of the run process made by fork() (in the plugin): the copy
@@ -156,6 +161,16 @@ void applyMemoryLimit(double memory_mib) {
 #endif
 }
 
+void requestStop(int sig) {
+  int none = 0;
+  if (!g_stop_signal.compare_exchange_strong(none, sig)) {
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+  }
+}
+
+int stopSignal() { return g_stop_signal.load(std::memory_order_relaxed); }
+
 int settledExitCode() { return g_settled_code.load(std::memory_order_relaxed); }
 
 RunGuard::RunGuard(double wall_clock_s, double hang_s, std::function<void(const std::string&)> on_fail,
@@ -238,6 +253,13 @@ void RunGuard::watch() {
     if (wake_.wait_for(lock, kPoll, [this] { return stopped_; })) return;
     if (mode_ == kPaused) continue;
     const long long now = nowNs();
+    if (const int sig = stopSignal(); sig != 0 && mode_ == kRun) {
+      if (stop_seen_ns_ == 0) stop_seen_ns_ = now;
+      if (now - stop_seen_ns_ > kStopWaitNs && takeLog()) {
+        lock.unlock();
+        fail("interrupted by " + signalName(sig), true, sig);
+      }
+    }
     std::string why = hungCall(now);
     if (why.empty() && deadline != 0 && now >= deadline)
       why = kTimeLimitReason + formatNumber(limit_s_, "%g") + " s exceeded (--time-limit)";
@@ -285,7 +307,7 @@ void RunGuard::endSettled(const std::string& what) {
   _exit(exit_code_);
 }
 
-void RunGuard::fail(const std::string& reason, bool save_log) {
+void RunGuard::fail(const std::string& reason, bool save_log, int end_signal) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (mode_ != kRun || failing_) return;  // the run's own record is (being) written
   failing_ = true;
@@ -307,6 +329,10 @@ void RunGuard::fail(const std::string& reason, bool save_log) {
   std::fflush(stdout);
   if (on_fail_) on_fail_(record_.reason);
   std::fflush(stderr);
+  if (end_signal != 0) {
+    ::signal(end_signal, SIG_DFL);
+    ::raise(end_signal);
+  }
   _exit(1);
 }
 

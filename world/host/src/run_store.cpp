@@ -82,7 +82,10 @@ std::size_t removeStaleRuns(const std::string& root, const std::set<std::string>
       // Only what pushbench wrote: a user's file in a stale run's folder stays, and so does the folder.
       if (removeOwnedFolder(run_dir.path().string())) ++removed;
     }
-    if (fs::is_empty(label_dir.path(), ec)) fs::remove(label_dir.path(), ec);
+    bool only_bookkeeping = true;  // the marker and lock of a folder pushbench made
+    for (const auto& e : fs::directory_iterator(label_dir.path(), ec))
+      if (e.path().filename().string().rfind(kFolderMarker, 0) != 0) only_bookkeeping = false;
+    if (only_bookkeeping) removeOwnedFolder(label_dir.path().string());
   }
   return removed;
 }

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "pushbench/host/format.hpp"
+#include "pushbench/host/job_pool.hpp"
 #include "pushbench/host/text_file.hpp"
 #include "pushbench/host/plugin.hpp"
 #include "pushbench/host/run_folder.hpp"
@@ -371,6 +372,8 @@ class RunLoop {
     std::string fall;
     const auto wall0 = std::chrono::steady_clock::now();
     for (long k = 0; k < sc_.ticks(); ++k) {
+      if (const int sig = stopSignal(); sig != 0)
+        return finish(outcome::kFailed, "interrupted by " + signalName(sig) + " at t=" + formatNumber(rs.time, "%.3f") + " s");
       data_.readState(rs);
       if (std::string failure = controlTick(); !failure.empty()) return finish(outcome::kFailed, failure);
       stepWorld();
@@ -708,6 +711,11 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
                         formatNumber(kMaxLogBytes / 1e9, "%.3g") + " GB; shorten the run or pass --force");
   r.limits = limits;
   prepareFolder(sc, config, r, opt, out);
+  // Locked until the run is over (the process ends then, or, in-process, goes on).
+  struct Unlock {
+    std::string dir;
+    ~Unlock() { releaseFolderLock(dir); }
+  } const unlock{out.string()};
   world_robot.writeInto(out);
   guard.attach(r, (out / "summary.json").string());
   if (opt.on_folder) opt.on_folder(out.string());

@@ -42,6 +42,10 @@ void claimOutputFile(const std::string& path);
 void prepareOutputFolder(const std::string& dir, const std::string& kind, const std::string& run_id, bool force,
                          bool hold_lock = true);
 
+// Releases this process's lock of `dir` (a run done in a process that goes
+// on, such as a test); a no-op if it holds none.
+void releaseFolderLock(const std::string& dir);
+
 // For a resumed batch: if `dir` is marked by pushbench as a `kind` folder,
 // locks it (until the process ends), keeps its subfolders (the runs), removes
 // the files its manifest lists directly in it (the reports, rewritten at the

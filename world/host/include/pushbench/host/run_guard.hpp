@@ -73,6 +73,15 @@ void endStrayProcessesAtTheEnd();
 // Kills and reaps the descendants of this process; nothing unless enabled above.
 void endStrayProcesses();
 
+// SIGINT, SIGTERM, SIGHUP to a run: requestStop(sig) (async-signal-safe, from
+// the handler) asks the run to stop; the run ends its tick, keeps its log and
+// records "interrupted by SIG… at t=…" (or, stuck inside a controller call,
+// the guard does that for it), and the process then ends by that signal.
+// A second such signal ends the process at once.
+void requestStop(int sig);
+// The signal that asked the run to stop, 0 if none.
+int stopSignal();
+
 // The exit code a settled run ends with (RunGuard::settle), -1 before. Async-signal-safe:
 // the crash handler ends a process whose run is settled with this code.
 int settledExitCode();
@@ -137,7 +146,8 @@ class RunGuard {
   void watch();
   bool takeLog() noexcept;  // true once the run's thread is held inside the controller
   std::string hungCall(long long now_ns) const;
-  void fail(const std::string& reason, bool save_log);
+  // Ends the process: exit code 1, or by `end_signal` if not 0.
+  void fail(const std::string& reason, bool save_log, int end_signal = 0);
   [[noreturn]] void endSettled(const std::string& what);
 
   double limit_s_, hang_s_;
@@ -148,6 +158,7 @@ class RunGuard {
   std::condition_variable wake_;
   Mode mode_ = kRun;
   bool stopped_ = false, failing_ = false;
+  long long stop_seen_ns_ = 0;  // when the guard first saw a stop request
   int exit_code_ = 1;
   // kInHost (the run's thread may write the log), kInController, kLogTaken (by the guard).
   std::atomic<int> phase_{0};
