@@ -683,6 +683,12 @@ TEST(Fault, AForgedInputStateIsAFailureAndNeverLogged) {
   ASSERT_EQ(time.size(), 10u);
   EXPECT_DOUBLE_EQ(time.back(), 0.009);
   for (double z : logColumn(out, "base.pos.z")) EXPECT_GT(z, 0.0);
+  // create() writing its const input (a joint name, the configuration) writes only a copy, and fails the run.
+  const fs::path info = outDir("write_info");
+  const Proc w = pushbench(runArgs(fault("write_info"), info), "write_info");
+  EXPECT_EQ(w.code(), 1) << w.err;
+  EXPECT_EQ(record(info).reason, "controller create wrote into its input (const pb_create_info)");
+  EXPECT_EQ(record(info).joint_names.at(0)[0], 'l') << record(info).joint_names.at(0);
 }
 
 // 4: a plugin changing the working folder (in create and in step) moves no output.

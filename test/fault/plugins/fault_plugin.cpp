@@ -20,6 +20,7 @@
 //   PB_FAULT_ERROR_OVERRUN create writes before and past its error buffer, then fails
 //   PB_FAULT_DUP_NAMES     two telemetry channels share a name
 //   PB_FAULT_BAD_UTF8      step returns PB_ERROR with a last_error that is not UTF-8
+//   PB_FAULT_WRITE_INFO    create overwrites its const input: a joint name and the configuration
 //   PB_FAULT_FORK          step forks twice: one copy never ends, the other returns into the host
 // and three that misbehave as soon as the file is loaded (dlopen runs their
 // constructor), for `pushbench list`:
@@ -96,6 +97,10 @@ pb_controller* create(const pb_create_info* info, char* error, uint32_t cap) {
   c->leaked.reserve(4096);
 #ifdef PB_FAULT_CHDIR
   if (chdir("..") != 0) return nullptr;
+#endif
+#ifdef PB_FAULT_WRITE_INFO
+  const_cast<char*>(info->robot->joint_names[0])[0] = 'X';
+  if (info->config_length > 0) const_cast<char*>(info->config_text)[0] = '#';
 #endif
 #ifdef PB_FAULT_NAME_UAF
   c->names_page = mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);

@@ -117,23 +117,41 @@ double disturbanceEnd(const Scenario& sc, const pb::world::World& world) {
   return end;
 }
 
-// The pb_robot_description / pb_create_info of a run; the strings they point to
-// live in the scenario, the world and `names`.
+// The pb_robot_description / pb_create_info of a run. Every string it points
+// to is a copy of the host's own (a plugin writing its const input changes
+// only the copy), kept twice over to tell afterwards (intact()).
 struct CreateInfo {
+  struct Text {
+    std::vector<std::string> joints, frames;
+    std::string urdf, urdf_path, config, config_path;
+    bool operator==(const Text& o) const {
+      return joints == o.joints && frames == o.frames && urdf == o.urdf && urdf_path == o.urdf_path &&
+             config == o.config && config_path == o.config_path;
+    }
+  };
+  Text text, original;
   std::vector<const char*> joints, frames;
   std::string nominal_urdf;  // with model_mismatch: the scenario's URDF, not the world's
-  pb_robot_description robot{};
-  pb_create_info info{};
+  pb_robot_description robot{}, robot_original{};
+  pb_create_info info{}, info_original{};
+  std::vector<const char*> joints_original, frames_original;
+  bool intact() const {
+    return text == original && joints == joints_original && frames == frames_original &&
+           std::memcmp(&robot, &robot_original, sizeof robot) == 0 && std::memcmp(&info, &info_original, sizeof info) == 0;
+  }
 };
 
 void fillCreateInfo(const Scenario& sc, const ControllerConfig& config, const pb::world::World& world, CreateInfo& c) {
-  for (const auto& j : world.jointNames()) c.joints.push_back(j.c_str());
-  for (const auto& f : sc.contact_frames) c.frames.push_back(f.c_str());
+  c.text = {world.jointNames(), sc.contact_frames, c.nominal_urdf.empty() ? world.urdfText() : c.nominal_urdf,
+            sc.robot, config.text, config.path};
+  c.original = c.text;
+  for (const auto& j : c.text.joints) c.joints.push_back(j.c_str());
+  for (const auto& f : c.text.frames) c.frames.push_back(f.c_str());
   c.robot.struct_size = sizeof(c.robot);
-  const std::string& urdf = c.nominal_urdf.empty() ? world.urdfText() : c.nominal_urdf;
+  const std::string& urdf = c.text.urdf;
   c.robot.urdf_text = urdf.c_str();
   c.robot.urdf_length = urdf.size();
-  c.robot.urdf_path = sc.robot.c_str();
+  c.robot.urdf_path = c.text.urdf_path.c_str();
   c.robot.num_joints = static_cast<uint32_t>(c.joints.size());
   c.robot.joint_names = c.joints.data();
   c.robot.num_contacts = static_cast<uint32_t>(c.frames.size());
@@ -142,11 +160,15 @@ void fillCreateInfo(const Scenario& sc, const ControllerConfig& config, const pb
   c.info.struct_size = sizeof(c.info);
   c.info.robot = &c.robot;
   c.info.control_period = sc.physics.control_period;
-  c.info.config_text = config.text.c_str();
-  c.info.config_length = config.text.size();
-  c.info.config_path = config.path.c_str();
+  c.info.config_text = c.text.config.c_str();
+  c.info.config_length = c.text.config.size();
+  c.info.config_path = c.text.config_path.c_str();
   c.info.host_abi_major = PB_ABI_MAJOR;
   c.info.host_abi_minor = PB_ABI_MINOR;
+  c.robot_original = c.robot;
+  c.info_original = c.info;
+  c.joints_original = c.joints;
+  c.frames_original = c.frames;
 }
 
 // Indices of three telemetry channels, or -1 if any is missing.
@@ -596,6 +618,9 @@ struct WorldRobot {
   }
 };
 
+// Thrown when create() changed its const input.
+struct InputWritten {};
+
 // A file in the temporary folder holding `text`, removed with the object.
 class TempFile {
  public:
@@ -726,12 +751,17 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   fillCreateInfo(sc, config, world, create);
   std::unique_ptr<Controller> ctrl;
   try {
-    const RunGuard::ControllerCall call(guard, kCallCreate);
-    ctrl = std::make_unique<Controller>(plugin, create.info);
+    {
+      const RunGuard::ControllerCall call(guard, kCallCreate);
+      ctrl = std::make_unique<Controller>(plugin, create.info);
+    }
+    if (!create.intact()) throw InputWritten();
   } catch (...) {
     std::string reason;
     try {
       throw;
+    } catch (const InputWritten&) {
+      reason = "controller create wrote into its input (const pb_create_info)";
     } catch (const PluginError& e) {
       reason = sc.attributeConfigError(config, e.what());
     } catch (...) {
@@ -742,7 +772,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     r.reason = reason;
     r.end_time = world.time();
     writeRunRecord((out / "summary.json").string(), r);
-    return settleAndDestroy(guard, std::move(plugin), nullptr, r, opt);
+    return settleAndDestroy(guard, std::move(plugin), std::move(ctrl), r, opt);
   }
   RunLoop loop(sc, world, *ctrl, r, out, contact_bodies, disturbance_end, guard, opt);
   const RunResult result = loop.run();
