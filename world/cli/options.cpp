@@ -40,8 +40,8 @@ void addRunSafetyOptions(CLI::App& cmd, pb::host::RunLimits& limits, bool& force
       ->type_name("MIB")
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--force", force,
-               "write into a non-empty folder pushbench did not make (only its own file names are replaced), and run "
-               "past the log-size limit");
+               "write into a folder holding entries pushbench did not write (they are kept; what pushbench wrote is "
+               "replaced), and run past the log-size limit");
 }
 
 void addBatchOptions(CLI::App& cmd, pb::host::BatchOptions& o, const std::string& set_help) {

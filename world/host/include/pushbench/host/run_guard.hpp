@@ -23,10 +23,10 @@ constexpr double kMinWallClockLimit = 60.0;     // [s] the wall-clock limit is m
 constexpr double kWallClockPerSimSecond = 50.0;  // [s wall / s simulated]
 constexpr double kDefaultTickLimit = 0.02;      // [s] one controller step
 // [s] one controller call (a step, create, destroy, the loading of the file)
-// that has not returned after this long is hung: 500 times the per-tick limit,
-// and some 100 times the longest create() measured (the WBLC's under the
-// sanitizers), so that only a call that will not return reaches it; the
-// wall-clock limit alone would wait max(60, 50 x duration) s for it.
+// that has not returned after this long is hung: 500 times the per-tick limit
+// and over 30 times the whole start-up of the largest shipped run (docs/
+// reliability.md "Limits of a run"), so that only a call that will not return
+// reaches it; the wall-clock limit alone would wait max(60, 50 x duration) s.
 constexpr double kDefaultHangLimit = 10.0;
 constexpr double kDefaultMemoryLimitMiB = 4096;  // [MiB] address space of a run process
 // A batch (compare, sweep, threshold) kills a child this long after the
