@@ -642,9 +642,14 @@ TEST(Fault, OnlyWhatPushbenchWroteIsEverRemoved) {
   EXPECT_EQ(slurp(cmp / "joint_pd" / "notes.txt"), "mine\n");
   EXPECT_EQ(slurp(cmp / "joint_pd" / "mine" / "x.csv"), "1\n");
   EXPECT_EQ(record(cmp / "joint_pd").outcome, "completed");
-  // A run folder pushbench wrote, and nothing else in it, is replaced without --force.
+  // A run folder pushbench wrote, and nothing else in it (an export and a page of the run included),
+  // is replaced without --force.
   const fs::path again = outDir("own_again");
   ASSERT_EQ(pushbench(runArgs("joint_pd", again), "own_a1").code(), 0);
+  ASSERT_EQ(pushbench({"export", again.string(), "--csv"}, "own_export").code(), 0);
+  ASSERT_EQ(pushbench({"view", again.string(), "--static"}, "own_view").code(), 0);
+  ASSERT_TRUE(fs::exists(again / "export.csv"));
+  ASSERT_TRUE(fs::exists(again / "view.html"));
   const std::string first_id = record(again).run_id;
   ASSERT_EQ(pushbench(runArgs("joint_pd", again), "own_a2").code(), 0);
   EXPECT_NE(record(again).run_id, first_id);
@@ -866,4 +871,20 @@ TEST(Fault, ExportOfAJunkLogSaysWhatItIs) {
   const Proc p = pushbench({"export", out.string(), "--csv"}, "junk_log");
   EXPECT_EQ(p.code(), 2) << p.err;
   EXPECT_EQ(p.err, (out / "log.h5").string() + ": cannot read the log: not a readable HDF5 file (truncated, or not a log)\n");
+}
+
+// 11: a plugin that takes every byte under --memory-limit and goes on: the log's
+// writer and the record get the host's reserve (its own allocations fail as before).
+TEST(Fault, APluginTakingAllMemoryLeavesTheLogWhole) {
+#if PB_HAVE_SHADOW_MEMORY
+  GTEST_SKIP() << "no memory limit under AddressSanitizer or ThreadSanitizer";
+#endif
+  const fs::path out = outDir("fill");
+  const Proc p = pushbench(runArgs(fault("fill"), out, {"--set", "duration=5", "--set", "log.chunk_rows=50", "--memory-limit",
+                                                        "1024", "--tick-limit", "0"}),
+                           "fill");
+  EXPECT_EQ(p.code(), 0) << p.status << " " << p.err;
+  EXPECT_FALSE(contains(p.err, "HDF5-DIAG")) << p.err;
+  EXPECT_EQ(record(out).outcome, "completed");
+  EXPECT_EQ(logRows(out), 5000u);
 }

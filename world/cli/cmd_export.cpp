@@ -11,6 +11,7 @@
 #include "pushbench/host/csv_log.hpp"
 #include "pushbench/host/errors.hpp"
 #include "pushbench/host/log_reader.hpp"
+#include "pushbench/host/run_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -54,6 +55,7 @@ int exportRun(const ExportArgs& a) {
   for (std::size_t c : cols) header.push_back(names[c]);
 
   const std::string out = a.out.empty() ? (fs::path(a.run) / "export.csv").string() : a.out;
+  pb::host::claimOutputFile(out);  // in a run folder: listed in its manifest, so a later run may replace it
   pb::host::CsvLog csv(out, header, false);
   std::vector<double> row(cols.size());
   const std::vector<double>& time = log->column(0);

@@ -18,6 +18,12 @@ namespace pb::cli {
 
 namespace {
 
+// Bytes the host holds back for its log and record should the plugin take all
+// memory under --memory-limit (pb::host::holdMemoryReserve); the log's chunk
+// buffers are allocated up front, this is for what HDF5 and the record need
+// while the log is written and closed (docs/reliability.md "Limits of a run").
+constexpr std::size_t kHostMemoryReserve = 16u << 20;
+
 struct RunArgs {
   std::string scenario, controller, out, run_id;
   std::vector<std::string> sets;
@@ -45,6 +51,7 @@ int run(const RunArgs& a) {
   const pb::host::Scenario sc = pb::host::loadScenario(a.scenario, a.sets);
   // Before any plugin is loaded: the limit covers everything the plugin maps and allocates.
   pb::host::applyMemoryLimit(pb::host::resolveLimits(a.limits, sc.duration).memory_mib);
+  pb::host::holdMemoryReserve(kHostMemoryReserve);
   pb::host::RunOptions opt;
   opt.controller = a.controller;
   opt.out_dir = a.out;
@@ -63,6 +70,8 @@ int run(const RunArgs& a) {
   // Printed before the controller is destroyed: the result stands whatever destroy() does.
   opt.on_result = [&a](const pb::host::RunResult& r) {
     if (!a.quiet) printResult(r);
+    if (pb::host::memoryReserveUsed())
+      std::fprintf(stderr, "pushbench: warning: memory ran out during the run (--memory-limit); the host's reserve kept its log\n");
     if (r.outcome == pb::host::outcome::kFailed) std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
     std::fflush(stdout);
     std::fflush(stderr);

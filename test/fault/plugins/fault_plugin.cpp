@@ -21,6 +21,7 @@
 //   PB_FAULT_DUP_NAMES     two telemetry channels share a name
 //   PB_FAULT_BAD_UTF8      step returns PB_ERROR with a last_error that is not UTF-8
 //   PB_FAULT_WRITE_INFO    create overwrites its const input: a joint name and the configuration
+//   PB_FAULT_FILL          step takes every byte malloc() gives (in 64 KiB blocks), keeps them, returns PB_OK
 //   PB_FAULT_FORK          step forks twice: one copy never ends, the other returns into the host
 // and three that misbehave as soon as the file is loaded (dlopen runs their
 // constructor), for `pushbench list`:
@@ -44,6 +45,7 @@ struct pb_controller {
   double tick = 0;
   double values[2] = {0, 0};
   std::vector<char*> leaked;
+  std::vector<void*> filled;  // PB_FAULT_FILL: from malloc()
   const char* names[2] = {"tick", "tick2"};
   void* names_page = nullptr;  // PB_FAULT_NAME_UAF: where the names live
 };
@@ -95,6 +97,9 @@ pb_controller* create(const pb_create_info* info, char* error, uint32_t cap) {
   auto* c = new pb_controller;
   c->num_joints = info->robot->num_joints;
   c->leaked.reserve(4096);
+#ifdef PB_FAULT_FILL
+  c->filled.reserve(1u << 17);  // up to 8 GiB of 64 KiB blocks without growing in step
+#endif
 #ifdef PB_FAULT_CHDIR
   if (chdir("..") != 0) return nullptr;
 #endif
@@ -138,6 +143,15 @@ int32_t step(pb_controller* c, const pb_state* s, pb_command* cmd) {
 #endif
 #if defined(PB_FAULT_DESTROY_EXIT0) || defined(PB_FAULT_BAD_UTF8)
   return PB_ERROR;
+#endif
+#ifdef PB_FAULT_FILL
+  if (c->tick == 11) {
+    while (c->filled.size() < c->filled.capacity()) {
+      void* block = std::malloc(64u << 10);
+      if (block == nullptr) break;
+      c->filled.push_back(block);
+    }
+  }
 #endif
 #ifdef PB_FAULT_FORK
   if (c->tick == 11 && fork() == 0)
@@ -191,6 +205,7 @@ void destroy(pb_controller* c) {
 #endif
   if (c->names_page) munmap(c->names_page, 4096);
   for (char* b : c->leaked) delete[] b;
+  for (void* b : c->filled) std::free(b);
   delete c;
 #ifdef PB_FAULT_DESTROY_EXIT0
   std::exit(0);

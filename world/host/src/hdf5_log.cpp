@@ -202,8 +202,8 @@ void Hdf5Log::handOver() {
   ++handed_;
   wake_writer_.notify_one();
   // The next buffer must have been stored before it is filled again.
-  wake_run_.wait(lock, [this] { return handed_ - stored_ < kChunkBuffers || !error_.empty(); });
-  if (!error_.empty()) {
+  wake_run_.wait(lock, [this] { return handed_ - stored_ < kChunkBuffers || !error_.empty() || out_of_memory_; });
+  if (!error_.empty() || out_of_memory_) {
     lock.unlock();
     throwWriterError();
   }
@@ -220,8 +220,19 @@ void Hdf5Log::writerLoop() {
     if (stored_ == handed_) return;  // stopped, everything stored
     const Chunk& c = chunks_[stored_ % kChunkBuffers];
     lock.unlock();
-    const bool ok = storeChunk(c);
+    bool ok = false;
+    try {
+      ok = storeChunk(c);
+    } catch (const std::bad_alloc&) {  // the message itself could not be built
+      out_of_memory_ = true;
+    }
     lock.lock();
+    if (out_of_memory_ && error_.empty()) {
+      try {
+        error_ = path_ + ": cannot write the log: out of memory";
+      } catch (const std::bad_alloc&) {
+      }
+    }
     if (!ok) {
       wake_run_.notify_all();
       return;

@@ -41,6 +41,7 @@ constexpr auto kLogTakeWait = std::chrono::seconds(1);
 // How often the guard looks at the clock: the limits are met to within this.
 constexpr auto kPoll = std::chrono::milliseconds(20);
 
+thread_local bool g_in_controller = false;
 std::atomic<int> g_stop_signal{0};
 // How long a stop request waits for the run's thread to leave a controller call
 // (it stops at the end of its tick) before the guard stops the run itself.
@@ -169,6 +170,8 @@ void requestStop(int sig) {
   }
 }
 
+bool inControllerCall() noexcept { return g_in_controller; }
+
 int stopSignal() { return g_stop_signal.load(std::memory_order_relaxed); }
 
 int settledExitCode() { return g_settled_code.load(std::memory_order_relaxed); }
@@ -217,6 +220,7 @@ void RunGuard::settle(int exit_code) {
 RunGuard* RunGuard::active() { return g_active.load(); }
 
 RunGuard::ControllerCall::ControllerCall(RunGuard& g, const char* what) noexcept : guard_(g) {
+  g_in_controller = true;
   guard_.call_what_.store(what, std::memory_order_relaxed);
   guard_.call_start_ns_.store(nowNs(), std::memory_order_relaxed);
   // Release: the log rows written so far are visible to the guard once it takes the log.
@@ -224,6 +228,7 @@ RunGuard::ControllerCall::ControllerCall(RunGuard& g, const char* what) noexcept
 }
 
 RunGuard::ControllerCall::~ControllerCall() {
+  g_in_controller = false;
   if (g_forked_copy.load(std::memory_order_relaxed)) _exit(0);
   int in = kInController;
   if (guard_.phase_.compare_exchange_strong(in, kInHost, std::memory_order_acq_rel)) return;

@@ -371,6 +371,9 @@ class RunLoop {
       return loop();
     } catch (const LogWriteError& e) {
       return finish(outcome::kFailed, e.what());
+    } catch (const std::bad_alloc&) {  // the host's own allocation, its reserve spent too
+      return finish(outcome::kFailed, "the host ran out of memory at t=" + formatNumber(world_.time(), "%.3f") +
+                                          " s (see --memory-limit)");
     }
   }
 

@@ -15,4 +15,14 @@ namespace pb::host {
 bool allocationsCounted();  // false in a build without the interposer
 void startCountingAllocations();
 std::size_t stopCountingAllocations();  // allocations since start
+
+// The host's memory reserve: `bytes` of address space held back (allocated,
+// never touched). When an allocation fails outside a controller call (the
+// log's writer, the run closing its log and writing its record) the reserve
+// is given back and the allocation tried again, so that a plugin that takes
+// all memory under --memory-limit does not take the run's log with it; an
+// allocation of the plugin itself (inside a controller call) fails as it
+// would. Does nothing without the interposer.
+void holdMemoryReserve(std::size_t bytes);
+bool memoryReserveUsed();  // the reserve was given back
 }  // namespace pb::host

@@ -85,6 +85,7 @@ class Hdf5Log final : public LogWriter {
   unsigned long long handed_ = 0, stored_ = 0;  // chunks handed over / stored
   bool stop_ = false;
   std::string error_;  // the writer's failure, "" while none
+  bool out_of_memory_ = false;  // the writer ran out of memory (error_ may then be empty)
   std::thread writer_;
   bool threaded_ = false;  // false if the HDF5 library is not thread-safe: chunks are stored at hand-over
 };

@@ -82,6 +82,9 @@ void requestStop(int sig);
 // The signal that asked the run to stop, 0 if none.
 int stopSignal();
 
+// Whether the calling thread is inside a controller call (RunGuard::ControllerCall).
+bool inControllerCall() noexcept;
+
 // The exit code a settled run ends with (RunGuard::settle), -1 before. Async-signal-safe:
 // the crash handler ends a process whose run is settled with this code.
 int settledExitCode();
