@@ -3,7 +3,7 @@
 # assert exit codes, messages, kept data and bounded wall-clock time.
 set(PB_FAULT_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 set(_pb_fault_kinds loop sleep leak exit0 throw throw_create tau_overflow alloc stack load_segv load_hang load_exit
-    forge_state chdir destroy_exit0 tau_underflow name_uaf destroy_hang destroy_segv error_overrun dup_names bad_utf8 fork write_info fill)
+    forge_state chdir destroy_exit0 tau_underflow name_uaf destroy_hang destroy_segv error_overrun dup_names bad_utf8 fork write_info fill many_names)
 foreach(kind ${_pb_fault_kinds})
   set(target fault_${kind})
   add_library(${target} MODULE plugins/fault_plugin.cpp)

@@ -753,6 +753,11 @@ TEST(Fault, BadTelemetryNamesAreRefusedWithoutReadingFreedMemory) {
   const Proc d = pushbench(runArgs(fault("dup_names"), dup), "dup_names");
   EXPECT_EQ(d.code(), 1) << d.err;
   EXPECT_TRUE(contains(record(dup).reason, "telemetry(): channel 'tick' is named twice")) << record(dup).reason;
+  // More channels than the log can hold: refused by count, not by the log's writer with a stale errno.
+  const fs::path many = outDir("many_names");
+  const Proc m = pushbench(runArgs(fault("many_names"), many), "many_names");
+  EXPECT_EQ(m.code(), 1) << m.err;
+  EXPECT_TRUE(contains(record(many).reason, "telemetry(): 2001 channels, beyond the limit of 2000")) << record(many).reason;
 }
 
 // 8: destroy() and the loading of the file are under the limits too.

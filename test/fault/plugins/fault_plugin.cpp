@@ -22,6 +22,7 @@
 //   PB_FAULT_BAD_UTF8      step returns PB_ERROR with a last_error that is not UTF-8
 //   PB_FAULT_WRITE_INFO    create overwrites its const input: a joint name and the configuration
 //   PB_FAULT_FILL          step takes every byte malloc() gives (in 64 KiB blocks), keeps them, returns PB_OK
+//   PB_FAULT_MANY_NAMES    2001 telemetry channels, one more than the host takes
 //   PB_FAULT_FORK          step forks twice: one copy never ends, the other returns into the host
 // and three that misbehave as soon as the file is loaded (dlopen runs their
 // constructor), for `pushbench list`:
@@ -38,6 +39,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 struct pb_controller {
@@ -46,6 +48,9 @@ struct pb_controller {
   double values[2] = {0, 0};
   std::vector<char*> leaked;
   std::vector<void*> filled;  // PB_FAULT_FILL: from malloc()
+  std::vector<std::string> many;  // PB_FAULT_MANY_NAMES
+  std::vector<const char*> many_names;
+  std::vector<double> many_values;
   const char* names[2] = {"tick", "tick2"};
   void* names_page = nullptr;  // PB_FAULT_NAME_UAF: where the names live
 };
@@ -117,6 +122,11 @@ pb_controller* create(const pb_create_info* info, char* error, uint32_t cap) {
 #endif
 #ifdef PB_FAULT_DUP_NAMES
   c->names[1] = "tick";
+#endif
+#ifdef PB_FAULT_MANY_NAMES
+  for (int i = 0; i < 2001; ++i) c->many.push_back("channel." + std::to_string(i));
+  for (const auto& n : c->many) c->many_names.push_back(n.c_str());
+  c->many_values.assign(c->many.size(), 0.0);
 #endif
   return c;
 #endif
@@ -228,6 +238,11 @@ int32_t telemetry(const pb_controller* c, pb_telemetry* out) {
 #endif
   out->names = c->names;
   out->values = c->values;
+#ifdef PB_FAULT_MANY_NAMES
+  out->count = static_cast<uint32_t>(c->many.size());
+  out->names = c->many_names.data();
+  out->values = c->many_values.data();
+#endif
   return PB_OK;
 }
 

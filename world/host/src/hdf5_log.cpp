@@ -91,6 +91,8 @@ Hdf5Log::Hdf5Log(const std::string& path, const std::vector<LogGroup>& groups, c
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
   H5Pclose(fcpl);
   if (file_ < 0) fail("cannot create the log");
+  // errno is cleared before each call whose failure is HDF5's own: a stale one would name the wrong cause.
+  errno = 0;
   for (const auto& a : attributes)
     if (!stringAttribute(file_, a.name.c_str(), {a.value}, true)) fail("cannot write the log");
   std::vector<std::string> order;
@@ -119,6 +121,7 @@ Hdf5Log::Hdf5Log(const std::string& path, const std::vector<LogGroup>& groups, c
     H5Sclose(space);
     if (d.id < 0) fail("cannot create dataset " + g.name + " in the log");
     sets_.push_back(d);
+    errno = 0;
     if (!stringAttribute(sets_.back().id, "channels", g.channels, false) ||
         !stringAttribute(sets_.back().id, "units", g.units, false) ||
         !stringAttribute(sets_.back().id, "description", {g.description}, true))

@@ -219,7 +219,7 @@ void claimOutputFile(const std::string& path) {
   if (dir.empty()) dir = ".";
   const std::string name = p.filename().string();
   const Marker m = readMarker(dir);
-  if (m.kind.empty() || m.owned.count(name) || isBookkeeping(name)) return;
+  if (name.empty() || m.kind.empty() || m.owned.count(name) || isBookkeeping(name)) return;
   // O_APPEND: a line written by one write() is never interleaved with another's.
   const fs::path file = dir / kFolderMarker;
   const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);

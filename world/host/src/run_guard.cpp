@@ -263,6 +263,7 @@ void RunGuard::watch() {
       if (now - stop_seen_ns_ > kStopWaitNs && takeLog()) {
         lock.unlock();
         fail("interrupted by " + signalName(sig), true, sig);
+        lock.lock();  // fail() returned: the run has ended on its own meanwhile
       }
     }
     std::string why = hungCall(now);
@@ -283,6 +284,7 @@ void RunGuard::watch() {
     if (stopped_ || mode_ != kRun) continue;
     lock.unlock();
     fail(why, taken);
+    lock.lock();  // fail() returned: the run has ended on its own meanwhile
   }
 }
 

@@ -17,8 +17,12 @@ namespace pb::host {
 // Frozen forever: later minors append fields, so a larger table is fine.
 constexpr std::size_t kMinor0TableSize = offsetof(pb_controller_api, telemetry) + sizeof(void*);
 
-// Telemetry channels a controller may declare (each is a log column).
-constexpr uint32_t kMaxTelemetryChannels = 10000;
+// Telemetry channels a controller may declare (each is a log column). The HDF5
+// log keeps a group's channel names and units in attributes of its dataset's
+// object header, 64 KiB at most, 16 bytes a name: past about 4000 channels the
+// log cannot be written. 2000 is 8 times the most a shipped controller has
+// (250: the adaptive WBLC on Valkyrie walking).
+constexpr uint32_t kMaxTelemetryChannels = 2000;
 
 // A loaded, checked plugin file. The library stays loaded while the object lives.
 class Plugin {
