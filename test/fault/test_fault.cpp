@@ -819,7 +819,8 @@ TEST(Fault, ALastErrorThatIsNotUtf8IsAControllerFailure) {
 }
 
 // 9: processes a plugin forks end with the run: a copy that returns into the
-// host ends there, one that never returns is killed when the run ends.
+// host ends there, one that calls exit() ends without a word or a write, one
+// that never returns is killed when the run ends.
 TEST(Fault, ProcessesThePluginForksEndWithTheRun) {
   const fs::path out = outDir("fork");
   const Proc p = pushbench(runArgs(fault("fork"), out), "fork");

@@ -23,7 +23,7 @@
 //   PB_FAULT_WRITE_INFO    create overwrites its const input: a joint name and the configuration
 //   PB_FAULT_FILL          step takes every byte malloc() gives (in 64 KiB blocks), keeps them, returns PB_OK
 //   PB_FAULT_MANY_NAMES    2001 telemetry channels, one more than the host takes
-//   PB_FAULT_FORK          step forks twice: one copy never ends, the other returns into the host
+//   PB_FAULT_FORK          step forks three times: one copy never ends, one calls exit(5), one returns into the host
 // and three that misbehave as soon as the file is loaded (dlopen runs their
 // constructor), for `pushbench list`:
 //   PB_FAULT_LOAD_SEGV     the constructor dereferences NULL
@@ -166,6 +166,7 @@ int32_t step(pb_controller* c, const pb_state* s, pb_command* cmd) {
 #ifdef PB_FAULT_FORK
   if (c->tick == 11 && fork() == 0)
     for (;;) pause();
+  if (c->tick == 11 && fork() == 0) std::exit(5);
   if (c->tick == 11) (void)fork();
 #endif
 #ifdef PB_FAULT_TAU_UNDERFLOW
