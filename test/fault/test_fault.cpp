@@ -15,6 +15,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -893,4 +894,25 @@ TEST(Fault, APluginTakingAllMemoryLeavesTheLogWhole) {
   EXPECT_FALSE(contains(p.err, "HDF5-DIAG")) << p.err;
   EXPECT_EQ(record(out).outcome, "completed");
   EXPECT_EQ(logRows(out), 5000u);
+}
+
+// `sweep --resume` runs a crashed child again (a crash need not repeat) and keeps the others.
+TEST(Fault, SweepResumeRunsACrashedChildAgain) {
+  const fs::path out = outDir("resume_crashed");
+  const std::vector<std::string> args = {"sweep", kHang, "--controller", fault("stack"), "--controller", "joint_pd", "--set",
+                                         "duration=0.03,0.04", "-j", "2", "--out", out.string()};
+  ASSERT_EQ(pushbench(args, "resume_crashed1").code(), 1);
+  std::map<std::string, std::string> ids;
+  for (const char* label : {"fault_stack", "joint_pd"})
+    for (const auto& e : fs::directory_iterator(out / label))
+      if (e.is_directory()) ids[e.path().string()] = pb::host::folderRunId(e.path().string());
+  ASSERT_EQ(ids.size(), 4u);
+  auto resume = args;
+  resume.push_back("--resume");
+  const Proc p = pushbench(resume, "resume_crashed2");
+  EXPECT_EQ(p.code(), 1) << p.err;
+  for (const auto& [dir, id] : ids) {
+    const bool crashed = contains(dir, "fault_stack");
+    EXPECT_EQ(pb::host::folderRunId(dir) != id, crashed) << dir << (crashed ? " was not run again" : " was run again");
+  }
 }
