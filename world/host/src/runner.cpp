@@ -165,8 +165,9 @@ void fillCreateInfo(const Scenario& sc, const ControllerConfig& config, const pb
   c.info.config_path = c.text.config_path.c_str();
   c.info.host_abi_major = PB_ABI_MAJOR;
   c.info.host_abi_minor = PB_ABI_MINOR;
-  c.robot_original = c.robot;
-  c.info_original = c.info;
+  // memcpy, padding included: intact() compares the bytes.
+  std::memcpy(&c.robot_original, &c.robot, sizeof c.robot);
+  std::memcpy(&c.info_original, &c.info, sizeof c.info);
   c.joints_original = c.joints;
   c.frames_original = c.frames;
 }
@@ -225,6 +226,9 @@ struct TickData {
     }
   }
 
+  TickData(const TickData&) = delete;  // tau_cmd points into tau_guarded
+  TickData& operator=(const TickData&) = delete;
+
   // `s` copied into the state handed to the controller.
   const pb_state& hand(const pb_state& s) {
     handed = s;
@@ -234,7 +238,7 @@ struct TickData {
     }
     handed.q = q_in.data();
     handed.qd = qd_in.data();
-    handed_copy = handed;
+    std::memcpy(&handed_copy, &handed, sizeof handed);  // untouched() compares the bytes
     return handed;
   }
   // Whether the state handed to the controller still equals `s`, bit for bit.
