@@ -130,6 +130,29 @@ TEST(Campaign, RunStoppedByAnInterruptRunsAgainOnResume) {
   EXPECT_EQ(csv, slurp(d / "clean" / "campaign.csv"));
 }
 
+// A record cut short after its run was marked finished (a full disk, the
+// machine going down) is no result: the resumed campaign runs it again
+// instead of counting it failed in the statistics.
+TEST(Campaign, ATruncatedSummaryRunsAgainOnResume) {
+  const fs::path d = scratch("truncated");
+  const auto f = write(d, "c.yaml", campaignText(d / "out"));
+  std::string log;
+  ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
+  const std::string clean = slurp(d / "out" / "campaign.csv");
+  fs::path cut;
+  for (const auto& e : fs::recursive_directory_iterator(d / "out" / "runs"))
+    if (e.path().filename() == "summary.json") {
+      cut = e.path();
+      break;
+    }
+  ASSERT_FALSE(cut.empty());
+  const std::string whole = slurp(cut);
+  std::ofstream(cut, std::ios::trunc) << whole.substr(0, whole.size() / 2);
+  ASSERT_EQ(run({"campaign", f.string()}, &log), 0) << log;
+  EXPECT_EQ(slurp(d / "out" / "campaign.csv"), clean);
+  EXPECT_NE(slurp(cut).find("\"outcome\": \"completed\""), std::string::npos) << slurp(cut);
+}
+
 TEST(Campaign, ChangedCampaignRemovesStaleRunsAndNeverReadsThem) {
   const fs::path d = scratch("stale");
   const auto f = write(d, "c.yaml", campaignText(d / "out"));
