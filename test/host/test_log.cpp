@@ -138,6 +138,7 @@ TEST(RunLog, AWriteFailureFailsTheRun) {
     EXPECT_NE(p.status, 0) << format << "\n" << p.out;
     EXPECT_NE(p.out.find("No space left on device"), std::string::npos) << format << "\n" << p.out;
     EXPECT_NE(p.out.find("with joint_pd: failed at t="), std::string::npos) << format << "\n" << p.out;
+    EXPECT_EQ(p.out.find("HDF5-DIAG"), std::string::npos) << format << "\n" << p.out;  // one line, not the library's stack
     fs::remove_all(out);
   }
   // The disk full before the run: nothing can be stored, and the run says so.
