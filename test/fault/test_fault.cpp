@@ -720,7 +720,7 @@ TEST(Fault, AChdirInThePluginMovesNoOutput) {
 // 5: the exit code is settled with the record, before destroy(): exit(0) there cannot turn a failure into success.
 TEST(Fault, ExitInDestroyCannotChangeTheResult) {
   const fs::path out = outDir("destroy_exit0");
-  const Proc p = pushbench(runArgs(fault("destroy_exit0"), out), "destroy_exit0");
+  const Proc p = pushbench(runArgs(fault("destroy_exit0"), out, {"--tick-limit", "0"}), "destroy_exit0");
   EXPECT_EQ(p.code(), 1) << p.err;
   EXPECT_EQ(p.err,
             "pushbench: run failed: controller step failed at t=0.010: fault_plugin: step fails on purpose\n"
@@ -824,7 +824,8 @@ TEST(Fault, ALastErrorThatIsNotUtf8IsAControllerFailure) {
 // that never returns is killed when the run ends.
 TEST(Fault, ProcessesThePluginForksEndWithTheRun) {
   const fs::path out = outDir("fork");
-  const Proc p = pushbench(runArgs(fault("fork"), out), "fork");
+  // --tick-limit 0: fork() itself can take longer than a tick on a loaded machine.
+  const Proc p = pushbench(runArgs(fault("fork"), out, {"--tick-limit", "0"}), "fork");
   EXPECT_EQ(p.code(), 0) << p.err;
   EXPECT_EQ(p.err, "");
   EXPECT_EQ(record(out).outcome, "completed");
@@ -840,16 +841,19 @@ TEST(Fault, ChildrenOfAKilledSweepEndWithIt) {
   Proc p = start({"sweep", kHang, "--controller", fault("loop"), "--set", "duration=0.03,0.04", "--time-limit", "0", "-j", "2",
                   "--out", out.string()},
                  "sweep_kill");
-  for (int i = 0; i < 500 && processesMentioning(out.string()) < 3; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_EQ(processesMentioning(out.string()), 3);  // the sweep and its two runs
+  // The sweep and its two runs, each past its exec (a copy not yet exec'd still has the sweep's pid as parent too).
+  auto runsStarted = [&] { return fs::exists(out / "fault_loop" / "duration_0.03" / "summary.json") &&
+                                  fs::exists(out / "fault_loop" / "duration_0.04" / "summary.json"); };
+  for (int i = 0; i < 500 && !runsStarted(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const int before = processesMentioning(out.string());
   ::kill(p.pid, SIGKILL);
   finish(p, 10);
   int left = 0;
   for (int i = 0; i < 100 && (left = processesMentioning(out.string())) > 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  killLeftovers(out.string());  // whatever the checks below say, nothing stays behind
+  EXPECT_EQ(before, 3);
   EXPECT_EQ(left, 0);
-  killLeftovers(out.string());
 }
 
 // SIGINT to a run: the tick ends, every row handed to the log is kept, the
@@ -915,4 +919,15 @@ TEST(Fault, SweepResumeRunsACrashedChildAgain) {
     const bool crashed = contains(dir, "fault_stack");
     EXPECT_EQ(pb::host::folderRunId(dir) != id, crashed) << dir << (crashed ? " was not run again" : " was run again");
   }
+}
+
+// A crash while the file is loaded (its constructor) names no folder: there is none yet.
+TEST(Fault, ACrashWhileLoadingNamesNoFolder) {
+  const fs::path out = outDir("load_segv");
+  const Proc p = pushbench(runArgs(fault("load_segv"), out), "load_segv");
+  EXPECT_FALSE(fs::exists(out));
+#if !PB_HAVE_SHADOW_MEMORY  // the sanitizer may report the crash itself
+  ASSERT_TRUE(WIFSIGNALED(p.status)) << p.status << " " << p.err;
+  EXPECT_EQ(p.err, "pushbench: run crashed with SIGSEGV before the run folder was made\n");
+#endif
 }

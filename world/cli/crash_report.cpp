@@ -64,13 +64,16 @@ void crashHandler(int sig) {
   char buf[64];
   writeAll("pushbench: run crashed with ");
   writeAll(name);
-  writeAll(" at t=");
-  writeAll(formatTime(pb::host::currentRunTime(), buf, sizeof buf));
+  if (const double t = pb::host::currentRunTime(); std::isfinite(t)) {
+    writeAll(" at t=");
+    writeAll(formatTime(t, buf, sizeof buf));
+    writeAll(" s");
+  }
   if (g_crash_log[0] != '\0') {
-    writeAll(" s; log kept in ");
+    writeAll("; log kept in ");
     writeAll(g_crash_log);
   } else {
-    writeAll(" s, before the run folder was made");
+    writeAll(" before the run folder was made");
   }
   writeAll("\n");
   // Not async-signal-safe (HDF5 allocates): bounded by an alarm, whose default

@@ -9,7 +9,8 @@ namespace pb::cli {
 
 // Installs handlers for SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT that print
 // "pushbench: run crashed with SIG at t=T s; log kept in DIR" and re-raise
-// ("... before the run folder was made" until setCrashReportFolder). Once the
+// ("pushbench: run crashed with SIG before the run folder was made" until
+// setCrashReportFolder; no "at t=" before the run's first tick). Once the
 // run's record is final (pb::host::settledExitCode), a crash (in destroy())
 // ends the process with the record's exit code instead, and says so.
 void installCrashReport();
