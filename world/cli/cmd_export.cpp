@@ -13,6 +13,7 @@
 #include "pushbench/host/errors.hpp"
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/log_reader.hpp"
+#include "pushbench/host/run_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -65,6 +66,7 @@ int exportRun(const ExportArgs& a) {
                                          pb::host::formatNumber(time.back(), "%g") + "] s") +
                      ")");
   const std::string out = a.out.empty() ? (fs::path(a.run) / "export.csv").string() : a.out;
+  pb::host::claimOutputFile(out);  // in a run folder: listed in its manifest, so a later run may replace it
   pb::host::CsvLog csv(out, header, false);
   std::vector<double> row(cols.size());
   long selected = 0, written = 0;

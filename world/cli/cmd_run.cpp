@@ -1,6 +1,7 @@
 // `pushbench run SCENARIO --controller NAME|PATH` (docs/cli.md "run").
 #include <unistd.h>
 
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -16,6 +17,12 @@
 namespace pb::cli {
 
 namespace {
+
+// Bytes the host holds back for its log and record should the plugin take all
+// memory under --memory-limit (pb::host::holdMemoryReserve); the log's chunk
+// buffers are allocated up front, this is for what HDF5 and the record need
+// while the log is written and closed (docs/reliability.md "Limits of a run").
+constexpr std::size_t kHostMemoryReserve = 16u << 20;
 
 struct RunArgs {
   std::string scenario, controller, out, run_id;
@@ -46,6 +53,7 @@ int run(const RunArgs& a) {
   const pb::host::Scenario sc = pb::host::loadScenario(a.scenario, a.sets);
   // Before any plugin is loaded: the limit covers everything the plugin maps and allocates.
   pb::host::applyMemoryLimit(pb::host::resolveLimits(a.limits, sc.duration).memory_mib);
+  pb::host::holdMemoryReserve(kHostMemoryReserve);
   pb::host::RunOptions opt;
   opt.controller = a.controller;
   opt.out_dir = a.out;
@@ -57,20 +65,29 @@ int run(const RunArgs& a) {
   if (pb::host::allocationsCounted())
     pb::host::setStepAllocationCounter({pb::host::startCountingAllocations,
                                         [] { return static_cast<long>(pb::host::stopCountingAllocations()); }});
-  if (opt.out_dir.empty()) {
-    // Named after the plugin's own name, as the runner does; known before the run for the crash report.
-    auto plugin = pb::host::Plugin::load(pb::host::resolveController(a.controller));
-    opt.out_dir = pb::host::defaultRunFolder(sc, plugin->name());
-  }
-  installCrashReport(opt.out_dir);
+  installCrashReport();  // the folder is named once the run has one
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, pb::host::requestStop);
+  pb::host::endStrayProcessesAtTheEnd();
+  opt.on_folder = [](const std::string& dir) { setCrashReportFolder(dir); };
+  // Printed before the controller is destroyed: the result stands whatever destroy() does.
+  opt.on_result = [&a](const pb::host::RunResult& r) {
+    if (!a.quiet) printResult(r);
+    if (pb::host::memoryReserveUsed())
+      std::fprintf(stderr, "pushbench: warning: memory ran out during the run (--memory-limit); the host's reserve kept its log\n");
+    if (r.bad_config)  // one line, as for any bad input
+      std::fprintf(stderr, "%s\n", r.reason.c_str());
+    else if (r.outcome == pb::host::outcome::kFailed)
+      std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
+    std::fflush(stdout);
+    std::fflush(stderr);
+  };
   const pb::host::RunResult r = pb::host::runScenario(sc, opt);
-  if (!a.quiet) printResult(r);
-  if (r.bad_config) {
-    // A configuration the plugin refused is bad input, like a bad scenario key: one line, exit 2.
-    std::fprintf(stderr, "%s\n", r.reason.c_str());
-    return kBadInput;
+  if (const int sig = pb::host::stopSignal(); sig != 0) {  // interrupted, its log and record kept: end as the signal would
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
   }
-  if (r.outcome == pb::host::outcome::kFailed) std::fprintf(stderr, "pushbench: run failed: %s\n", r.reason.c_str());
+  // A configuration the plugin refused is bad input, like a bad scenario key: exit 2.
+  if (r.bad_config) return kBadInput;
   return r.outcome == pb::host::outcome::kFailed ? kFailed : kOk;
 }
 

@@ -258,6 +258,8 @@ void writeReport(const std::vector<Search>& searches, const ThresholdOptions& o,
   std::fputs(pb::host::configurationText(all).c_str(), stdout);
   md += "\n" + pb::host::configurationMarkdown(all);
   md += pb::host::walkingMarkdown(all, rows);
+  pb::host::claimOutputFile((dir / "threshold.md").string());
+  pb::host::claimOutputFile((dir / "threshold.csv").string());
   std::ofstream(dir / "threshold.md") << md;
   std::ofstream(dir / "threshold.csv") << csv;
   std::printf("written: %s/{threshold.md, threshold.csv}\n", dir.string().c_str());

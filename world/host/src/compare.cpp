@@ -88,13 +88,14 @@ void runChildRuns(std::vector<ChildRun>& runs, const BatchOptions& o) {
     if (r.reused) continue;
     run_of.push_back(static_cast<std::size_t>(&r - runs.data()));
     r.run_id = newRunId();
-    prepareOutputFolder(r.dir, "run", r.run_id, o.force);
+    prepareOutputFolder(r.dir, "run", r.run_id, o.force, false);  // the child locks it for its run
     if (!r.identity.empty()) writeRunIdentity(r.dir, r.identity);
     ChildJob j;
     j.args = {"run", o.scenario, "--controller", r.controller, "--out", r.dir, "--run-id", r.run_id, "--quiet"};
     for (const auto& s : r.sets) j.args.insert(j.args.end(), {"--set", s});
     j.args.insert(j.args.end(), limit_args.begin(), limit_args.end());
     j.output = (fs::path(r.dir) / "run.log").string();
+    claimOutputFile(j.output);
     const double limit = resolveLimits(o.limits, loadScenario(o.scenario, r.sets).duration).wall_clock_s;
     j.time_limit_s = limit + kBatchKillGrace;
     jobs.push_back(j);
@@ -455,6 +456,8 @@ void reuseFinished(ChildRun& run) {
   try {
     RunResult r = readRunRecord((fs::path(run.dir) / "summary.json").string());
     if (r.run_id.empty() || r.run_id != folderRunId(run.dir)) return;
+    // A crash may not repeat (a machine out of memory, a signal from outside): such a run runs again.
+    if (r.outcome == outcome::kCrashed) return;
     run.result = r;
     run.run_id = r.run_id;
     run.reused = true;

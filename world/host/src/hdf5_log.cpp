@@ -91,6 +91,8 @@ Hdf5Log::Hdf5Log(const std::string& path, const std::vector<LogGroup>& groups, c
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
   H5Pclose(fcpl);
   if (file_ < 0) fail("cannot create the log");
+  // errno is cleared before each call whose failure is HDF5's own: a stale one would name the wrong cause.
+  errno = 0;
   for (const auto& a : attributes)
     if (!stringAttribute(file_, a.name.c_str(), {a.value}, true)) fail("cannot write the log");
   std::vector<std::string> order;
@@ -119,6 +121,7 @@ Hdf5Log::Hdf5Log(const std::string& path, const std::vector<LogGroup>& groups, c
     H5Sclose(space);
     if (d.id < 0) fail("cannot create dataset " + g.name + " in the log");
     sets_.push_back(d);
+    errno = 0;
     if (!stringAttribute(sets_.back().id, "channels", g.channels, false) ||
         !stringAttribute(sets_.back().id, "units", g.units, false) ||
         !stringAttribute(sets_.back().id, "description", {g.description}, true))
@@ -202,8 +205,8 @@ void Hdf5Log::handOver() {
   ++handed_;
   wake_writer_.notify_one();
   // The next buffer must have been stored before it is filled again.
-  wake_run_.wait(lock, [this] { return handed_ - stored_ < kChunkBuffers || !error_.empty(); });
-  if (!error_.empty()) {
+  wake_run_.wait(lock, [this] { return handed_ - stored_ < kChunkBuffers || !error_.empty() || out_of_memory_; });
+  if (!error_.empty() || out_of_memory_) {
     lock.unlock();
     throwWriterError();
   }
@@ -211,14 +214,28 @@ void Hdf5Log::handOver() {
 
 void Hdf5Log::writerLoop() {
   pthread_setname_np(pthread_self(), "pb-log-writer");  // its own line in top and perf
+  // The error stack's printing is set per thread: this one's too (a full disk
+  // would otherwise print some 200 lines of HDF5-DIAG before the one-line error).
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     wake_writer_.wait(lock, [this] { return stored_ < handed_ || stop_; });
     if (stored_ == handed_) return;  // stopped, everything stored
     const Chunk& c = chunks_[stored_ % kChunkBuffers];
     lock.unlock();
-    const bool ok = storeChunk(c);
+    bool ok = false;
+    try {
+      ok = storeChunk(c);
+    } catch (const std::bad_alloc&) {  // the message itself could not be built
+      out_of_memory_ = true;
+    }
     lock.lock();
+    if (out_of_memory_ && error_.empty()) {
+      try {
+        error_ = path_ + ": cannot write the log: out of memory";
+      } catch (const std::bad_alloc&) {
+      }
+    }
     if (!ok) {
       wake_run_.notify_all();
       return;
@@ -318,8 +335,18 @@ bool readStrings(hid_t obj, const char* name, std::vector<std::string>& out) {
 std::unique_ptr<LogReader> readHdf5Log(const std::filesystem::path& file) {
   useHdf5();
   const std::string f = file.string();
+  errno = 0;
   const hid_t h = H5Fopen(f.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (h < 0) throw HostError(f + ": cannot read the log: " + hdf5Reason());
+  if (h < 0) {
+    // A file that is there but is no HDF5 file (truncated, junk): HDF5's own
+    // words, not an errno its probing left behind.
+    const int err = errno;
+    std::error_code ec;
+    const bool there = std::filesystem::is_regular_file(file, ec);
+    const std::string reason = hdf5Reason();
+    throw HostError(f + ": cannot read the log: " +
+                    (there && err != EACCES ? std::string("not a readable HDF5 file (truncated, or not a log)") : reason));
+  }
   auto log = std::make_unique<TableLog>();
   // The groups in the writer's order (the root attribute "groups").
   std::vector<std::string> order;
