@@ -32,6 +32,16 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(Threads REQUIRED)
+# GLPK (Debian libglpk-dev) solves the linear program of the LIP push bound
+# (pb_lip_bound, `pushbench bound`). It ships no CMake or pkg-config file.
+find_path(GLPK_INCLUDE_DIR glpk.h)
+find_library(GLPK_LIBRARY glpk)
+if(NOT GLPK_INCLUDE_DIR OR NOT GLPK_LIBRARY)
+  message(FATAL_ERROR "GLPK not found (glpk.h and libglpk): install libglpk-dev (scripts/setup does); "
+                      "the LIP push bound (pushbench bound) needs it")
+endif()
+add_library(GLPK::GLPK UNKNOWN IMPORTED)
+set_target_properties(GLPK::GLPK PROPERTIES IMPORTED_LOCATION ${GLPK_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${GLPK_INCLUDE_DIR})
 
 # Where the build puts plugins, so `pushbench run --controller NAME` finds them.
 set(PUSHBENCH_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)

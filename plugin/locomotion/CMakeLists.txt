@@ -14,6 +14,13 @@ pb_add_core_library(pb_locomotion
   src/telemetry.cpp)
 target_link_libraries(pb_locomotion PUBLIC Eigen3::Eigen PRIVATE pushbench_abi yaml-cpp)
 
+# The LIP push bound (docs/locomotion.md, "The LIP bound"): a linear program
+# solved with GLPK, in its own library so that the controllers do not link GLPK.
+pb_add_core_library(pb_lip_bound
+  src/lip_bound.cpp
+  src/walking_support.cpp)
+target_link_libraries(pb_lip_bound PUBLIC pb_locomotion Eigen3::Eigen PRIVATE GLPK::GLPK)
+
 # Prints the plan of a `walking:` configuration (docs/locomotion.md, "Example").
 add_executable(pb_walking_plan tools/walking_plan.cpp)
 target_link_libraries(pb_walking_plan PRIVATE pb_locomotion)
