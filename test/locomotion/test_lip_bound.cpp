@@ -216,3 +216,85 @@ TEST(LocomotionLipBound, BadProblemsAreRefusedWithOneLine) {
   q.com0 = Eigen::Vector2d(1.0, 0.0);
   EXPECT_EQ(loco::maximalPush(q).status, loco::LipBoundStatus::kInfeasible);
 }
+
+namespace {
+
+struct WalkBound {
+  loco::LipBoundProblem problem;
+  loco::LipBoundResult result;
+};
+
+// The default 5-step walk at a heading of 30 deg, pushed along `dir` (world).
+WalkBound walkBound(loco::WalkingConfig cfg, const Eigen::Vector2d& dir, loco::PushKnowledge k) {
+  const double yaw = M_PI / 6;
+  const loco::WalkingInput first = loco::standingInput(Eigen::Vector3d(0.5, 0.5, 0.0097), yaw, cfg.width, cfg.com_height);
+  const loco::WalkPreview pv = loco::previewWalk(cfg, kG, first, 1e-3, 8.0, 1.0);
+  loco::WalkingBoundOptions o;
+  o.mass = kMass;
+  o.gravity = kG;
+  for (auto& s : o.sole) {
+    s.half_length = 0.135;
+    s.half_width = 0.08;
+    s.center = Eigen::Vector3d(0.0261, 0.0, -0.0097);
+  }
+  o.direction = Eigen::Rotation2Dd(yaw) * dir;  // dir is given in the walk's frame
+  o.push_t0 = 6.5;
+  o.push_t1 = 7.5;
+  o.knowledge = k;
+  WalkBound w;
+  w.problem = loco::walkingBoundProblem(pv, cfg, o);
+  w.result = loco::maximalPush(w.problem);
+  return w;
+}
+
+}  // namespace
+
+TEST(LocomotionLipBound, WalkingSupportFollowsThePlannedContacts) {
+  const loco::WalkingConfig cfg;  // 6 swings L R L R L R from t_w = 2 s
+  const WalkBound w = walkBound(cfg, Eigen::Vector2d(0, -1), loco::PushKnowledge::kFull);
+  const auto& sup = w.problem.support;
+  EXPECT_NEAR(w.problem.height, cfg.com_height + 0.0097, 1e-12);
+  EXPECT_NEAR(sup.front().t0, 2.0, 1e-12);  // the walk start (before the window)
+  // Transfer + lift-off are one double support; then the swings, 0.75 s each.
+  ASSERT_EQ(sup.size(), 2u * 6u + 1u);
+  for (std::size_t i = 0; i < sup.size(); ++i) {
+    const bool swing = i % 2 == 1;
+    ASSERT_EQ(sup[i].soles.size(), swing ? 1u : 2u) << i;
+    if (swing) {
+      const int k = static_cast<int>(i / 2);  // swing k: left for even k, so the right foot stands
+      EXPECT_NEAR(sup[i].t0, 2.0 + 0.675 + 1.2 * k, 1.5e-3) << i;
+      EXPECT_NEAR(sup[i].t1 - sup[i].t0, 0.75, 1.5e-3) << i;
+      const loco::SoleRectangle& st = sup[i].soles[0];
+      EXPECT_NEAR(st.centre.y(), k % 2 == 0 ? -0.135 : 0.135, 1e-5) << i;
+      // The stance foot stands at x = d k, where the tracked swing reference put it at touchdown (1.4 um short).
+      EXPECT_NEAR(st.centre.x(), 0.1 * k + 0.0261, 1e-5) << i;
+      EXPECT_NEAR(st.yaw, 0.0, 1e-9);
+    }
+    // The band between the sole centres: the feet stay 0.27 m apart across the walk.
+    EXPECT_NEAR(sup[i].lateral_min, -0.135, 1e-5) << i;
+    EXPECT_NEAR(sup[i].lateral_max, 0.135, 1e-5) << i;
+  }
+  EXPECT_NEAR(w.problem.direction.x(), 0.0, 1e-12);
+  EXPECT_NEAR(w.problem.direction.y(), -1.0, 1e-12);
+}
+
+TEST(LocomotionLipBound, WalkingBoundIsMaximalConsistentAndMirrorSymmetric) {
+  loco::WalkingConfig cfg;
+  const WalkBound causal = walkBound(cfg, Eigen::Vector2d(0, -1), loco::PushKnowledge::kCausal);
+  const WalkBound full = walkBound(cfg, Eigen::Vector2d(0, -1), loco::PushKnowledge::kFull);
+  ASSERT_EQ(causal.result.status, loco::LipBoundStatus::kOptimal) << causal.result.message;
+  ASSERT_EQ(full.result.status, loco::LipBoundStatus::kOptimal) << full.result.message;
+  EXPECT_GT(causal.result.force, 50.0);
+  EXPECT_LE(causal.result.force, full.result.force * (1 + 1e-6));  // knowing more never hurts
+  EXPECT_NEAR(causal.problem.support.front().t0, 6.5, 1e-12);
+  expectSolutionConsistent(causal.problem, causal.result);
+  expectSolutionConsistent(full.problem, full.result);
+  const double F = causal.result.force;
+  EXPECT_EQ(loco::pushFeasible(causal.problem, 1.001 * F).status, loco::LipBoundStatus::kInfeasible);
+  EXPECT_EQ(loco::pushFeasible(causal.problem, 0.999 * F).status, loco::LipBoundStatus::kOptimal);
+  // The mirrored walk (right foot first) pushed from the mirrored side: the same bound.
+  cfg.first_side = loco::kRight;
+  const WalkBound mirror = walkBound(cfg, Eigen::Vector2d(0, 1), loco::PushKnowledge::kCausal);
+  ASSERT_EQ(mirror.result.status, loco::LipBoundStatus::kOptimal);
+  EXPECT_NEAR(mirror.result.force, F, 1e-5 * F);
+}

@@ -20,8 +20,10 @@ add_executable(pushbench
   cmd_threshold.cpp
   cmd_export.cpp
   cmd_view.cpp
-  cmd_campaign.cpp)
-target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect CLI11::CLI11 pb_alloc_counter)
+  cmd_campaign.cpp
+  cmd_bound.cpp)
+# `pushbench bound` reads the walking and contacts sections with the WBLC's parser.
+target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect pb_lip_bound pb_wblc yaml-cpp CLI11::CLI11 pb_alloc_counter)
 target_compile_definitions(pushbench PRIVATE PUSHBENCH_VERSION="${PROJECT_VERSION}")
 # `pushbench view` serves its page with cpp-httplib if present (else --static only).
 pkg_check_modules(CPPHTTPLIB QUIET IMPORTED_TARGET cpp-httplib)

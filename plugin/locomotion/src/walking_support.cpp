@@ -11,13 +11,14 @@ long firstTickAtOrAfter(double t, double dt) {
   return static_cast<long>(std::ceil((t - 1e-9) / dt));
 }
 
-WalkPreview previewWalk(const WalkingConfig& cfg, double gravity, const WalkingInput& first, double dt, double until) {
+WalkPreview previewWalk(const WalkingConfig& cfg, double gravity, const WalkingInput& first, double dt, double until,
+                        double after_final) {
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("walk preview: dt must be positive");
   WalkingGenerator gen(cfg, gravity);
   WalkPreview out;
   out.dt = dt;
   out.walk_start = out.final_stand = NAN;
-  const double t_max = std::max(until, cfg.start_time + 30.0 * (cfg.t_ss + cfg.t_ds) * (cfg.steps + 2) + 30.0);
+  const double t_max = std::max(until, after_final + cfg.start_time + 30.0 * (cfg.t_ss + cfg.t_ds) * (cfg.steps + 2) + 30.0);
   for (long k = 0; dt * static_cast<double>(k) <= t_max; ++k) {
     const double t = dt * static_cast<double>(k);
     WalkingInput in = k == 0 ? first : trackedInput(t, gen.reference());
@@ -38,7 +39,7 @@ WalkPreview previewWalk(const WalkingConfig& cfg, double gravity, const WalkingI
       out.frame = gen.planFrame();
     }
     if (std::isnan(out.final_stand) && r.phase == Phase::kFinalStand) out.final_stand = t;
-    if (!std::isnan(out.final_stand) && t >= until) return out;
+    if (!std::isnan(out.final_stand) && t >= until && t >= out.final_stand + after_final) return out;
   }
   throw WalkingConfigError("walking: the previewed walk never reached its final stand");
 }

@@ -41,10 +41,11 @@ struct WalkPreview {
   std::vector<WalkPreviewTick> ticks;  // ticks[k].t = k dt
 };
 
-// Runs from time 0 (input `first`) at period dt until the final stand and at
-// least until `until`. Throws WalkingConfigError if the walk never reaches its
-// final stand (an inconsistent configuration).
-WalkPreview previewWalk(const WalkingConfig& cfg, double gravity, const WalkingInput& first, double dt, double until);
+// Runs from time 0 (input `first`) at period dt until `after_final` past the
+// final stand and at least until `until`. Throws WalkingConfigError if the walk
+// never reaches its final stand (an inconsistent configuration).
+WalkPreview previewWalk(const WalkingConfig& cfg, double gravity, const WalkingInput& first, double dt, double until,
+                        double after_final = 0.0);
 
 enum class PushKnowledge {
   kCausal,  // the CoP follows the unpushed plan until the push starts: the LP starts at the window, from the plan's state
