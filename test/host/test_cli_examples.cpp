@@ -22,8 +22,8 @@ namespace {
 const std::string kSrc = PB_SOURCE_DIR;
 const std::string kExe = PB_PUSHBENCH;
 const pbtest::Scratch kScratch(fs::temp_directory_path(), "pb_cli_examples_");
-const std::vector<std::string> kCommands = {"run",  "compare", "sweep",     "list",
-                                            "model inspect", "threshold", "view", "export"};
+const std::vector<std::string> kCommands = {"run",       "compare", "sweep",  "list", "model inspect",
+                                            "threshold", "view",    "export", "bound"};
 
 struct Proc {
   int status;
@@ -124,6 +124,30 @@ TEST(CliExamples, HelpAndDocExamplesRun) {
     if (args.rfind("view ", 0) == 0 && p.out.find("the viewer page was not built") != std::string::npos) continue;
     EXPECT_EQ(p.status, 0) << "pushbench " << args << "\n" << p.out;
   }
+}
+
+// `bound` refuses what it cannot bound with one line and exit 2.
+TEST(CliExamples, BoundBadInputIsOneLineAndExitTwo) {
+  const fs::path existing = kScratch.fresh("exists.csv");
+  std::ofstream(existing) << "mine\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"bound scenarios/draco2_hang.yaml --direction y --window 1,2", "has no walking: section"},
+      {"bound scenarios/valkyrie_walk.yaml --window 6.5,8.5", "give --direction"},
+      {"bound scenarios/valkyrie_walk_push.yaml --direction z", "--direction: 'z' is not"},
+      {"bound scenarios/valkyrie_walk_push.yaml --window 8.5,6.5", "--window: needs 0 <= T0 < T1"},
+      {"bound scenarios/valkyrie_walk_push.yaml --window 40,41", "--window: starts after the walk"},
+      {"bound scenarios/valkyrie_walk_push.yaml --csv " + existing.string(), "exists; remove it"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Proc p = pushbench(args);
+    EXPECT_EQ(p.status, 2) << args << "\n" << p.out;
+    EXPECT_EQ(lines(p.out).size(), 1u) << args << "\n" << p.out;
+    EXPECT_NE(p.out.find(message), std::string::npos) << args << "\n" << p.out;
+  }
+  std::ifstream in(existing);
+  std::string kept;
+  std::getline(in, kept);
+  EXPECT_EQ(kept, "mine");  // not overwritten
 }
 
 TEST(CliExamples, EveryOptionInHelpIsInTheDocs) {

@@ -148,6 +148,8 @@ std::string newtons(const loco::LipBoundResult& r) {
 }
 
 int run(const BoundArgs& a) {
+  if (!a.csv.empty() && std::filesystem::exists(a.csv))
+    throw UsageError("--csv: '" + a.csv + "' exists; remove it or name another file");
   const pb::host::Scenario sc = pb::host::loadScenario(a.scenario, a.sets);
   const pb::host::Disturbance* push = scriptedPush(sc);
   Eigen::Vector2d dir;
@@ -185,11 +187,8 @@ int run(const BoundArgs& a) {
   std::printf("  walk %.3f .. %.3f s (final stand), %d swings; push on [%.3f, %.3f) s, constant, at the CoM\n",
               preview.walk_start, preview.final_stand, loco::footstepCount(cfg.walk),
               static_cast<double>(loco::firstTickAtOrAfter(t0, dt)) * dt, static_cast<double>(loco::firstTickAtOrAfter(t1, dt)) * dt);
-  if (!a.csv.empty() && std::filesystem::exists(a.csv))
-    throw UsageError("--csv: '" + a.csv + "' exists; remove it or name another file");
-  std::string rows;
+  std::string rows, size[2];
   bool first_line = true;
-  std::printf("  %-22s %-18s %-18s\n", "direction (world)", "causal", "full knowledge");
   for (double sign : {1.0, -1.0}) {
     o.direction = sign * dir;
     std::string cell[2];
@@ -205,11 +204,13 @@ int run(const BoundArgs& a) {
         std::printf("  mass %.2f kg, CoM %.4f m above the soles (b = %.5f s), soles %.3f x %.3f m, LP interval <= %g s, tail %g s\n",
                     p.mass, p.height, std::sqrt(p.height / p.gravity), 2 * o.sole[0].half_length, 2 * o.sole[0].half_width,
                     a.dt, a.tail);
+        std::printf("  %-22s %-18s %s\n", "direction (world)", "causal", "full knowledge");
         first_line = false;
       }
       const loco::LipBoundResult r = loco::maximalPush(p);
       if (r.status == loco::LipBoundStatus::kSolverFailure) throw pb::host::HostError("LIP bound: GLPK: " + r.message);
       cell[k] = newtons(r);
+      size[k] = std::to_string(r.rows) + " rows x " + std::to_string(r.columns) + " columns";
       for (std::size_t i = 0; i < r.cop.size(); ++i) {
         char line[256];
         std::snprintf(line, sizeof line, "%.6f,%.6f,%s,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.1f\n", o.direction.x() + 0.0,
@@ -220,8 +221,9 @@ int run(const BoundArgs& a) {
     }
     char label[64];
     std::snprintf(label, sizeof label, "(%+.3f, %+.3f)", o.direction.x() + 0.0, o.direction.y() + 0.0);
-    std::printf("  %-22s %-18s %-18s\n", label, cell[0].c_str(), cell[1].c_str());
+    std::printf("  %-22s %-18s %s\n", label, cell[0].c_str(), cell[1].c_str());
   }
+  std::printf("  LP (GLPK simplex): causal %s, full knowledge %s\n", size[0].c_str(), size[1].c_str());
   if (!a.csv.empty()) {
     std::ofstream f(a.csv);
     f << "dir_x,dir_y,knowledge,t,cop_x,cop_y,com_x,com_y,vel_x,vel_y,force\n" << rows;
