@@ -73,6 +73,17 @@ walking:
   EXPECT_EQ(c.com_restart, loco::ComRestart::kMeasuredDcm);
 }
 
+TEST(LocomotionConfig, ComRestartValues) {
+  auto restart = [](const std::string& v) {
+    return loco::parseWalkingConfigText("walking:\n  com_restart: " + v + "\n", "walk.yaml").com_restart;
+  };
+  EXPECT_EQ(restart("reference"), loco::ComRestart::kReference);
+  EXPECT_EQ(restart("measured_com"), loco::ComRestart::kMeasuredCom);
+  EXPECT_EQ(restart("measured_dcm"), loco::ComRestart::kMeasuredDcm);
+  EXPECT_EQ(restart("measured_dcm_literal"), loco::ComRestart::kMeasuredDcmLiteral);
+  EXPECT_THROW(restart("dcm"), loco::WalkingConfigError);
+}
+
 TEST(LocomotionConfig, AbsentSectionGivesDefaults) {
   const auto c = loco::parseWalkingConfigText("other: 1\n", "walk.yaml");
   const loco::WalkingConfig d;

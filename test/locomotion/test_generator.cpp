@@ -183,8 +183,9 @@ TEST(LocomotionGenerator, TouchdownExtensionWaitsForALateFoot) {
 
 // At every touchdown the DCM is replanned. From the running reference the DCM
 // is continuous in position and velocity; from a perturbed measurement the CoM
-// reference stays continuous (com_restart: reference) while restarting it at
-// the measured DCM jumps by about b xdot (the pitfall the default avoids).
+// reference stays continuous (com_restart: reference, and measured_dcm, the
+// authors' restart with its seed corrected) while seeding it with the measured
+// DCM, as the authors' code does (measured_dcm_literal), jumps by about b xdot.
 TEST(LocomotionGenerator, ReplanningContinuity) {
   const double dt = 1e-3;
   auto maxJumps = [&](loco::WalkingConfig c, bool perturb, double& dcm_pos, double& dcm_vel, double& com_pos,
@@ -224,10 +225,51 @@ TEST(LocomotionGenerator, ReplanningContinuity) {
   EXPECT_GT(dp, 5e-3) << "the DCM reference restarts at the measurement";
   EXPECT_LT(cp, 1e-3) << "but the CoM reference stays continuous";
 
+  loco::WalkingConfig authors;  // the measured DCM, seed corrected
+  authors.com_restart = loco::ComRestart::kMeasuredDcm;
+  maxJumps(authors, false, dp, dv, cp, cv);
+  EXPECT_LT(cp, 1e-3) << "perfect tracking: no step";
+  maxJumps(authors, true, dp, dv, cp, cv);
+  EXPECT_GT(dp, 5e-3) << "the DCM reference restarts at the measurement";
+  EXPECT_LT(cp, 1e-3) << "the CoM position does not";
+
   loco::WalkingConfig pitfall;
-  pitfall.com_restart = loco::ComRestart::kMeasuredDcm;
+  pitfall.com_restart = loco::ComRestart::kMeasuredDcmLiteral;
   maxJumps(pitfall, false, dp, dv, cp, cv);
-  EXPECT_GT(cp, 5e-3) << "restarting the CoM at the DCM steps it by b xdot";
+  EXPECT_GT(cp, 0.06) << "seeding the CoM with the DCM steps it by b xdot (6.6 cm)";
+  EXPECT_LT(cp, 0.07);
+}
+
+// The corrected measured-DCM restart splits the measured DCM into the running CoM
+// position and a velocity, which is what the default restart does: the same
+// reference, bit for bit, on a perturbed walk.
+TEST(LocomotionGenerator, MeasuredDcmRestartIsTheContinuousOne) {
+  const double dt = 1e-3;
+  loco::WalkingConfig a, b;
+  b.com_restart = loco::ComRestart::kMeasuredDcm;
+  loco::WalkingGenerator ga(a), gb(b);
+  std::vector<loco::WalkingReference> ra;
+  auto lateral = [](loco::WalkingInput& in) { in.com_pos.y() += 0.01 * std::sin(3.0 * in.time); };
+  pbtest::walk(ga, pbtest::standingInput(), dt, 11.0, [&](const loco::WalkingReference& r) { ra.push_back(r); }, lateral);
+  std::size_t k = 0, replans = 0;
+  int step = -1;
+  pbtest::walk(
+      gb, pbtest::standingInput(), dt, 11.0,
+      [&](const loco::WalkingReference& r) {
+        ASSERT_LT(k, ra.size());
+        const loco::WalkingReference& q = ra[k++];
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_EQ(r.com.pos[i], q.com.pos[i]);
+          EXPECT_EQ(r.com.vel[i], q.com.vel[i]);
+          EXPECT_EQ(r.com.acc[i], q.com.acc[i]);
+          EXPECT_EQ(r.dcm.pos[i], q.dcm.pos[i]);
+        }
+        replans += r.step != step;
+        step = r.step;
+      },
+      lateral);
+  EXPECT_EQ(k, ra.size());
+  EXPECT_EQ(replans, 7u);  // the walk start and 6 touchdowns
 }
 
 TEST(LocomotionGenerator, QueryAndTelemetryDoNotAllocate) {

@@ -38,7 +38,8 @@ if(TARGET pushbench AND TARGET wblc_fixed)
   gtest_discover_tests(test_wblc_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 170 LABELS closed_loop)
 endif()
 
-# Valkyrie walks valkyrie_walk.yaml with both plugins (11.2 s simulated each; 36-60 s of wall time each on a loaded 2-core machine).
+# Valkyrie walks valkyrie_walk.yaml with both plugins, with the default CoM restart and with the
+# corrected measured-DCM one (11.2 s simulated each; 36-60 s of wall time each on a loaded 2-core machine).
 if(TARGET pushbench AND TARGET wblc_fixed)
   add_executable(test_walk_closed_loop test_walk_closed_loop.cpp)
   target_link_libraries(test_walk_closed_loop PRIVATE pb_locomotion pb_model pb_host_core pb_test_common GTest::gtest_main)

@@ -7,7 +7,11 @@
 //   - stance slip <= 1 cm: a foot in contact moves at most that far (horizontal)
 //     from where its stance began;
 //   - the final CoM is within 3 cm of the planned one (mid-point of the last two
-//     footsteps, com_height above them).
+//     footsteps, com_height above them);
+//   - the CoM reference the controller tracks (com.des) steps by at most 5 mm at
+//     a touchdown, where the DCM is replanned.
+// Both the default restart and the authors' measured-DCM restart (seed corrected,
+// com_restart: measured_dcm) are run.
 // The plan is rebuilt here with pb_locomotion's footstep planner from the contact
 // frames measured (by pb_model on the logged q) at the walk start, the same
 // inputs the controller's generator uses. The run stops at 11.2 s, 0.08 s after
@@ -77,11 +81,11 @@ class FootKinematics {
 
 double horizontal(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).head<2>().norm(); }
 
-void walks(const std::string& controller, const std::string& tag) {
+void walks(const std::string& controller, const std::string& tag, const std::string& sets = "") {
   const std::string scenario = std::string(PB_SOURCE_DIR) + "/scenarios/valkyrie_walk.yaml";
   const std::string out = std::string(PB_RUN_DIR) + "/valkyrie_walk" + tag;
   const std::string cmd = std::string("\"") + PB_PUSHBENCH_EXE + "\" run \"" + scenario + "\" --controller \"" + controller +
-                          "\" --quiet --out \"" + out + "\" --set duration=11.2 --set 'metrics.window=[2.5,11.2]'";
+                          "\" --quiet --out \"" + out + "\" --set duration=11.2 --set 'metrics.window=[2.5,11.2]'" + sets;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream sf(out + "/summary.json");
   std::stringstream ss;
@@ -114,12 +118,16 @@ void walks(const std::string& controller, const std::string& tag) {
   int target[2] = {-1, -1};  // footstep the foot stands on (-1: its start pose)
   double prev[2] = {1.0, 1.0};
   std::size_t landed = 0;
-  double worst_place = 0.0, worst_slip = 0.0;
+  double worst_place = 0.0, worst_slip = 0.0, worst_com_step = 0.0;
+  auto comRef = [&](std::size_t r) {
+    return Eigen::Vector3d(log.at(r, "tm.com.des.x"), log.at(r, "tm.com.des.y"), log.at(r, "tm.com.des.z"));
+  };
   for (std::size_t r = r0; r < log.rows.size(); ++r) {
     const Feet f = kin.at(r);
     for (int s = 0; s < 2; ++s) {
       const double c = log.at(r, contact[s]);
       if (c == 1.0 && prev[s] == 0.0) {  // touchdown: the next footstep of this side
+        worst_com_step = std::max(worst_com_step, (comRef(r) - comRef(r - 1)).norm());
         ASSERT_LT(landed, plan.size());
         EXPECT_EQ(static_cast<int>(plan[landed].side), s) << "touchdown " << landed << " on the wrong side";
         target[s] = static_cast<int>(landed++);
@@ -136,6 +144,7 @@ void walks(const std::string& controller, const std::string& tag) {
   EXPECT_EQ(landed, plan.size()) << "not every swing landed";
   EXPECT_LE(worst_place, 0.02);
   EXPECT_LE(worst_slip, 0.01);
+  EXPECT_LE(worst_com_step, 0.005) << "the CoM reference steps at a touchdown";
 
   const std::size_t last = log.rows.size() - 1;
   const Eigen::Vector3d com(log.at(last, "com.x"), log.at(last, "com.y"), log.at(last, "com.z"));
@@ -145,7 +154,8 @@ void walks(const std::string& controller, const std::string& tag) {
   EXPECT_LE(com_err, 0.03);
   std::cout << "valkyrie_walk (" << tag << "): " << landed << " touchdowns, worst placement " << worst_place
             << " m, worst stance slip " << worst_slip << " m, final CoM error " << com_err << " m (xy "
-            << horizontal(com, com_plan) << ", z " << com.z() - com_plan.z() << ")\n";
+            << horizontal(com, com_plan) << ", z " << com.z() - com_plan.z() << "), largest CoM-reference step at a touchdown "
+            << worst_com_step << " m\n";
 }
 
 }  // namespace
@@ -154,4 +164,16 @@ TEST(WblcWalking, ValkyrieWalksFiveStepsFixed) { walks(PB_WBLC_FIXED_SO, "-fixed
 
 #ifdef PB_WBLC_ADAPTIVE_SO
 TEST(WblcWalking, ValkyrieWalksFiveStepsAdaptive) { walks(PB_WBLC_ADAPTIVE_SO, "-adaptive"); }
+#endif
+
+// The authors' replanning: the DCM plan restarts from the measured DCM at every
+// touchdown (replan_from: measured, the default) and the CoM reference from the
+// measured DCM split by eq. (37) with the position kept (com_restart: measured_dcm).
+const char* const kMeasuredDcm = " --set controller.walking.com_restart=measured_dcm";
+TEST(WblcWalking, ValkyrieWalksFiveStepsMeasuredDcmFixed) { walks(PB_WBLC_FIXED_SO, "-fixed-measured-dcm", kMeasuredDcm); }
+
+#ifdef PB_WBLC_ADAPTIVE_SO
+TEST(WblcWalking, ValkyrieWalksFiveStepsMeasuredDcmAdaptive) {
+  walks(PB_WBLC_ADAPTIVE_SO, "-adaptive-measured-dcm", kMeasuredDcm);
+}
 #endif

@@ -82,10 +82,12 @@ WalkingConfig parseSection(const YAML::Node& node, const pc::Source& source) {
                         ? ReplanFrom::kMeasured
                         : ReplanFrom::kReference;
   if (has("com_restart")) {
-    const std::string v = r.oneOf(node["com_restart"], "com_restart", {"reference", "measured_com", "measured_dcm"});
-    c.com_restart = v == "reference" ? ComRestart::kReference
+    const std::string v =
+        r.oneOf(node["com_restart"], "com_restart", {"reference", "measured_com", "measured_dcm", "measured_dcm_literal"});
+    c.com_restart = v == "reference"      ? ComRestart::kReference
                     : v == "measured_com" ? ComRestart::kMeasuredCom
-                                          : ComRestart::kMeasuredDcm;
+                    : v == "measured_dcm" ? ComRestart::kMeasuredDcm
+                                          : ComRestart::kMeasuredDcmLiteral;
   }
   if (c.stand_time > c.start_time) {
     const YAML::Node at = has("stand_time") ? node["stand_time"] : node;

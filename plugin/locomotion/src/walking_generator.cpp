@@ -166,9 +166,13 @@ void WalkingGenerator::enterTransfer(const WalkingInput& in, double t, double fi
   const bool measured = cfg_.replan_from == ReplanFrom::kMeasured;
   const Eigen::Vector3d xi0 = measured ? xi_meas_ : dcm_old.pos;
   const Eigen::Vector3d xid0 = measured ? xi_dot_filt_ : dcm_old.vel;
+  // The new CoM reference x(0) = com0 has x + b xdot = xi0 (eq. 37) whatever com0 is, so com0 only
+  // chooses how the start DCM is split between position and velocity. The authors' code put all of
+  // it into the position (x = xi0 at rest), b xdot away from a moving CoM: 6.6 cm at a walking
+  // touchdown. kReference and kMeasuredDcm keep the position and let the velocity take the rest.
   Eigen::Vector3d com0 = com_old.pos;
   if (cfg_.com_restart == ComRestart::kMeasuredCom) com0 = in.com_pos;
-  if (cfg_.com_restart == ComRestart::kMeasuredDcm) com0 = xi0;
+  if (cfg_.com_restart == ComRestart::kMeasuredDcmLiteral) com0 = xi0;
   planner_.plan(timing_, xi0, xid0, com0, first_transfer, vrps_.data(), n);
   plan_t0_ = t;
   walking_ = true;

@@ -32,7 +32,11 @@ enum class ReplanFrom {
 enum class ComRestart {
   kReference,    // the running CoM reference: continuous position (default)
   kMeasuredCom,  // the measured CoM
-  kMeasuredDcm,  // the DCM the new plan starts from (the authors' code; steps by b*xdot)
+  // The authors' restart at the measured DCM with its seed corrected: the DCM x + b xdot of the new
+  // CoM reference is the DCM the plan starts from, with the position continuous and the velocity
+  // taking the difference. That is the running reference's position, so the reference equals kReference's.
+  kMeasuredDcm,
+  kMeasuredDcmLiteral,  // the authors' code as written: the CoM seeded WITH the DCM (steps by b xdot)
 };
 
 // Defaults: the paper's Section 4.3.2 (com_height, t_ss, t_ds, a 0.2 m stride)
