@@ -211,6 +211,15 @@ TEST(LocomotionLipBound, BadProblemsAreRefusedWithOneLine) {
   q.com0 = Eigen::Vector2d(0, 0.5);
   q.support[0].lateral_max = 0.1;
   EXPECT_EQ(loco::maximalPush(q).status, loco::LipBoundStatus::kInfeasible);
+  // Neighbouring bands that do not overlap: infeasible, decided before GLPK sees the bounds.
+  q = p;
+  q.support[0].t1 = 0.5;
+  q.support.push_back(q.support[0]);
+  q.support[1].t0 = 0.5;
+  q.support[1].t1 = 1.0;
+  q.support[0].lateral_max = 0.1;
+  q.support[1].lateral_min = 0.2;
+  EXPECT_EQ(loco::maximalPush(q).status, loco::LipBoundStatus::kInfeasible);
   // A CoM far outside the sole, at rest: it cannot be caught.
   q = p;
   q.com0 = Eigen::Vector2d(1.0, 0.0);

@@ -179,10 +179,17 @@ LipBoundResult solve(const LipBoundProblem& p, bool fixed, double force) {
         hi = std::min(hi, seg[static_cast<std::size_t>(s)].support->lateral_max);
       }
   };
-  {
+  for (int k = 0; k <= N; ++k) {
     double lo, hi;
-    band(0, lo, hi);
-    if (p.com0.y() < lo - 1e-12 || p.com0.y() > hi + 1e-12) {
+    band(k, lo, hi);
+    // The simplex would refuse a column with lo > hi (GLP_EBOUND) as a failure: it is an infeasible problem.
+    if (lo > hi) {
+      res.status = LipBoundStatus::kInfeasible;
+      res.message = "the lateral bands on both sides of t = " + std::to_string(k < N ? seg[static_cast<std::size_t>(k)].t0 : p.support.back().t1) +
+                    " s do not overlap";
+      return res;
+    }
+    if (k == 0 && (p.com0.y() < lo - 1e-12 || p.com0.y() > hi + 1e-12)) {
       res.status = LipBoundStatus::kInfeasible;
       res.message = "the initial CoM is outside its lateral band";
       return res;
