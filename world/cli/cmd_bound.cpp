@@ -180,7 +180,12 @@ int run(const BoundArgs& a) {
   o.lp_dt = a.dt;
   o.tail = a.tail;
   const double dt = sc.physics.control_period;
-  const loco::WalkPreview preview = loco::previewWalk(cfg.walk, o.gravity, first, dt, t1 + a.tail + dt, a.tail + dt);
+  loco::WalkPreview preview;
+  try {
+    preview = loco::previewWalk(cfg.walk, o.gravity, first, dt, t1 + a.tail + dt, a.tail + dt);
+  } catch (const loco::WalkingConfigError& e) {
+    throw UsageError(cfg.source + ": " + e.what());
+  }
   if (t0 >= preview.final_stand + a.tail) throw UsageError("--window: starts after the walk has ended and settled");
 
   std::printf("LIP bound: %s (controller configuration of %s: %s)\n", sc.name.c_str(), a.controller.c_str(), cfg.source.c_str());
