@@ -85,12 +85,17 @@ def threshold(d):
 
 
 def bound(runs, side):
-    """The LIP bound [N] printed by `pushbench bound`, or None."""
-    path = os.path.join(runs, f"bound-{side}.txt")
+    """The causal LIP bound [N] that `pushbench bound` printed for a push along world -y (neg) or +y
+    (pos), or None."""
+    path = os.path.join(runs, "bound.txt")
     if not os.path.exists(path):
         return None
-    m = re.search(r"bound[^0-9\n]*([0-9]+(?:\.[0-9]+)?) N", open(path).read())
-    return float(m.group(1)) if m else None
+    want = "-1.000" if side == "neg" else "+1.000"
+    for line in open(path):
+        m = re.match(r"\s*\(\+?-?0\.000, ([+-]1\.000)\)\s+([0-9.]+) N", line)
+        if m and m.group(1) == want:
+            return float(m.group(2))
+    return None
 
 
 # ---- logs -------------------------------------------------------------------------------------
@@ -146,18 +151,22 @@ def tilt_deg(c, foot, k):
 
 
 def foot_tilt(c, t0, t1):
-    """The largest tilt [deg] of a foot carrying at least half the robot's weight over [t0, t1], and when."""
+    """Over [t0, t1], for a foot carrying at least half the robot's weight: the largest tilt [deg] and
+    the first time it passes 5 deg (NaN if never)."""
     import numpy as np
     t = c["time"]
-    weight = float(np.median(sum(c[k] for k in c if k.startswith("contact.") and k.endswith(".force.z"))[t > 2.0]))
-    best = (0.0, float("nan"))
-    for foot in sorted({k.split(".")[1] for k in c if k.startswith("contact.") and k.endswith(".force.z")}):
+    feet = sorted({k.split(".")[1] for k in c if k.startswith("contact.") and k.endswith(".force.z")})
+    weight = float(np.median(sum(c[f"contact.{f}.force.z"] for f in feet)[t > 2.0]))
+    most, first = 0.0, float("inf")
+    for foot in feet:
         tilt = np.degrees(2 * np.arcsin(np.minimum(1.0, np.hypot(c[f"contact.{foot}.quat.x"], c[f"contact.{foot}.quat.y"]))))
         m = (t >= t0) & (t <= t1) & (c[f"contact.{foot}.force.z"] >= 0.5 * weight)
-        if m.any() and tilt[m].max() > best[0]:
-            k = int(np.argmax(np.where(m, tilt, -1.0)))
-            best = (float(tilt[k]), float(t[k]))
-    return best
+        if m.any():
+            most = max(most, float(tilt[m].max()))
+            past = np.where(m & (tilt > 5.0))[0]
+            if len(past):
+                first = min(first, float(t[past[0]]))
+    return most, (first if first < float("inf") else float("nan"))
 
 
 def what_ended(c, s, unpushed):
@@ -166,11 +175,11 @@ def what_ended(c, s, unpushed):
     if c is None or s is None:
         return "no log"
     end = s["end_time"] if s.get("end_time") is not None else c["time"][-1]
-    tilt, when = foot_tilt(c, 6.5, end)
+    most, first = foot_tilt(c, 6.5, end)
     ref = foot_tilt(unpushed, 2.5, 13.0)[0] if unpushed is not None else float("nan")
     w = s.get("walking", {})
-    return (f"weight-bearing foot tilts {tilt:.0f} deg at {when:.2f} s (unpushed walk: at most {ref:.1f} deg), "
-            f"slip {num(1000 * (w.get('slip_max') or math.nan), '{:.0f}')} mm, "
+    return (f"weight-bearing foot past 5 deg at {num(first, '{:.2f}')} s, {most:.0f} deg at most (unpushed walk: "
+            f"{ref:.1f} deg at most), slip {num(1000 * (w.get('slip_max') or math.nan), '{:.0f}')} mm, "
             f"{sum(s.get('clamps', {}).values())} torque clamps")
 
 
@@ -272,7 +281,7 @@ def report(runs, out_md, results_md):
     if any(v for t in th.values() for v in t.values()):
         w(f"**Largest survived walking push** (`pushbench threshold ... --survive walk`, bisection to 2.5 N in "
           "(0, 300] N, single runs), beside the bound of the linear inverted pendulum with the same footsteps "
-          "and timing (`pushbench bound`, docs/locomotion.md \"Push bound\")"
+          "and timing (`pushbench bound`, causal: the push known from its start, docs/locomotion.md \"The LIP bound\")"
           + (f": {num(bn['neg'], '{:.0f}')} N from -y, {num(bn['pos'], '{:.0f}')} N from +y" if bn["neg"] else
              ": not computed by this build") + ":")
         w("")
@@ -306,6 +315,20 @@ def report(runs, out_md, results_md):
               f"{what_ended(load(os.path.join(runs, k, r)), s[k][r], load(os.path.join(runs, k, 'walk')))} |")
         w("")
 
+    # Variants.
+    vdir = os.path.join(runs, "variants")
+    vs = sorted((int(d) for d in os.listdir(vdir) if d.isdigit()), key=int) if os.path.isdir(vdir) else []
+    if vs:
+        w("**Pushes in no shipped scenario** (`valkyrie_walk_push.yaml` with other windows, directions, links, "
+          "an impact, a lower friction; single runs):")
+        w("")
+        w("| variant | `fixed` | `lean` |")
+        w("|---|---|---|")
+        for i in vs:
+            name = open(os.path.join(vdir, str(i), "name.txt")).read().strip()
+            w(f"| {name} | {cell(summary(os.path.join(vdir, str(i), 'fixed')))} | {cell(summary(os.path.join(vdir, str(i), 'lean')))} |")
+        w("")
+
     # Gains by phase.
     legs = ["HipRoll", "HipPitch", "KneePitch", "AnkleRoll"]
     table = []
@@ -336,6 +359,14 @@ def report(runs, out_md, results_md):
       "136 kg robot needs its CoP about 7 cm from the sole centre to hold the planned CoM (F h / (m g)), "
       "nearly the 8 cm half-width, so no gain setting holds it in single support; leaning the plan into "
       "the push puts the CoP back on the VRPs.")
+    lost = [open(os.path.join(vdir, str(i), "name.txt")).read().strip() for i in vs
+            if not survived(summary(os.path.join(vdir, str(i), "lean")))]
+    if lost:
+        w("The lean does not carry every push: it fails " + "; ".join(lost) + ". Its weak point is a push "
+          "that stops during single support while the plan leans outward over the stance foot (away from the "
+          "swing foot): the leaned CoM, about b^2 f/m beyond the sole centre, must then be caught by that "
+          "sole alone, with its CoP at the outer edge, and the sole rolls. That is also why the push from "
+          "+y, which ends in such a swing, sits closer to the tolerances than the one from -y.")
     w("")
 
     text = "\n".join(L).rstrip() + "\n"
