@@ -145,6 +145,23 @@ def estimate_error(c, t0, t1):
     return dict(rms=np.sqrt(((est - tru) ** 2).mean(0)), est=est.mean(0), true=tru.mean(0))
 
 
+def contact_gap(c, t0, t1):
+    """RMS x/y/z [N] over [t0, t1] of the QP's planned contact forces summed over the feet minus the
+    true ones (both act over [t_k, t_k+1) in row k): what (16) with planned contacts reads as a push."""
+    import numpy as np
+    if c is None:
+        return None
+    frames = sorted({k.split(".")[2] for k in c if k.startswith("tm.fc.") and k.endswith(".x")})
+    bodies = sorted({k.split(".")[1] for k in c if k.startswith("contact.") and k.endswith(".force.x")})
+    if not frames or not bodies:
+        return None
+    t = c["time"]
+    m = (t >= t0) & (t <= t1)
+    planned = sum(np.stack([c[f"tm.fc.{f}.{a}"] for a in "xyz"], 1) for f in frames)
+    true = sum(np.stack([c[f"contact.{b}.force.{a}"] for a in "xyz"], 1) for b in bodies)
+    return np.sqrt(((planned - true)[m] ** 2).mean(0))
+
+
 def tilt_deg(c, foot, k):
     qx, qy = c[f"contact.{foot}.quat.x"][k], c[f"contact.{foot}.quat.y"][k]
     return math.degrees(2 * math.asin(min(1.0, math.hypot(qx, qy))))
@@ -258,21 +275,26 @@ def report(runs, out_md, results_md):
     w("**The estimate F^ against the world's truth** (the true push and harness forces are in the log; "
       f"the unpushed walk over [2.5, 13] s; the 100 N push over [{PUSH_WINDOW[0]}, {PUSH_WINDOW[1]}] s, "
       "inside the window and before any fall; Draco2 standing with the -12 N push of "
-      "`scenarios/draco2_push_stand.yaml` over [10.5, 15] s). The paper reports about 72 % of the push:")
+      "`scenarios/draco2_push_stand.yaml` over [10.5, 15] s). The paper reports about 72 % of the push. With the "
+      "velocity difference the whole error of the planned-contact estimate is the gap between the QP's planned "
+      "and the world's contact forces (the third column); eq. (15) as printed adds twice the CoM acceleration:")
     w("")
-    w("| estimate | unpushed walk: RMS error x / y / z [N] | 100 N from -y: mean f^_y [% of the push] | Draco2 -12 N standing: mean f^_y [%] |")
-    w("|---|---|---|---|")
+    w("| estimate | unpushed walk: RMS error x / y / z [N] | same walk: planned minus true contact force, RMS x / y / z [N] | 100 N from -y: mean f^_y [% of the push] | Draco2 -12 N standing: mean f^_y [%] |")
+    w("|---|---|---|---|---|")
     draco = {"adaptive_eq15": "paper", "adaptive": "planned", "adaptive_dynamics": "dynamics"}
     for k in ("adaptive_eq15", "adaptive", "adaptive_dynamics", "lean"):
         if k not in have:
             continue
-        e0 = estimate_error(load(os.path.join(runs, k, "walk")), 2.5, 13.0)
+        c0 = load(os.path.join(runs, k, "walk"))
+        e0 = estimate_error(c0, 2.5, 13.0)
+        gap = contact_gap(c0, 2.5, 13.0)
         e1 = estimate_error(load(os.path.join(runs, k, "push-neg100")), *PUSH_WINDOW)
         e2 = estimate_error(load(os.path.join(runs, "draco2", draco[k])), 10.5, 15.0) if k in draco else None
         a = " / ".join(num(x, "{:.1f}") for x in e0["rms"]) if e0 else "n/a"
         b = num(100 * e1["est"][1] / e1["true"][1], "{:.1f}") if e1 and e1["true"][1] else "n/a"
         c = num(100 * e2["est"][1] / e2["true"][1], "{:.1f}") if e2 and e2["true"][1] else "n/a"
-        w(f"| `{k}` | {a} | {b} | {c} |")
+        g = " / ".join(num(x, "{:.1f}") for x in gap) if gap is not None else "n/a"
+        w(f"| `{k}` | {a} | {g} | {b} | {c} |")
     w("")
 
     # Thresholds beside the physical bound.
