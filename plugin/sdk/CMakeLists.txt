@@ -4,6 +4,8 @@
 #   include/pushbench/telemetry_names.h   telemetry channels the host reads
 #   include/pushbench/sdk/plugin_glue.hpp C++ class -> ABI table (header only)
 #   cmake/PushbenchController.cmake       pushbench_add_controller()
+# and, with the controller libraries, the exported package (cmake/PushbenchInstall.cmake,
+# included by plugin/CMakeLists.txt so that every pb_add_core_library() library joins it).
 add_library(pushbench_abi INTERFACE)
 target_include_directories(pushbench_abi INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -12,4 +14,3 @@ target_include_directories(pushbench_abi INTERFACE
 add_library(pushbench::abi ALIAS pushbench_abi)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/PushbenchController.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/PushbenchInstall.cmake)

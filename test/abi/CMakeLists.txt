@@ -44,3 +44,19 @@ add_test(NAME abi.sdk_out_of_tree_joint_pd
     -DLOADER=$<TARGET_FILE:pb_load_plugin>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
 set_tests_properties(abi.sdk_out_of_tree_joint_pd PROPERTIES TIMEOUT 180)
+
+# The controller libraries through the SDK package: an out-of-tree WBLC variant
+# (sdk_wblc/) built against the installed SDK and against the build tree, run in the host.
+foreach(package installed build_tree)
+  add_test(NAME abi.sdk_${package}_wblc_variant
+    COMMAND ${CMAKE_COMMAND}
+      -DPACKAGE=${package}
+      -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/sdk_wblc
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk-wblc-${package}
+      -DABI_HEADER=${PROJECT_SOURCE_DIR}/plugin/sdk/include/pushbench/controller_abi.h
+      -DPUSHBENCH=$<TARGET_FILE:pushbench>
+      -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/draco2_stand.yaml
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_wblc_test.cmake)
+  set_tests_properties(abi.sdk_${package}_wblc_variant PROPERTIES TIMEOUT 300)
+endforeach()

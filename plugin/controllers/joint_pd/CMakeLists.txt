@@ -10,7 +10,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE Release)
   endif()
-  find_package(pushbench 0.1 REQUIRED)   # pushbench::abi + pushbench_add_controller()
+  find_package(pushbench 1.0 REQUIRED)   # ABI major 1: pushbench::abi + pushbench_add_controller()
   find_package(yaml-cpp REQUIRED)
 endif()
 
