@@ -272,7 +272,7 @@ def report(runs, out_md, results_md):
     if any(v for t in th.values() for v in t.values()):
         w(f"**Largest survived walking push** (`pushbench threshold ... --survive walk`, bisection to 2.5 N in "
           "(0, 300] N, single runs), beside the bound of the linear inverted pendulum with the same footsteps "
-          "and timing (`pushbench bound`, docs/locomotion.md \"Push bound\")"
+          "and timing (`pushbench bound`)"
           + (f": {num(bn['neg'], '{:.0f}')} N from -y, {num(bn['pos'], '{:.0f}')} N from +y" if bn["neg"] else
              ": not computed by this build") + ":")
         w("")

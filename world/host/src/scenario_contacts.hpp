@@ -1,4 +1,4 @@
-// The `contacts:` section (docs/scenarios.md, "contacts").
+// The `contacts:` section (docs/scenarios.md "Keys", `contacts.*`).
 #pragma once
 
 #include <pushbench/sdk/config.hpp>

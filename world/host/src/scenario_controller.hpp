@@ -1,5 +1,5 @@
-// The controller configuration keys of a scenario (docs/scenarios.md,
-// "controller configuration"): `controller_config` (every controller),
+// The controller configuration keys of a scenario (docs/scenarios.md
+// "Keys", `controller*`): `controller_config` (every controller),
 // `controller_configs` (per controller name, `default` for the others) and
 // the `controller:` map deep-merged over each.
 #pragma once

@@ -1,4 +1,4 @@
-// The `disturbances:` section (docs/scenarios.md, "disturbances").
+// The `disturbances:` section (docs/scenarios.md "Disturbances").
 #pragma once
 
 #include <pushbench/sdk/config.hpp>

@@ -1,4 +1,4 @@
-// The `harness:` section (docs/scenarios.md, "harness").
+// The `harness:` section (docs/scenarios.md "Keys", `harness.*`).
 #pragma once
 
 #include <pushbench/sdk/config.hpp>

@@ -1,4 +1,4 @@
-// The `initial:` section (docs/scenarios.md, "initial").
+// The `initial:` section (docs/scenarios.md "Keys", `initial.*`).
 #pragma once
 
 #include <Eigen/Core>

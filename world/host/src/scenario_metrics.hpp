@@ -1,4 +1,4 @@
-// The `metrics:` section (docs/scenarios.md, "metrics").
+// The `metrics:` section (docs/scenarios.md "Keys", `metrics.*`).
 #pragma once
 
 #include <pushbench/sdk/config.hpp>

@@ -1,4 +1,4 @@
-// The `model_mismatch:` section (docs/scenarios.md, "model_mismatch").
+// The `model_mismatch:` section (docs/scenarios.md "Model mismatch").
 #pragma once
 
 #include <pushbench/sdk/config.hpp>

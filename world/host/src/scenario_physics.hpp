@@ -1,4 +1,4 @@
-// The `physics:` section (docs/scenarios.md, "physics").
+// The `physics:` section (docs/scenarios.md "Keys", `physics.*`).
 #pragma once
 
 #include <pushbench/sdk/config.hpp>

@@ -1,4 +1,4 @@
-// The `random_pushes:` section (docs/scenarios.md, "random_pushes").
+// The `random_pushes:` section (docs/scenarios.md "Random pushes").
 #pragma once
 
 #include <pushbench/sdk/config.hpp>

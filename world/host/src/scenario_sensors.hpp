@@ -1,4 +1,4 @@
-// The `sensors:` section (docs/scenarios.md, "sensors").
+// The `sensors:` section (docs/scenarios.md "Sensors").
 #pragma once
 
 #include <pushbench/sdk/config.hpp>

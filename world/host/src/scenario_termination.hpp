@@ -1,4 +1,4 @@
-// The `termination:` section (docs/scenarios.md, "termination").
+// The `termination:` section (docs/scenarios.md "Keys", `termination.*`).
 #pragma once
 
 #include <pushbench/sdk/config.hpp>
