@@ -27,23 +27,28 @@ target_compile_definitions(test_abi PRIVATE
   PB_TEST_PLUGIN_DIR="${PB_TEST_PLUGIN_DIR}"
   PB_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}")
 add_dependencies(test_abi pb_test_plugins)
-if(TARGET joint_pd)
-  add_dependencies(test_abi joint_pd)
-endif()
+foreach(plugin joint_pd joint_hold_c)
+  if(TARGET ${plugin})
+    add_dependencies(test_abi ${plugin})
+  endif()
+endforeach()
 gtest_discover_tests(test_abi DISCOVERY_MODE PRE_TEST)
 
-# SDK: install the sdk component to a temporary prefix, build joint_pd's
-# sources out of tree with find_package(pushbench), load the result.
+# SDK: install the sdk component to a temporary prefix, build joint_pd's (C++)
+# and joint_hold_c's (C) sources out of tree with find_package(pushbench), load the result.
 add_executable(pb_load_plugin load_plugin.cpp)
 target_link_libraries(pb_load_plugin PRIVATE pb_host_core)
-add_test(NAME abi.sdk_out_of_tree_joint_pd
-  COMMAND ${CMAKE_COMMAND}
-    -DBUILD_DIR=${CMAKE_BINARY_DIR}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/plugin/controllers/joint_pd
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk-test
-    -DLOADER=$<TARGET_FILE:pb_load_plugin>
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
-set_tests_properties(abi.sdk_out_of_tree_joint_pd PROPERTIES TIMEOUT 180)
+foreach(plugin joint_pd joint_hold_c)
+  add_test(NAME abi.sdk_out_of_tree_${plugin}
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DPLUGIN=${plugin}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/plugin/controllers/${plugin}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk-test-${plugin}
+      -DLOADER=$<TARGET_FILE:pb_load_plugin>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
+  set_tests_properties(abi.sdk_out_of_tree_${plugin} PROPERTIES TIMEOUT 180)
+endforeach()
 
 # The controller libraries through the SDK package: an out-of-tree WBLC variant
 # (sdk_wblc/) built against the installed SDK and against the build tree, run in the host.

@@ -1,5 +1,6 @@
-# Run with cmake -P: install the SDK, build joint_pd against it out of tree,
-# and load the plugin with the host's loader (pb_load_plugin).
+# Run with cmake -P: install the SDK, build the plugin PLUGIN (joint_pd, or the
+# plain-C joint_hold_c, whose project enables C alone) from SOURCE_DIR against it
+# out of tree, and load it with the host's loader (pb_load_plugin).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --component sdk --prefix ${prefix}
@@ -28,12 +29,12 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2 RESULT_VA
 if(rc)
   message(FATAL_ERROR "out-of-tree build failed (${rc})")
 endif()
-set(plugin ${WORK_DIR}/build/plugins/joint_pd.so)
+set(plugin ${WORK_DIR}/build/plugins/${PLUGIN}.so)
 if(NOT EXISTS ${plugin})
   message(FATAL_ERROR "out-of-tree build did not produce ${plugin}")
 endif()
 execute_process(COMMAND ${LOADER} ${plugin} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
 message(STATUS "${out}${err}")
-if(rc OR NOT out MATCHES "joint_pd 1.0.0")
+if(rc OR NOT out MATCHES "^${PLUGIN} 1.0.0")
   message(FATAL_ERROR "the host's loader refused the out-of-tree plugin: ${err}")
 endif()

@@ -1,5 +1,6 @@
-// The loader's ABI checks against purpose-built plugins, and joint_pd driven
-// through the C ABI alone (its torques checked against the PD law by hand).
+// The loader's ABI checks against purpose-built plugins, and joint_pd and the
+// plain-C joint_hold_c driven through the C ABI alone (their torques checked
+// against their laws by hand).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -224,18 +225,108 @@ TEST(JointPd, BadConfigIsAOneLineCreateError) {
 }
 
 TEST(JointPd, ExportsOnlyTheEntrySymbol) {
-  const std::string cmd = "nm -D --defined-only " + std::string(PB_PLUGIN_DIR) + "/joint_pd.so";
-  std::FILE* f = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(f, nullptr);
-  std::vector<std::string> symbols;
-  char line[1024];
-  while (std::fgets(line, sizeof line, f)) {
-    std::string s(line);
-    symbols.push_back(s.substr(s.find_last_of(' ') + 1));
+  for (const char* plugin : {"joint_pd", "joint_hold_c"}) {
+    const std::string cmd = "nm -D --defined-only " + std::string(PB_PLUGIN_DIR) + "/" + plugin + ".so";
+    std::FILE* f = ::popen(cmd.c_str(), "r");
+    ASSERT_NE(f, nullptr);
+    std::vector<std::string> symbols;
+    char line[1024];
+    while (std::fgets(line, sizeof line, f)) {
+      std::string s(line);
+      symbols.push_back(s.substr(s.find_last_of(' ') + 1));
+    }
+    ASSERT_EQ(::pclose(f), 0) << "nm failed";
+    ASSERT_EQ(symbols.size(), 1u) << plugin << ": " << symbols.size() << " exported symbols, first: " << symbols.at(0);
+    EXPECT_EQ(symbols[0], "pushbench_controller_entry\n") << plugin;
   }
-  ASSERT_EQ(::pclose(f), 0) << "nm failed";
-  ASSERT_EQ(symbols.size(), 1u) << symbols.size() << " exported symbols, first: " << symbols.at(0);
-  EXPECT_EQ(symbols[0], "pushbench_controller_entry\n");
+}
+
+// joint_hold_c, the plain-C example: tau = kp (q0 - q) - kd qd with q0 the state at reset.
+TEST(JointHoldC, TorqueHoldsTheResetPose) {
+  auto p = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_hold_c.so");
+  EXPECT_EQ(p->name(), "joint_hold_c");
+  FakeRobot r("# hold gains\nkp: 10\nkd: 2   # N m s/rad\n");
+  Controller c(p, r.info);
+  ASSERT_EQ(c.telemetryNames(), (std::vector<std::string>{"hold.err_max"}));
+  double q[3] = {0.1, 0.2, 0.3}, qd[3] = {0, 0, 0}, tau[3] = {NAN, NAN, NAN};
+  pb_state s{};
+  s.struct_size = sizeof(s);
+  s.num_joints = 3;
+  s.base_orientation[0] = 1;
+  s.q = q;
+  s.qd = qd;
+  pb_command cmd{sizeof(cmd), 3, tau};
+  ASSERT_EQ(c.reset(s), PB_OK);
+  q[0] = 0.2;
+  q[1] = 0.1;
+  qd[0] = 1.0;
+  qd[2] = -1.0;
+  ASSERT_EQ(c.step(s, cmd), PB_OK);
+  EXPECT_DOUBLE_EQ(tau[0], 10 * (0.1 - 0.2) - 2 * 1.0);
+  EXPECT_DOUBLE_EQ(tau[1], 10 * (0.2 - 0.1));
+  EXPECT_DOUBLE_EQ(tau[2], 2 * 1.0);
+  const double* v = c.telemetryValues();
+  ASSERT_NE(v, nullptr);
+  EXPECT_DOUBLE_EQ(v[0], 0.2 - 0.1);
+  // A state of the wrong size is an error of the step, with its reason.
+  s.num_joints = 2;
+  EXPECT_EQ(c.step(s, cmd), PB_ERROR);
+  EXPECT_EQ(c.lastError(), "joint_hold_c: step: expected a state of 3 joints");
+}
+
+TEST(JointHoldC, AnEmptyConfigurationKeepsTheDefaults) {
+  auto p = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_hold_c.so");
+  for (const std::string cfg : {"", "{}\n", "---\n# nothing\n"}) {
+    FakeRobot r(cfg);
+    Controller c(p, r.info);
+    double q[3] = {0, 0, 0}, qd[3] = {1, 0, 0}, tau[3] = {NAN, NAN, NAN};
+    pb_state s{};
+    s.struct_size = sizeof(s);
+    s.num_joints = 3;
+    s.base_orientation[0] = 1;
+    s.q = q;
+    s.qd = qd;
+    pb_command cmd{sizeof(cmd), 3, tau};
+    ASSERT_EQ(c.reset(s), PB_OK);
+    q[1] = -0.01;
+    ASSERT_EQ(c.step(s, cmd), PB_OK);
+    EXPECT_DOUBLE_EQ(tau[0], -5.0) << cfg;  // kd = 5
+    EXPECT_DOUBLE_EQ(tau[1], 1.0) << cfg;   // kp = 100
+  }
+}
+
+TEST(JointHoldC, BadConfigIsAOneLineCreateError) {
+  auto p = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_hold_c.so");
+  const std::pair<std::string, std::string> cases[] = {
+      {"kp: 1\nkq: 2\n", "cfg.yaml: kq: unknown key (allowed: kd, kp)"},
+      {"kp: -1\n", "cfg.yaml: kp: must be >= 0"},
+      {"kd: fast\n", "cfg.yaml: kd: must be a number"},
+      {"kd: nan\n", "cfg.yaml: kd: must be a number"},
+      {"kp:\n", "cfg.yaml: kp: must be a number"},
+      {"kp: 1\nkp: 2\n", "cfg.yaml: kp: given twice"},
+      {"kp: 1\n  kd: 2\n", "cfg.yaml: a nested value: joint_hold_c takes only top-level kp and kd"},
+  };
+  for (const auto& [cfg, msg] : cases) {
+    FakeRobot r(cfg);
+    try {
+      Controller c(p, r.info);
+      ADD_FAILURE() << "accepted: " << cfg;
+    } catch (const PluginError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(": create failed: " + msg), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  }
+  // Without a file the plugin names its configuration "joint_hold_c config", as the host expects.
+  FakeRobot r("kq: 1\n");
+  r.info.config_path = "";
+  try {
+    Controller c(p, r.info);
+    ADD_FAILURE() << "accepted kq";
+  } catch (const PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find(": create failed: joint_hold_c config: kq: unknown key"), std::string::npos)
+        << e.what();
+  }
 }
 
 // The hot path does not allocate: 1000 steps (and telemetry reads) of joint_pd
