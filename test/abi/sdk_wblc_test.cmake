@@ -4,7 +4,8 @@
 # to a temporary prefix) or straight from the build tree (PACKAGE=build_tree:
 # -Dpushbench_DIR=<build>/lib/cmake/pushbench, nothing installed), then run it in
 # the host for a short run and check from its log that its own gains were in use.
-# Also checks that the package version is the ABI version of controller_abi.h.
+# Also checks that the package version is the ABI version of controller_abi.h
+# and that another major, a newer minor and an unknown component are refused.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 
@@ -54,6 +55,13 @@ foreach(wanted ${next_major}.0 ${major}.${next_minor})
     message(FATAL_ERROR "find_package(pushbench ${wanted}) against ABI ${major}.${minor} was not refused (${rc}):\n${out}\n${err}")
   endif()
 endforeach()
+
+# A component the SDK does not have is refused, and named.
+execute_process(COMMAND ${configure} -B ${WORK_DIR}/refused-component -DPB_SDK_COMPONENT=wblcc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(NOT rc OR NOT err MATCHES "no component 'wblcc'")
+  message(FATAL_ERROR "find_package(pushbench COMPONENTS wblcc) was not refused by name (${rc}):\n${out}\n${err}")
+endif()
 
 pb_run("out-of-tree configure" ${configure} -B ${WORK_DIR}/build -DPB_SDK_VERSION=${major}.${minor})
 if(NOT pb_out MATCHES "pushbench package ${major}\\.${minor}, ABI ${major}\\.${minor}")
