@@ -33,7 +33,8 @@ set(_pb_sdk_link_dependencies
   yaml-cpp=yaml-cpp
   NLopt::nlopt=NLopt
   PkgConfig::URDFDOM=urdfdom
-  PkgConfig::TINYXML=tinyxml)
+  PkgConfig::TINYXML=tinyxml
+  GLPK::GLPK=GLPK)
 
 # pushbench_export_core_library(pb_X INCLUDE_DIR): pb_X becomes the component X,
 # target pushbench::X (an alias in the tree), installed with its headers.
