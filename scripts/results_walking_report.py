@@ -22,8 +22,8 @@ SETTINGS = {
     "invariant": "`adaptive` with `law: invariant`",
     "invariant_support": "`invariant` with `support_weight: on` (surface contacts: the CoP margin of each planned foot wrench)",
     "stiffness": "`adaptive` with `law: stiffness` (a law that reads F^) and the estimate from the dynamics",
-    "lean": "`robots/valkyrie/wblc_adaptive_lean.yaml`: `estimate_contacts: dynamics` + `push_lean`",
-    "lean_nominal": "`lean` with `damping_ratio: nominal` (no (35) re-tuning without a push)",
+    "lean": "`robots/valkyrie/wblc_adaptive_lean.yaml`: `estimate_contacts: dynamics` + `push_lean` + `damping_ratio: nominal` (no (35) re-tuning of the nominal damping)",
+    "lean_zeta15": "`lean` with the reference's `damping_ratio: 1.5`",
     "lean_feedforward": "`lean` + `push_feedforward`",
 }
 ESTIMATE_ONLY = ("adaptive_eq15", "adaptive_dynamics")  # the same motion as `adaptive`

@@ -95,7 +95,7 @@ TEST(LocomotionConfig, AbsentSectionGivesDefaults) {
 }
 
 TEST(LocomotionConfig, BadInputIsOneLineNamingFileLineAndKey) {
-  EXPECT_EQ(errorOf("walking:\n  stepz: 3\n"), "walk.yaml:2: walking.stepz: unknown key (allowed: alpha, com_height, com_restart, dcm_velocity_filter, first_side, initial_transfer, nominal_cap, replan_from, settle, square_up, stand_time, start_time, steps, stride, swing_height, t_ds, t_ss, touchdown_after, touchdown_extension, touchdown_tolerance, weights, width, yaw)");
+  EXPECT_EQ(errorOf("walking:\n  stepz: 3\n"), "walk.yaml:2: walking.stepz: unknown key (allowed: alpha, com_height, com_restart, dcm_velocity_filter, first_side, initial_transfer, lean_margin, nominal_cap, replan_from, settle, square_up, stand_time, start_time, steps, stride, swing_height, t_ds, t_ss, touchdown_after, touchdown_extension, touchdown_tolerance, weights, width, yaw)");
   EXPECT_EQ(errorOf("walking:\n  alpha: 1.5\n"), "walk.yaml:2: walking.alpha: must be <= 0.95, got 1.5");
   EXPECT_EQ(errorOf("walking:\n  steps: 2.5\n"), "walk.yaml:2: walking.steps: must be an integer, got '2.5'");
   EXPECT_EQ(errorOf("walking:\n  t_ss: fast\n"), "walk.yaml:2: walking.t_ss: must be a number, got 'fast'");

@@ -442,3 +442,45 @@ TEST(LocomotionGenerator, NoLeanBeforeTheWalkStarts) {
         if (in.time < c.start_time - 0.5 * dt) in.external_acceleration = Eigen::Vector3d(0, 1.0, 0);
       });
 }
+
+// With the soles known, the lean keeps the leaned DCM lean_margin inside the stance sole in single
+// support while the plan's own DCM is on that sole (a push that stops must leave the robot catchable
+// there); elsewhere it is the full -b^2 a. The perfectly tracking robot, a lateral acceleration far
+// beyond what a sole holds.
+TEST(LocomotionGenerator, TheSoleBoundsTheLeanInSingleSupport) {
+  const double dt = 1e-3, onset = 2.2;  // before the first lift-off
+  loco::WalkingConfig c;
+  c.lean_margin = 0.01;
+  loco::WalkingGenerator gen(c);
+  loco::Sole sole;
+  sole.half_length = 0.135;
+  sole.half_width = 0.08;
+  gen.setSoles(sole, sole);
+  const double b = gen.timeConstant();
+  const Eigen::Vector3d a(0.0, -3.0, 0.0);  // lean 0.31 m: far outside any sole
+  double worst_outside = -1.0;
+  bool bounded = false, full_in_double_support = false;
+  pbtest::walk(
+      gen, pbtest::standingInput(), dt, 5.0,
+      [&](const loco::WalkingReference& r) {
+        if (r.time < onset) return;
+        if (r.phase == loco::Phase::kSwing) {
+          const int stance = 1 - r.swing_side;
+          // The stance foot is held where it landed: its reference position.
+          const Eigen::Vector3d foot = r.foot[stance].pos;
+          // Where the plan's own DCM is on the sole less its margin, the leaned one stays there too.
+          const double h = sole.half_width - c.lean_margin;
+          const double plan = std::abs(r.dcm.pos.y() - r.lean.y() - foot.y());
+          if (plan <= h) worst_outside = std::max(worst_outside, std::abs(r.dcm.pos.y() - foot.y()) - h);
+          bounded = bounded || std::abs(r.lean.y()) < b * b * 3.0 - 1e-6;
+        } else if (r.phase == loco::Phase::kTransfer) {
+          full_in_double_support = full_in_double_support || std::abs(r.lean.y() - b * b * 3.0) < 1e-12;
+        }
+      },
+      [&](loco::WalkingInput& in) {
+        if (in.time >= onset) in.external_acceleration = a;
+      });
+  EXPECT_TRUE(bounded);
+  EXPECT_TRUE(full_in_double_support);
+  EXPECT_LE(worst_outside, 1e-9) << "the leaned DCM left the stance sole less its margin";
+}

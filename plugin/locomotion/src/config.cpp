@@ -44,7 +44,7 @@ WalkingConfig parseSection(const YAML::Node& node, const pc::Source& source) {
   r.allowKeys(node, "",
               {"steps", "stride", "width", "first_side", "yaw", "square_up", "swing_height", "t_ss", "t_ds", "alpha",
                "initial_transfer", "settle", "start_time", "stand_time", "com_height", "touchdown_tolerance",
-               "touchdown_after", "touchdown_extension", "nominal_cap", "weights", "dcm_velocity_filter", "replan_from", "com_restart"});
+               "touchdown_after", "touchdown_extension", "nominal_cap", "weights", "dcm_velocity_filter", "replan_from", "com_restart", "lean_margin"});
   auto has = [&](const char* k) { return node[k] && !node[k].IsNull(); };
   if (has("steps")) c.steps = r.integer(node["steps"], "steps", 1, 50);
   if (has("stride")) c.stride = r.number(node["stride"], "stride", -0.6, 0.8);
@@ -89,6 +89,7 @@ WalkingConfig parseSection(const YAML::Node& node, const pc::Source& source) {
                     : v == "measured_dcm" ? ComRestart::kMeasuredDcm
                                           : ComRestart::kMeasuredDcmLiteral;
   }
+  if (has("lean_margin")) c.lean_margin = r.number(node["lean_margin"], "lean_margin", 0.0, 1.0);
   if (c.stand_time > c.start_time) {
     const YAML::Node at = has("stand_time") ? node["stand_time"] : node;
     r.fail("stand_time", "must not exceed start_time", &at);

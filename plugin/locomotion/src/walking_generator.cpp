@@ -137,8 +137,43 @@ void WalkingGenerator::updateLean(const WalkingInput& in) {
   // shifts the DCM by the same amount, and the CoM follows the DCM through x_dot = (xi - x)/b (38),
   // integrated exactly for a shift held over the tick.
   lean_ = -b_ * b_ * a;
+  if (have_soles_ && walking_ && phase_ == Phase::kSwing) boundLeanBySole(in.time);
   const double dt = in.time - last_t_;
   if (dt > 0.0) lean_com_ += (1.0 - std::exp(-dt / b_)) * (lean_ - lean_com_);
+}
+
+void WalkingGenerator::setSoles(const Sole& left, const Sole& right) {
+  for (const Sole* so : {&left, &right})
+    if (!(so->half_length > 0.0) || !(so->half_width > 0.0) || !so->center.allFinite())
+      throw WalkingConfigError("walking: setSoles: a sole needs positive, finite half extents");
+  sole_[kLeft] = left;
+  sole_[kRight] = right;
+  have_soles_ = true;
+}
+
+// Single support: a push that stops leaves the robot on the stance sole alone, so the lean may
+// not carry the DCM beyond that sole less lean_margin: per axis of the sole, into [-h, h] about its
+// centre, while the plan's own DCM is inside it. While the plan's DCM is still on its way onto the
+// sole (outside it) the lean is left whole: bounding it there, toward the sole as well, made the
+// walk through a 100 N push from +y fall (docs/locomotion.md "Lean").
+void WalkingGenerator::boundLeanBySole(double t) {
+  const Side stance = otherSide(steps_[static_cast<std::size_t>(next_)].side);
+  const FootPose& f = hold_[stance];
+  const Sole& so = sole_[stance];
+  const Eigen::Matrix3d R = f.orientation.toRotationMatrix();
+  ComState com;
+  DcmState dcm;
+  comReferenceAt(t, com, dcm);
+  const Eigen::Vector3d plan = R.transpose() * (dcm.pos - f.position);
+  Eigen::Vector3d lean = R.transpose() * lean_;
+  const double half[2] = {so.half_length - cfg_.lean_margin, so.half_width - cfg_.lean_margin};
+  for (int k = 0; k < 2; ++k) {
+    const double p = plan[k] - so.center[k];
+    if (half[k] > 0.0 && std::abs(p) <= half[k]) lean[k] = std::clamp(lean[k], -half[k] - p, half[k] - p);
+  }
+  lean.z() = 0.0;
+  lean_ = R * lean;
+  lean_.z() = 0.0;
 }
 
 void WalkingGenerator::comReferenceAt(double t, ComState& com, DcmState& dcm) const {
@@ -363,10 +398,12 @@ void WalkingGenerator::fill(const WalkingInput& in) {
 const WalkingReference& WalkingGenerator::update(const WalkingInput& in) {
   if (!started_) firstTick(in);
   estimateDcm(in);
-  updateLean(in);
   // Several transitions can fall in one tick only with phases shorter than a tick.
   for (int k = 0; k < 8 && advance(in); ++k) {
   }
+  // After the transitions: a replan in them subtracted the lean the measured state was tracking
+  // (the last tick's), and the bound by the stance sole is that of the phase now in force.
+  updateLean(in);
   fill(in);
   last_t_ = in.time;
   return ref_;

@@ -105,6 +105,19 @@ void Wblc::buildWalking() {
       walk_contact_[s] = contactIndex(cfg_.walk_contacts[s]);
       static_cast<PoseTask&>(task(taskIndex(cfg_.walk_foot_tasks[s]))).setSource(&foot_walk_[s]);
     }
+    // Surface soles bound the walking lean (docs/locomotion.md "Lean").
+    const ContactConfig& cl = cfg_.contacts[static_cast<std::size_t>(walk_contact_[0])];
+    const ContactConfig& cr = cfg_.contacts[static_cast<std::size_t>(walk_contact_[1])];
+    if (cl.type == ContactType::Surface && cr.type == ContactType::Surface) {
+      auto sole = [](const ContactConfig& c) {
+        pb::locomotion::Sole so;
+        so.half_length = c.half_length;
+        so.half_width = c.half_width;
+        so.center = c.center.head<2>();
+        return so;
+      };
+      walk_->setSoles(sole(cl), sole(cr));
+    }
     static_cast<PoseTask&>(task(taskIndex(cfg_.walk_pelvis_task))).setSource(&pelvis_walk_);
     static_cast<TaskCom&>(task(com_task_)).setSource(&com_walk_);
   }

@@ -75,6 +75,10 @@ struct WalkingConfig {
   double dcm_velocity_filter = 0.1;   // first-order filter weight per tick of the DCM-velocity estimate
   ReplanFrom replan_from = ReplanFrom::kMeasured;
   ComRestart com_restart = ComRestart::kReference;
+  // Lean (docs/locomotion.md "Lean"): in single support the leaned DCM stays this far inside the
+  // stance sole (when the soles are known, WalkingGenerator::setSoles), so that the robot can
+  // still be caught on that sole if the push stops.
+  double lean_margin = 0.01;  // [m]
 };
 
 // Parses the `walking:` map (node may be null: defaults). source names the file in errors.

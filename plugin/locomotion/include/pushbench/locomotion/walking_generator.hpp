@@ -91,6 +91,13 @@ WalkingInput standingInput(const Eigen::Vector3d& feet_centre, double yaw, doubl
 // ... or, at time t, exactly where the reference r of the previous tick put it.
 WalkingInput trackedInput(double t, const WalkingReference& r);
 
+// A sole rectangle in its contact frame: half extents along the frame's x and y axes [m] and
+// its centre (x, y) in that frame.
+struct Sole {
+  double half_length = 0.0, half_width = 0.0;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+};
+
 class WalkingGenerator {
  public:
   // gravity [m/s^2] > 0 sets b = sqrt(com_height / gravity). Throws
@@ -99,6 +106,9 @@ class WalkingGenerator {
 
   // Forget everything; the next update() is a first tick again.
   void reset();
+  // The soles of the contact frames, by Side: with them the lean keeps config().lean_margin inside
+  // the stance sole in single support. Without them the lean is not bounded by the soles.
+  void setSoles(const Sole& left, const Sole& right);
   // One control tick. The first call latches the feet and the start CoM.
   // Preconditions (not checked per tick): finite inputs, time non-decreasing.
   const WalkingReference& update(const WalkingInput& in);
@@ -160,6 +170,9 @@ class WalkingGenerator {
   // Lean: the DCM shift -b^2 a_ext and the CoM's shift, which follows it through (38).
   bool leaning_ = false;
   Eigen::Vector3d lean_ = Eigen::Vector3d::Zero(), lean_com_ = Eigen::Vector3d::Zero();
+  bool have_soles_ = false;
+  Sole sole_[2];
+  void boundLeanBySole(double t);
   WalkingReference ref_;
 };
 
