@@ -85,3 +85,11 @@ target_compile_definitions(test_campaign_slurm PRIVATE PB_SOURCE_DIR="${PROJECT_
 add_dependencies(test_campaign_slurm pushbench joint_pd)
 gtest_discover_tests(test_campaign_slurm DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED slurm
                      ENVIRONMENT "SLURM_CONF=${PB_SLURM_DIR}/slurm.conf")
+
+# `pushbench tune`: its file, the scaling, the NLopt driver and resume through a stub
+# evaluator, and one small real tune through the executable.
+add_executable(test_tune test_tune.cpp)
+target_link_libraries(test_tune PRIVATE pb_host GTest::gtest_main)
+target_compile_definitions(test_tune PRIVATE PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
+add_dependencies(test_tune pushbench joint_pd)
+gtest_discover_tests(test_tune DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

@@ -20,7 +20,8 @@ add_executable(pushbench
   cmd_threshold.cpp
   cmd_export.cpp
   cmd_view.cpp
-  cmd_campaign.cpp)
+  cmd_campaign.cpp
+  cmd_tune.cpp)
 target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect CLI11::CLI11 pb_alloc_counter)
 target_compile_definitions(pushbench PRIVATE PUSHBENCH_VERSION="${PROJECT_VERSION}")
 # `pushbench view` serves its page with cpp-httplib if present (else --static only).

@@ -28,6 +28,7 @@ void registerThreshold(CLI::App& app, int& exit_code);
 void registerView(CLI::App& app, int& exit_code);
 void registerExport(CLI::App& app, int& exit_code);
 void registerCampaign(CLI::App& app, int& exit_code);
+void registerTune(CLI::App& app, int& exit_code);
 
 // Shared option spellings, so every command words them the same way.
 void addSetOption(CLI::App& cmd, std::vector<std::string>& sets, const std::string& help);

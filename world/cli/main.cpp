@@ -20,7 +20,7 @@ namespace {
 constexpr pb::cli::RegisterCommand kCommands[] = {
     pb::cli::registerRun, pb::cli::registerCompare, pb::cli::registerSweep, pb::cli::registerList, pb::cli::registerModel,
     pb::cli::registerThreshold, pb::cli::registerView, pb::cli::registerExport,
-    pb::cli::registerCampaign,
+    pb::cli::registerCampaign, pb::cli::registerTune,
 };
 
 }  // namespace

@@ -60,8 +60,11 @@ add_library(pb_host STATIC
   src/campaign.cpp
   src/campaign_exec.cpp
   src/campaign_report.cpp
+  src/tune.cpp
+  src/tune_driver.cpp
+  src/tune_campaign.cpp
   src/model_mismatch.cpp)
-target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads PRIVATE PkgConfig::TINYXML)
+target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads PRIVATE PkgConfig::TINYXML NLopt::nlopt)
 
 # The process-wide heap-allocation counter (alloc_counter.hpp): an OBJECT
 # library, so that its malloc definitions land in the executable itself.

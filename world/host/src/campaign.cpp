@@ -304,6 +304,10 @@ CampaignSpec parseDocument(const Value& root, const std::string& file, const std
 
 }  // namespace
 
+CampaignSpec parseCampaignDocument(const Value& root, const std::string& file, const std::string& base_dir) {
+  return parseDocument(root, file, base_dir);
+}
+
 CampaignSpec parseCampaign(const std::string& text, const std::string& file, const std::string& base_dir) {
   try {
     YAML::Node doc = pb::config::parse(text, file);

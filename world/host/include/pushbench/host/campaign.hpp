@@ -16,6 +16,10 @@
 #include "pushbench/host/run_record.hpp"
 #include "pushbench/host/run_store.hpp"
 
+namespace pb::config {
+class Value;
+}
+
 namespace pb::host {
 
 // One controller of the campaign: a plugin and its own --set overrides
@@ -71,6 +75,9 @@ struct CampaignSpec {
 // Throws ScenarioError "FILE:LINE: key: problem".
 CampaignSpec loadCampaign(const std::string& path);
 CampaignSpec parseCampaign(const std::string& text, const std::string& file, const std::string& base_dir);
+// A campaign document that is part of another file (a tune file's `campaign:`):
+// messages name that file's lines. Throws pb::config::ConfigError.
+CampaignSpec parseCampaignDocument(const pb::config::Value& root, const std::string& file, const std::string& base_dir);
 
 // One point of the campaign's parameter space (shared by every controller).
 struct CampaignSample {
