@@ -172,6 +172,17 @@ TEST(TuneFile, TheCommandExitsTwoWithTheMessage) {
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
+// A tuned key the controller refuses fails the tune at its first evaluation, with the controller's message.
+TEST(TuneFile, AKeyTheControllerRefusesEndsTheTuneWithExitTwo) {
+  const fs::path d = scratch("tune_refused");
+  const fs::path f = write(d, "t.yaml", replaced(tuneText(d / "out"), "controller.kp.lKnee, bounds", "controller.kpp, bounds"));
+  std::string out;
+  EXPECT_EQ(run({"tune", f.string()}, &out), 2);
+  EXPECT_NE(out.find(f.string() + ": parameters: a run with controller.kpp=300 was refused: "), std::string::npos) << out;
+  EXPECT_NE(out.find("controller.kpp: unknown key (allowed: kd, kp, target)"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "out" / "tune.csv"));
+}
+
 TEST(TuneScaling, LinearAndLogToTheUnitBoxAndBack) {
   TuneParameter lin{"a", -2, 6, false, NAN};
   EXPECT_EQ(toUnit(lin, -2), 0);

@@ -1,6 +1,7 @@
 // The campaign side of `pushbench tune` (docs/tune.md): an evaluation is the
 // training campaign with the tuned values, the final comparison is a campaign
 // of the untuned and the tuned controller, and the reports.
+#include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -65,6 +66,20 @@ std::string CampaignTuneEvaluator::identity(const std::vector<std::string>& sets
 TuneStats CampaignTuneEvaluator::evaluate(const std::vector<std::string>& sets, const std::string& dir) {
   Campaign& c = planned(sets, dir);
   executeCampaign(c, on_run_);
+  // A run that exited 2 was refused its input (a tuned key the controller does not know, a value
+  // outside what it accepts): that is the tune file's error, not a cost.
+  for (const auto& r : c.runs)
+    if (int status = 0; runFinished(r.dir, status) && WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+      std::string values;
+      for (const auto& s : sets) values += (values.empty() ? "" : ", ") + s;
+      throw ScenarioError(spec_.file + ": parameters: a run with " + values + " was refused: " + r.result.reason);
+    }
+  // A run whose record cannot be read (its process died before it was written) is no cost: the
+  // campaign runs it again next time, so the evaluation is not recorded and the tune stops here.
+  for (const auto& r : c.runs)
+    if (r.outcome == outcome::kFailed && r.result.outcome.empty())
+      throw HostError(spec_.file + ": evaluation in " + dir + ": a run left no record (" + r.result.reason +
+                      "); run the tune again to run it again");
   writeCampaignReport(c);
   planned_key_.clear();  // its runs are finished now: a later plan must read them back
   return statsOf(c, 0);
