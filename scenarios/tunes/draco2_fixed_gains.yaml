@@ -5,8 +5,8 @@
 # other pushes (another seed).
 #   pushbench tune scenarios/tunes/draco2_fixed_gains.yaml -j 2
 # Cost: 40 evaluations x 40 runs = 1600 runs, then 2 x 40 + 2 x 200 = 480 runs of
-# the comparisons; 13 s simulated per run at ~20x real time, on 2 cores ~0.35 s of
-# wall time per run: about 12 minutes (docs/tune.md "Cost").
+# the comparisons; 13 s simulated per run (less after a fall), 0.5-0.8 s of wall
+# time per run at -j 2 on a shared 2-core machine: about 20-25 minutes (docs/tune.md "Cost").
 description: Draco2 stand (paper configuration), fixed-gain WBLC gains tuned on random Torso pushes
 campaign: ../campaigns/draco2_random_pushes.yaml
 controller: fixed

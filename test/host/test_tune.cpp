@@ -145,6 +145,9 @@ TEST(TuneFile, ErrorsNameFileLineAndKey) {
       {replaced(ok, "heldout: {seed: 12}", "heldout: {sed: 12}"), f + ":18: heldout.sed: unknown key"},
       {replaced(ok, "heldout: {seed: 12}", "heldout: {random: {samples: 2, axes: [{key: harness.stiffness, uniform: [3, 1]}]}}"),
        f + ":18: heldout.random.axes.0.uniform: must have low <= high"},
+      {replaced(ok, "initial: 300}", "initial: 300, form: \"[1, 2]\"}"), f + ":14: parameters.0.form: must hold {} (the value) once"},
+      {replaced(ok, "initial: 300}", "initial: 300, form: \"[{}, {}]\"}"), f + ":14: parameters.0.form: must hold {} (the value) once"},
+      {replaced(ok, "initial: 300}", "initial: 300, form: \"[{}\"}"), f + ":14: parameters.0.form: is not a YAML value with a number in it: [50"},
       {replaced(ok, "objective: {mean_iae: 1}", "objective: {mean_iae: 0}"), f + ":15: objective: needs a weight > 0"},
       {replaced(ok, "objective: {mean_iae: 1}", "objective: {mean_iae: -1}"), f + ":15: objective.mean_iae: must be >= 0"},
       {replaced(ok, "objective: {mean_iae: 1}", "objective: fastest"), f + ":15: objective: must be survival, mean_iae or worst_iae"},
@@ -204,6 +207,9 @@ TEST(TuneScaling, LinearAndLogToTheUnitBoxAndBack) {
   }
   EXPECT_EQ(parameterText(1.0 / 3.0), "0.33333333");
   EXPECT_EQ(parameterText(1234567.891), "1234567.9");
+  TuneParameter element{"c", 1, 10, false, NAN, "[-100, {}]"};
+  EXPECT_EQ(parameterValue(element, 2.5), "[-100, 2.5]");
+  EXPECT_EQ(parameterValue(lin, 2.5), "2.5");
 }
 
 TEST(TuneCost, WeightsTheTermsAndChargesNoSurvivor) {
@@ -401,4 +407,45 @@ TEST(TuneRun, ASmallTuneOfShortRunsResumesWithoutRunning) {
   EXPECT_EQ(cached, 3u) << again;
   EXPECT_EQ(slurp(d / "out" / "tune.csv"), csv);
   EXPECT_EQ(slurp(d / "out" / "tune.md"), md);
+}
+
+// A real tune stopped after 2 of its 3 evaluations (a smaller budget) and run
+// again: the 2 are read back, the third runs, and the table is the one the
+// uninterrupted tune writes.
+TEST(TuneRun, AStoppedTuneContinuesWithTheSameEvaluations) {
+  const fs::path d = scratch("tune_real_resume");
+  const fs::path whole = write(d, "whole.yaml", tuneText(d / "whole"));
+  const fs::path cut = write(d, "cut.yaml", tuneText(d / "cut"));
+  std::string log;
+  ASSERT_EQ(run({"tune", whole.string(), "--no-final"}, &log), 0) << log;
+  ASSERT_EQ(run({"tune", cut.string(), "--budget", "2", "--no-final"}, &log), 0) << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 5) << log;  // the header, 2 evaluations, the result, the files
+  ASSERT_EQ(run({"tune", cut.string(), "--no-final"}, &log), 0) << log;
+  EXPECT_NE(log.find("[tune 1/3] cost "), std::string::npos) << log;
+  EXPECT_NE(log.find(") cached; best"), std::string::npos) << log;
+  std::size_t cached = 0;
+  for (std::size_t at = log.find(" cached;"); at != std::string::npos; at = log.find(" cached;", at + 1)) ++cached;
+  EXPECT_EQ(cached, 2u) << log;
+  EXPECT_EQ(slurp(d / "cut" / "tune.csv"), slurp(d / "whole" / "tune.csv"));
+  EXPECT_FALSE(fs::exists(d / "cut" / "heldout"));
+}
+
+// The shipped tune files read, and their first evaluation plans (every effective
+// scenario parsed, the plugins loaded; nothing runs).
+TEST(TuneFile, TheShippedTunesReadAndPlan) {
+  const fs::path d = scratch("tune_shipped");
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(kSrc + "/scenarios/tunes")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    const TuneSpec t = loadTune(e.path().string());
+    EXPECT_GE(t.budget, 2 * static_cast<int>(t.parameters.size()) + 1) << e.path();
+    EXPECT_NE(t.training.seed, t.heldout.seed) << e.path();
+    CampaignSpec c = t.training;
+    for (const auto& p : t.parameters) c.controllers[0].sets.push_back(p.key + "=" + parameterValue(p, p.initial));
+    c.out_dir = (d / e.path().stem()).string();
+    const Campaign plan = planCampaign(c);
+    EXPECT_EQ(plan.runs.size(), static_cast<std::size_t>(t.training.samples)) << e.path();
+  }
+  EXPECT_EQ(n, 3u);
 }

@@ -88,7 +88,7 @@ CampaignSpec disturbanceSet(const Value& v, const CampaignSpec& base, const std:
 }
 
 TuneParameter parseParameter(const Value& n) {
-  n.allowKeys({"key", "bounds", "scale", "initial"});
+  n.allowKeys({"key", "bounds", "scale", "initial", "form"});
   TuneParameter p;
   p.key = n.required("key").name();
   const std::vector<double> b = n.required("bounds").numbers(2);
@@ -98,6 +98,16 @@ TuneParameter parseParameter(const Value& n) {
   if (n["scale"].defined()) p.log = n["scale"].oneOf({"linear", "log"}) == "log";
   if (p.log && !(p.lower > 0)) n["bounds"].fail("a log scale needs lower > 0");
   if (const Value i = n["initial"]; i.defined()) p.initial = i.number(pb::config::between(p.lower, p.upper));
+  if (const Value f = n["form"]; f.defined()) {
+    p.form = f.name();
+    const std::size_t at = p.form.find("{}");
+    if (at == std::string::npos || p.form.find("{}", at + 2) != std::string::npos) f.fail("must hold {} (the value) once");
+    try {
+      YAML::Load(parameterValue(p, p.lower));
+    } catch (const YAML::Exception&) {
+      f.fail("is not a YAML value with a number in it: " + parameterValue(p, p.lower));
+    }
+  }
   return p;
 }
 
@@ -228,6 +238,11 @@ double fromUnit(const TuneParameter& p, double u) {
 }
 
 std::string parameterText(double value) { return formatNumber(value, "%.8g"); }
+
+std::string parameterValue(const TuneParameter& p, double value) {
+  std::string s = p.form;
+  return s.replace(s.find("{}"), 2, parameterText(value));
+}
 
 double tuneCost(const TuneObjective& o, const TuneStats& s) {
   const double rate = s.runs ? static_cast<double>(s.survived) / static_cast<double>(s.runs) : 0.0;

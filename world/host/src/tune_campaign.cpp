@@ -188,7 +188,7 @@ std::string bestYaml(const TuneSpec& spec, const TuneEvaluation& best, std::vect
       if (!n[parts[k]].IsMap()) n[parts[k]] = YAML::Node(YAML::NodeType::Map);
       n.reset(n[parts[k]]);
     }
-    n[parts.back()] = YAML::Load(parameterText(best.values[i]));
+    n[parts.back()] = YAML::Load(parameterValue(spec.parameters[i], best.values[i]));
   }
   YAML::Emitter e;
   e << doc;

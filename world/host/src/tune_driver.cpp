@@ -107,7 +107,7 @@ struct Driver {
       const TuneParameter& p = spec.parameters[i];
       const std::string text = parameterText(fromUnit(p, u[i]));
       e.values.push_back(std::stod(text));  // what the runs are given
-      e.sets.push_back(p.key + "=" + text);
+      e.sets.push_back(p.key + "=" + parameterValue(p, e.values.back()));
       key += e.sets.back() + "\n";
     }
     e.id = stableHash(key);

@@ -22,6 +22,9 @@ struct TuneParameter {
   double lower = 0, upper = 1;
   bool log = false;     // searched uniformly in log(value)
   double initial = NAN; // NaN: the middle of the scaled range
+  // The --set value, "{}" standing for the value: e.g. "[-100, {}]" tunes one element of a list
+  // the configuration holds whole.
+  std::string form = "{}";
 };
 
 // cost = survival · (1 − survival rate) + mean_iae · mean IAE + worst_iae · worst IAE,
@@ -55,6 +58,8 @@ double toUnit(const TuneParameter& p, double value);
 double fromUnit(const TuneParameter& p, double u);
 // The text a value is given to the runs as (and hashed as): 8 significant digits.
 std::string parameterText(double value);
+// The --set value of a parameter: its form with the value's text in it.
+std::string parameterValue(const TuneParameter& p, double value);
 
 // What one evaluation's runs gave.
 struct TuneStats {
