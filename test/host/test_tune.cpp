@@ -2,6 +2,7 @@
 // unit box, the NLopt driver on an analytic objective through a stub
 // evaluator, the resume from the evaluation records, and one small real tune.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 
 #include <cmath>
 #include <filesystem>
@@ -448,4 +449,42 @@ TEST(TuneFile, TheShippedTunesReadAndPlan) {
     EXPECT_EQ(plan.runs.size(), static_cast<std::size_t>(t.training.samples)) << e.path();
   }
   EXPECT_EQ(n, 3u);
+}
+
+// Ctrl-C while a run of the second evaluation is in progress: the tune ends by
+// the signal through the optimiser, records nothing of that evaluation, and
+// the tune run again reads the first back and writes the uninterrupted table.
+TEST(TuneRun, AnInterruptDuringAnEvaluationResumes) {
+  const fs::path d = scratch("tune_sigint");
+  const fs::path whole = write(d, "whole.yaml", tuneText(d / "whole"));
+  const fs::path cut = write(d, "cut.yaml", tuneText(d / "cut"));
+  std::string log;
+  ASSERT_EQ(run({"tune", whole.string(), "--no-final"}, &log), 0) << log;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, STDERR_FILENO);
+    dup2(null, STDOUT_FILENO);
+    execl(kExe.c_str(), "pushbench", "tune", cut.c_str(), "-j", "1", "--no-final", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  auto records = [&] {
+    std::size_t n = 0;
+    if (fs::exists(d / "cut" / "evals"))
+      for (const auto& e : fs::recursive_directory_iterator(d / "cut" / "evals")) n += e.path().filename() == "evaluation.json";
+    return n;
+  };
+  const pid_t child = interruptDuringAChildRun(pid, [&] { return records() >= 1; });
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_NE(child, -1);
+  ASSERT_TRUE(WIFSIGNALED(status)) << status;
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_EQ(records(), 1u);
+  EXPECT_FALSE(fs::exists(d / "cut" / "tune.csv"));
+  ASSERT_EQ(run({"tune", cut.string(), "--no-final"}, &log), 0) << log;
+  std::size_t cached = 0;
+  for (std::size_t at = log.find(" cached;"); at != std::string::npos; at = log.find(" cached;", at + 1)) ++cached;
+  EXPECT_EQ(cached, 1u) << log;
+  EXPECT_EQ(slurp(d / "cut" / "tune.csv"), slurp(d / "whole" / "tune.csv"));
 }
