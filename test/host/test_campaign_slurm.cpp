@@ -71,3 +71,28 @@ TEST(CampaignSlurm, FailedTaskIsResubmittedOnce) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   EXPECT_EQ(csv.find(",failed,"), std::string::npos) << csv;
 }
+
+// `pushbench tune` through the Slurm executor: each evaluation one job array,
+// the same evaluations (tune.csv, byte for byte) as the local executor.
+TEST(TuneSlurm, ATuneThroughSlurmGivesTheLocalEvaluations) {
+  if (!haveCluster()) GTEST_SKIP() << "no Slurm cluster";
+  const fs::path d = scratch("tune_slurm");
+  auto tune = [&](const fs::path& out) {
+    return "campaign:\n  scenario: " + kSrc + "/scenarios/draco2_hang.yaml\n"
+           "  set: {duration: 0.2, metrics.window: [0.0, 0.2]}\n  controllers: [joint_pd]\n"
+           "  grid:\n    - {key: physics.friction, values: [0.5, 0.8]}\n"
+           "  executor: {kind: slurm, chunk: 1, jobs: 1, poll: 0.2}\n  timeout: 60\n"
+           "parameters:\n  - {key: controller.kp.lKnee, bounds: [50, 2000], scale: log, initial: 300}\n"
+           "objective: mean_iae\nalgorithm: subplex\nbudget: 2\nheldout: {}\nout: " + out.string() + "\n";
+  };
+  const auto f = write(d, "s.yaml", tune(d / "slurm_out"));
+  const auto g = write(d, "l.yaml", tune(d / "local_out"));
+  std::string log;
+  ASSERT_EQ(run({"tune", f.string(), "--no-final"}, &log), 0) << log;
+  EXPECT_TRUE(fs::exists(d / "slurm_out" / "evals")) << log;
+  std::size_t arrays = 0;
+  for (const auto& e : fs::recursive_directory_iterator(d / "slurm_out" / "evals")) arrays += e.path().filename() == "task.sh";
+  EXPECT_EQ(arrays, 2u);
+  ASSERT_EQ(run({"tune", g.string(), "--no-final", "--executor", "local"}, &log), 0) << log;
+  EXPECT_EQ(slurp(d / "slurm_out" / "tune.csv"), slurp(d / "local_out" / "tune.csv"));
+}
