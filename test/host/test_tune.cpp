@@ -228,9 +228,11 @@ TEST(TuneCost, WeightsTheTermsAndChargesNoSurvivor) {
   s.survived = 0;
   s.mean_iae = s.worst_iae = NAN;
   EXPECT_DOUBLE_EQ(tuneCost(o, s), 2 * 1.0 + 10 * 5 + 5);
+  s.survived = 2;  // survivors without an IAE (their metrics window not reached): charged, not NaN
+  EXPECT_DOUBLE_EQ(tuneCost(o, s), 2 * 0.5 + 10 * 5 + 5);
   TuneObjective survival_only;
   survival_only.survival = 1;
-  EXPECT_DOUBLE_EQ(tuneCost(survival_only, s), 1.0);
+  EXPECT_DOUBLE_EQ(tuneCost(survival_only, s), 0.5);  // a zero weight drops its term: no NaN
 }
 
 namespace {

@@ -246,8 +246,10 @@ std::string parameterValue(const TuneParameter& p, double value) {
 
 double tuneCost(const TuneObjective& o, const TuneStats& s) {
   const double rate = s.runs ? static_cast<double>(s.survived) / static_cast<double>(s.runs) : 0.0;
-  const double mean = s.survived ? s.mean_iae : o.iae_if_none;
-  const double worst = s.survived ? s.worst_iae : o.iae_if_none;
+  // No IAE among the survivors (none survived, or their metrics window was not reached): the
+  // charge for none, so that the optimiser never sees NaN.
+  const double mean = std::isfinite(s.mean_iae) ? s.mean_iae : o.iae_if_none;
+  const double worst = std::isfinite(s.worst_iae) ? s.worst_iae : o.iae_if_none;
   double cost = 0;
   // A zero weight drops its term (a NaN IAE must not poison a survival-only objective).
   if (o.survival > 0) cost += o.survival * (1.0 - rate);

@@ -28,7 +28,7 @@ struct TuneParameter {
 };
 
 // cost = survival · (1 − survival rate) + mean_iae · mean IAE + worst_iae · worst IAE,
-// the IAE over the runs that survived; minimised.
+// the IAE over the runs that survived (iae_if_none without one); minimised.
 struct TuneObjective {
   double survival = 0, mean_iae = 0, worst_iae = 0;  // weights, >= 0, not all 0
   double iae_if_none = 10;  // [m s] the IAE terms when no run survived
