@@ -3,6 +3,7 @@
 // evaluator, the resume from the evaluation records, and one small real tune.
 #include <gtest/gtest.h>
 #include <fcntl.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
@@ -489,4 +490,40 @@ TEST(TuneRun, AnInterruptDuringAnEvaluationResumes) {
   for (std::size_t at = log.find(" cached;"); at != std::string::npos; at = log.find(" cached;", at + 1)) ++cached;
   EXPECT_EQ(cached, 1u) << log;
   EXPECT_EQ(slurp(d / "cut" / "tune.csv"), slurp(d / "whole" / "tune.csv"));
+}
+
+// best.yaml: `base:` the tuned controller's file (relative to OUT), the tuned
+// controller.* keys nested (a form's list whole), scenario keys left to tune.md.
+TEST(TuneReport, BestYamlHoldsTheTunedKeysOverTheOriginal) {
+  const fs::path d = scratch("tune_best");
+  TuneSpec t = loadTune(write(d, "t.yaml", tuneText(d / "out")).string());
+  t.parameters = {{"controller.kp.lKnee", 50, 2000, true, NAN},
+                  {"controller.deep.bounds", 1, 10, false, NAN, "[-1, {}]"},
+                  {"physics.friction", 0.1, 1, false, NAN}};
+  TuneResult r;
+  TuneEvaluation e;
+  e.values = {123.5, 2.5, 0.7};
+  e.sets = {"controller.kp.lKnee=123.5", "controller.deep.bounds=[-1, 2.5]", "physics.friction=0.7"};
+  e.id = "0123456789abcdef";
+  e.stats.runs = 2;
+  e.stats.survived = 1;
+  e.stats.mean_iae = e.stats.worst_iae = 0.25;
+  e.cost = 0.25;
+  r.evaluations = {e};
+  r.stop = "budget reached";
+  writeTuneReport(t, r, {});
+  const YAML::Node best = YAML::LoadFile((d / "out" / "best.yaml").string());
+  EXPECT_EQ(fs::weakly_canonical(d / "out" / best["base"].as<std::string>()),
+            fs::weakly_canonical(kSrc + "/robots/draco2/joint_pd.yaml"));
+  EXPECT_EQ(best["kp"]["lKnee"].as<double>(), 123.5);
+  ASSERT_TRUE(best["deep"]["bounds"].IsSequence());
+  EXPECT_EQ(best["deep"]["bounds"][0].as<double>(), -1);
+  EXPECT_EQ(best["deep"]["bounds"][1].as<double>(), 2.5);
+  EXPECT_FALSE(best["physics"].IsDefined());
+  EXPECT_EQ(best.size(), 3u);
+  const std::string md = slurp(d / "out" / "tune.md");
+  EXPECT_NE(md.find("scenario keys, not part of it: `--set physics.friction=0.7`"), std::string::npos) << md;
+  EXPECT_EQ(slurp(d / "out" / "tune.csv"),
+            "evaluation,id,controller.kp.lKnee,controller.deep.bounds,physics.friction,runs,survived,fell,failed,mean_iae,"
+            "worst_iae,cost,best_cost\n0,0123456789abcdef,123.5,2.5,0.7,2,1,0,0,0.25,0.25,0.25,0.25\n");
 }
