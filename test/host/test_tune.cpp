@@ -154,7 +154,7 @@ TEST(TuneFile, ErrorsNameFileLineAndKey) {
       {replaced(ok, "objective: {mean_iae: 1}", "objective: {mean_iae: -1}"), f + ":15: objective.mean_iae: must be >= 0"},
       {replaced(ok, "objective: {mean_iae: 1}", "objective: fastest"), f + ":15: objective: must be survival, mean_iae or worst_iae"},
       {replaced(ok, "name: subplex", "name: cobyla"), f + ":16: algorithm.name: must be bobyqa, subplex, crs2 or direct-l"},
-      {replaced(ok, "name: subplex", "name: bobyqa"), f + ":16: algorithm: bobyqa needs at least 2 parameters"},
+      {replaced(replaced(ok, "name: subplex", "name: bobyqa"), "budget: 3", "budget: 2"), f + ":17: budget: bobyqa needs at least 2n+1 = 3 evaluations"},
       {replaced(replaced(tuneText(d / "out", "", two), "name: subplex", "name: bobyqa"), "budget: 3", "budget: 4"),
        f + ":18: budget: bobyqa needs at least 2n+1 = 5 evaluations"},
       {replaced(ok, "  timeout: 60", "  timeout: 0"), f + ":11: campaign.timeout: must be >= 1"},

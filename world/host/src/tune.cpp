@@ -192,8 +192,6 @@ TuneSpec parseDocument(const Value& root, const std::string& file, const std::st
   if (t.algorithm == "bobyqa" && t.budget < 2 * static_cast<int>(t.parameters.size()) + 1)
     root["budget"].fail("bobyqa needs at least 2n+1 = " + std::to_string(2 * t.parameters.size() + 1) +
                         " evaluations for " + std::to_string(t.parameters.size()) + " parameters");
-  if (t.algorithm == "bobyqa" && t.parameters.size() < 2)
-    root["algorithm"].fail("bobyqa needs at least 2 parameters; use subplex for one");
   if (root["out"].defined()) t.out_dir = pb::config::resolvePath(base_dir, root["out"].name());
   if (t.out_dir.empty()) t.out_dir = (fs::path("runs") / ("tune-" + fs::path(file).stem().string())).string();
   return t;
