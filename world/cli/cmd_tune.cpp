@@ -51,7 +51,7 @@ int runTune(const TuneArgs& a) {
   applyExecutor(a, spec.heldout);
   if (!a.out.empty()) spec.out_dir = a.out;
   if (a.budget > 0) spec.budget = a.budget;
-  std::fprintf(stderr, "tune %s: %zu parameters of %s, %s (seed %llu), budget %d evaluations (%s, %d at once)\n",
+  std::fprintf(stderr, "tune %s: %zu parameter(s) of %s, %s (seed %llu), budget %d evaluations (%s, %d at once)\n",
                a.file.c_str(), spec.parameters.size(), spec.controller.c_str(), spec.algorithm.c_str(),
                static_cast<unsigned long long>(spec.seed), spec.budget, spec.training.executor.kind.c_str(),
                spec.training.executor.jobs);
