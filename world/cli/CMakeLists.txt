@@ -21,7 +21,8 @@ add_executable(pushbench
   cmd_export.cpp
   cmd_view.cpp
   cmd_campaign.cpp
-  cmd_bound.cpp)
+  cmd_bound.cpp
+  cmd_tune.cpp)
 # `pushbench bound` reads the walking and contacts sections with the WBLC's parser.
 target_link_libraries(pushbench PRIVATE pb_host pb_model_inspect pb_lip_bound pb_wblc yaml-cpp CLI11::CLI11 pb_alloc_counter)
 target_compile_definitions(pushbench PRIVATE PUSHBENCH_VERSION="${PROJECT_VERSION}")
