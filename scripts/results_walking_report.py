@@ -387,8 +387,9 @@ def report(runs, out_md, results_md):
         w("The lean does not carry every push: it fails " + "; ".join(lost) + ". Its weak point is a push "
           "that stops during single support while the plan leans outward over the stance foot (away from the "
           "swing foot): the leaned CoM, about b^2 f/m beyond the sole centre, must then be caught by that "
-          "sole alone, with its CoP at the outer edge, and the sole rolls. That is also why the push from "
-          "+y, which ends in such a swing, sits closer to the tolerances than the one from -y.")
+          "sole alone, with its CoP at the outer edge, and the sole rolls. The bound of the lean by the stance "
+          "sole (`walking.lean_margin`, docs/locomotion.md \"Lean\") is what lets the push from +y, which ends "
+          "in such a swing, complete the walk; it does not save a push that ends earlier in the walk.")
     w("")
 
     text = "\n".join(L).rstrip() + "\n"
