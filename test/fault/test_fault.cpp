@@ -648,9 +648,13 @@ TEST(Fault, OnlyWhatPushbenchWroteIsEverRemoved) {
   const fs::path again = outDir("own_again");
   ASSERT_EQ(pushbench(runArgs("joint_pd", again), "own_a1").code(), 0);
   ASSERT_EQ(pushbench({"export", again.string(), "--csv"}, "own_export").code(), 0);
-  ASSERT_EQ(pushbench({"view", again.string(), "--static"}, "own_view").code(), 0);
+  // A build without the viewer's page (the sanitizer builds do not bundle it) writes no view.html.
+  const auto view = pushbench({"view", again.string(), "--static"}, "own_view");
+  if (view.err.find("the viewer page was not built") == std::string::npos) {
+    ASSERT_EQ(view.code(), 0) << view.err;
+    ASSERT_TRUE(fs::exists(again / "view.html"));
+  }
   ASSERT_TRUE(fs::exists(again / "export.csv"));
-  ASSERT_TRUE(fs::exists(again / "view.html"));
   const std::string first_id = record(again).run_id;
   ASSERT_EQ(pushbench(runArgs("joint_pd", again), "own_a2").code(), 0);
   EXPECT_NE(record(again).run_id, first_id);
