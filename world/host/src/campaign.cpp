@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "pushbench/host/compare.hpp"
+#include "pushbench/host/document_file.hpp"
 #include "pushbench/host/format.hpp"
 #include "pushbench/host/job_pool.hpp"
 #include "pushbench/host/plugin.hpp"
@@ -309,26 +310,10 @@ CampaignSpec parseCampaignDocument(const Value& root, const std::string& file, c
 }
 
 CampaignSpec parseCampaign(const std::string& text, const std::string& file, const std::string& base_dir) {
-  try {
-    YAML::Node doc = pb::config::parse(text, file);
-    const pb::config::Source src(file);
-    return parseDocument(Value(doc, "", src), file, base_dir);
-  } catch (const pb::config::ConfigError& e) {
-    throw ScenarioError(e.what());
-  }
+  return parseDocumentText(text, file, base_dir, parseDocument);
 }
 
-CampaignSpec loadCampaign(const std::string& path) {
-  std::string text;
-  try {
-    text = pb::config::readFile(path);
-  } catch (const pb::config::ConfigError& e) {
-    throw ScenarioError(e.what());
-  }
-  fs::path dir = fs::path(path).parent_path();
-  if (dir.empty()) dir = ".";
-  return parseCampaign(text, path, dir.string());
-}
+CampaignSpec loadCampaign(const std::string& path) { return loadDocumentFile(path, parseCampaign); }
 
 std::string readRunOutcome(const std::string& dir, RunResult& result) {
   const fs::path d(dir);

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "pushbench/host/errors.hpp"
+#include "pushbench/host/document_file.hpp"
 #include "pushbench/host/format.hpp"
 #include "pushbench/sdk/config.hpp"
 
@@ -200,26 +201,10 @@ TuneSpec parseDocument(const Value& root, const std::string& file, const std::st
 }  // namespace
 
 TuneSpec parseTune(const std::string& text, const std::string& file, const std::string& base_dir) {
-  try {
-    YAML::Node doc = pb::config::parse(text, file);
-    const pb::config::Source src(file);
-    return parseDocument(Value(doc, "", src), file, base_dir);
-  } catch (const pb::config::ConfigError& e) {
-    throw ScenarioError(e.what());
-  }
+  return parseDocumentText(text, file, base_dir, parseDocument);
 }
 
-TuneSpec loadTune(const std::string& path) {
-  std::string text;
-  try {
-    text = pb::config::readFile(path);
-  } catch (const pb::config::ConfigError& e) {
-    throw ScenarioError(e.what());
-  }
-  fs::path dir = fs::path(path).parent_path();
-  if (dir.empty()) dir = ".";
-  return parseTune(text, path, dir.string());
-}
+TuneSpec loadTune(const std::string& path) { return loadDocumentFile(path, parseTune); }
 
 double toUnit(const TuneParameter& p, double value) {
   const double u = p.log ? (std::log(value) - std::log(p.lower)) / (std::log(p.upper) - std::log(p.lower))
