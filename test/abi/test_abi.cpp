@@ -202,15 +202,9 @@ TEST(JointPd, TorqueIsThePdLaw) {
   EXPECT_DOUBLE_EQ(v[2], -1.3);
 }
 
-TEST(JointPd, BadConfigIsAOneLineCreateError) {
-  auto p = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_pd.so");
-  const std::pair<std::string, std::string> cases[] = {
-      {"kp: 1\nkdd: 2\n", "cfg.yaml: kdd: unknown key (allowed: kd, kp, target)"},
-      {"kp: {a: 1, zz: 2}\n", "cfg.yaml: kp.zz: no joint 'zz' in the robot"},
-      {"kp: -1\n", "cfg.yaml: kp: must be >= 0"},
-      {"kd: {b: [1]}\n", "cfg.yaml: kd.b: must be a number"},
-      {"kp: [1, 2\n", "cfg.yaml:2: invalid YAML: "},
-  };
+// Each configuration is refused by create() with its one-line message.
+template <std::size_t N>
+void expectCreateErrors(const std::shared_ptr<Plugin>& p, const std::pair<std::string, std::string> (&cases)[N]) {
   for (const auto& [cfg, msg] : cases) {
     FakeRobot r(cfg);
     try {
@@ -222,6 +216,18 @@ TEST(JointPd, BadConfigIsAOneLineCreateError) {
       EXPECT_EQ(m.find('\n'), std::string::npos) << m;
     }
   }
+}
+
+TEST(JointPd, BadConfigIsAOneLineCreateError) {
+  auto p = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_pd.so");
+  const std::pair<std::string, std::string> cases[] = {
+      {"kp: 1\nkdd: 2\n", "cfg.yaml: kdd: unknown key (allowed: kd, kp, target)"},
+      {"kp: {a: 1, zz: 2}\n", "cfg.yaml: kp.zz: no joint 'zz' in the robot"},
+      {"kp: -1\n", "cfg.yaml: kp: must be >= 0"},
+      {"kd: {b: [1]}\n", "cfg.yaml: kd.b: must be a number"},
+      {"kp: [1, 2\n", "cfg.yaml:2: invalid YAML: "},
+  };
+  expectCreateErrors(p, cases);
 }
 
 TEST(JointPd, ExportsOnlyTheEntrySymbol) {
@@ -306,17 +312,7 @@ TEST(JointHoldC, BadConfigIsAOneLineCreateError) {
       {"kp: 1\nkp: 2\n", "cfg.yaml: kp: given twice"},
       {"kp: 1\n  kd: 2\n", "cfg.yaml: a nested value: joint_hold_c takes only top-level kp and kd"},
   };
-  for (const auto& [cfg, msg] : cases) {
-    FakeRobot r(cfg);
-    try {
-      Controller c(p, r.info);
-      ADD_FAILURE() << "accepted: " << cfg;
-    } catch (const PluginError& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find(": create failed: " + msg), std::string::npos) << m;
-      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-    }
-  }
+  expectCreateErrors(p, cases);
   // Without a file the plugin names its configuration "joint_hold_c config", as the host expects.
   FakeRobot r("kq: 1\n");
   r.info.config_path = "";

@@ -22,17 +22,6 @@ struct CampaignArgs {
   bool keep_log = false;
 };
 
-std::string clock(double s) {
-  if (!std::isfinite(s) || s < 0) return "--:--";
-  const long t = std::lround(s);
-  char b[32];
-  if (t >= 3600)
-    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-  else
-    std::snprintf(b, sizeof b, "%02ld:%02ld", t / 60, t % 60);
-  return b;
-}
-
 int runCampaign(const CampaignArgs& a) {
   if (a.task >= 0) {
     // One Slurm array task (the executor writes these command lines into task.sh).
@@ -76,13 +65,13 @@ int runCampaign(const CampaignArgs& a) {
     const double eta = fresh ? el / static_cast<double>(fresh) * static_cast<double>(p.total - p.done) : NAN;
     if (tty) {
       std::fprintf(stderr, "\r\033[K[%zu/%zu] falls %zu, failed %zu, elapsed %s, ETA %s", p.done, p.total, p.falls, p.failures,
-                   clock(el).c_str(), clock(eta).c_str());
+                   pb::host::formatClock(el).c_str(), pb::host::formatClock(eta).c_str());
       if (p.done == p.total) std::fputc('\n', stderr);
     } else if (p.run) {
       const auto& s = c.samples[p.run->sample];
       std::fprintf(stderr, "[%zu/%zu] sample %zu %s %s: %s (falls %zu, ETA %s)\n", p.done, p.total, s.index,
                    spec.controllers[p.run->controller].label.c_str(), p.run->hash.c_str(), p.run->outcome.c_str(), p.falls,
-                   clock(eta).c_str());
+                   pb::host::formatClock(eta).c_str());
     }
     std::fflush(stderr);
   });

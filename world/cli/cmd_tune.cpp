@@ -21,17 +21,6 @@ struct TuneArgs {
   bool no_final = false;
 };
 
-std::string clockText(double s) {
-  if (!std::isfinite(s) || s < 0) return "--:--";
-  const long t = std::lround(s);
-  char b[32];
-  if (t >= 3600)
-    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-  else
-    std::snprintf(b, sizeof b, "%02ld:%02ld", t / 60, t % 60);
-  return b;
-}
-
 void applyExecutor(const TuneArgs& a, pb::host::CampaignSpec& c) {
   if (!a.executor.empty()) c.executor.kind = a.executor;
   if (a.jobs > 0) c.executor.jobs = a.jobs;
@@ -76,7 +65,7 @@ int runTune(const TuneArgs& a) {
         std::fprintf(stderr, "%s[tune %zu/%d] cost %s (%s)%s; best %s at #%zu; elapsed %s, ETA %s\n", tty ? "\r\033[K" : "",
                      e.index + 1, spec.budget, pb::host::formatOrNa(e.cost).c_str(), statsText(e.stats).c_str(),
                      e.cached ? " cached" : "", pb::host::formatOrNa(best.cost).c_str(), best.index,
-                     clockText(el).c_str(), clockText(eta).c_str());
+                     pb::host::formatClock(el).c_str(), pb::host::formatClock(eta).c_str());
         std::fflush(stderr);
       });
   std::vector<pb::host::TuneComparison> comparisons;

@@ -25,4 +25,15 @@ std::pair<std::string, std::string> formatDistinct(double a, double b) {
   return {formatNumber(a), formatNumber(b)};
 }
 
+std::string formatClock(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = std::lround(s);
+  char b[32];
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%02ld:%02ld", t / 60, t % 60);
+  return b;
+}
+
 }  // namespace pb::host

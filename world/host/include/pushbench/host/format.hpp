@@ -16,5 +16,8 @@ std::string formatWithUnit(double v, const std::string& unit, const char* spec =
 // "%.3f" of both, with more decimals (up to 17 significant digits) until they
 // read differently, so "a < b" never prints as "0.500 < 0.500".
 std::pair<std::string, std::string> formatDistinct(double a, double b);
+// A duration [s] as a clock, "mm:ss" or "h:mm:ss" (progress lines); "--:--" for a negative or
+// non-finite one (not known yet).
+std::string formatClock(double seconds);
 
 }  // namespace pb::host
