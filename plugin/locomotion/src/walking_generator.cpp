@@ -125,7 +125,7 @@ void WalkingGenerator::estimateDcm(const WalkingInput& in) {
   xi_meas_ = xi;
 }
 
-void WalkingGenerator::updateLean(const WalkingInput& in) {
+void WalkingGenerator::updateLean(const WalkingInput& in, const Eigen::Vector3d& plan_dcm) {
   // From the walk start on: before it the robot is getting into its start pose, possibly held
   // (a harness is an external force that grows as the robot leans into it).
   Eigen::Vector3d a(in.external_acceleration.x(), in.external_acceleration.y(), 0.0);
@@ -137,7 +137,7 @@ void WalkingGenerator::updateLean(const WalkingInput& in) {
   // shifts the DCM by the same amount, and the CoM follows the DCM through x_dot = (xi - x)/b (38),
   // integrated exactly for a shift held over the tick.
   lean_ = -b_ * b_ * a;
-  if (have_soles_ && walking_ && phase_ == Phase::kSwing) boundLeanBySole(in.time);
+  if (have_soles_ && walking_ && phase_ == Phase::kSwing) boundLeanBySole(plan_dcm);
   const double dt = in.time - last_t_;
   if (dt > 0.0) lean_com_ += (1.0 - std::exp(-dt / b_)) * (lean_ - lean_com_);
 }
@@ -156,15 +156,12 @@ void WalkingGenerator::setSoles(const Sole& left, const Sole& right) {
 // centre, while the plan's own DCM is inside it. While the plan's DCM is still on its way onto the
 // sole (outside it) the lean is left whole: bounding it there, toward the sole as well, made the
 // walk through a 100 N push from +y fall (docs/locomotion.md "Lean").
-void WalkingGenerator::boundLeanBySole(double t) {
+void WalkingGenerator::boundLeanBySole(const Eigen::Vector3d& plan_dcm) {
   const Side stance = otherSide(steps_[static_cast<std::size_t>(next_)].side);
   const FootPose& f = hold_[stance];
   const Sole& so = sole_[stance];
   const Eigen::Matrix3d R = f.orientation.toRotationMatrix();
-  ComState com;
-  DcmState dcm;
-  comReferenceAt(t, com, dcm);
-  const Eigen::Vector3d plan = R.transpose() * (dcm.pos - f.position);
+  const Eigen::Vector3d plan = R.transpose() * (plan_dcm - f.position);
   Eigen::Vector3d lean = R.transpose() * lean_;
   const double half[2] = {so.half_length - cfg_.lean_margin, so.half_width - cfg_.lean_margin};
   for (int k = 0; k < 2; ++k) {
@@ -353,7 +350,7 @@ void WalkingGenerator::fill(const WalkingInput& in) {
   const bool moving = phase_ == Phase::kLiftOff || phase_ == Phase::kSwing;
   const Side swing_side = moving ? steps_[static_cast<std::size_t>(next_)].side : kLeft;
   r.swing_side = moving ? static_cast<int>(swing_side) : -1;
-  comReferenceAt(t, r.com, r.dcm);
+  // r.com and r.dcm hold the plan's reference at t (update()); the lean goes on top.
   if (leaning_) {
     const Eigen::Vector3d v = (lean_ - lean_com_) / b_;  // the shifted CoM's velocity, (38)
     r.com.pos += lean_com_;
@@ -403,7 +400,8 @@ const WalkingReference& WalkingGenerator::update(const WalkingInput& in) {
   }
   // After the transitions: a replan in them subtracted the lean the measured state was tracking
   // (the last tick's), and the bound by the stance sole is that of the phase now in force.
-  updateLean(in);
+  comReferenceAt(in.time, ref_.com, ref_.dcm);
+  updateLean(in, ref_.dcm.pos);
   fill(in);
   last_t_ = in.time;
   return ref_;

@@ -129,7 +129,7 @@ class WalkingGenerator {
  private:
   void firstTick(const WalkingInput& in);
   void estimateDcm(const WalkingInput& in);
-  void updateLean(const WalkingInput& in);
+  void updateLean(const WalkingInput& in, const Eigen::Vector3d& plan_dcm);  // plan_dcm: the unleaned DCM at in.time
   bool advance(const WalkingInput& in);  // one transition; true if the phase changed
   void enterTransfer(const WalkingInput& in, double t, double first_transfer);
   void enterLiftOff(double t);
@@ -172,7 +172,7 @@ class WalkingGenerator {
   Eigen::Vector3d lean_ = Eigen::Vector3d::Zero(), lean_com_ = Eigen::Vector3d::Zero();
   bool have_soles_ = false;
   Sole sole_[2];
-  void boundLeanBySole(double t);
+  void boundLeanBySole(const Eigen::Vector3d& plan_dcm);
   WalkingReference ref_;
 };
 
