@@ -791,6 +791,8 @@ TEST(AdaptivePlugin, DynamicsEstimateAndFeedforwardAddNoAllocation) {
   doc["adaptation"]["push_feedforward"] = true;
   WorldRun r(pa.api, "wblc_adaptive", kUrdf, pb::config::emit(doc)), rf(pf.api, "wblc");
   for (int k = 0; k < 450; ++k) r.tick(), rf.tick();
-  if (pb::host::allocationsCounted()) EXPECT_LE(r.allocs, rf.allocs);
+  if (pb::host::allocationsCounted()) {
+    EXPECT_LE(r.allocs, rf.allocs);
+  }
   EXPECT_NEAR(r.channel("est.force.y"), -20.0, 1.0);  // the push of WorldRun, from 0.35 s
 }

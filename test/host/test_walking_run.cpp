@@ -84,8 +84,9 @@ TEST(WalkingRun, ValkyrieWalkMetricsMatchTheLog) {
   }
 }
 
-// valkyrie_walk_push.yaml is valkyrie_walk.yaml plus the push: the same robot,
-// controller settings, walk and termination (a change to one must reach the other).
+// valkyrie_walk_push.yaml is valkyrie_walk.yaml (its `base:`) plus the push: the
+// same robot, controller settings, walk and termination, the base's paths
+// resolved beside the base, nothing but the three keys it sets changed.
 TEST(WalkingRun, PushScenarioIsTheWalkPlusThePush) {
   const std::string dir = std::string(PB_SOURCE_DIR) + "/scenarios/";
   YAML::Node walk = YAML::Load(pb::host::loadScenario(dir + "valkyrie_walk.yaml", {}).effective_yaml);

@@ -11,6 +11,8 @@
 
 #include "pushbench/host/scenario.hpp"
 
+#include <pushbench/sdk/config.hpp>
+
 using pb::host::parseScenario;
 using pb::host::Scenario;
 using pb::host::ScenarioError;
@@ -206,6 +208,56 @@ TEST(Scenario, ConfigFileIsComposedOverItsBase) {
     EXPECT_EQ(std::string(e.what()), (dir / "sub" / "bad.yaml").string() + ":2: base: cannot read '" +
                                          (dir / "sub" / "nothere.yaml").string() + "': No such file or directory");
   }
+  std::filesystem::remove_all(dir);
+}
+
+// A scenario over its `base:` chain: the file's keys over the base's (maps merge,
+// lists replace), the base's paths beside the base, and every error naming the
+// file and line that set the key (or the --set), whichever layer it came from.
+TEST(Scenario, ScenarioIsComposedOverItsBaseChain) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pb_test_scenario_chain_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "lib");
+  std::ofstream(dir / "lib" / "walk.yaml") << "description: walk\nrobot: r.urdf\nduration: 4\n"
+                                              "physics: {friction: 0.8, substeps: 2}\n"
+                                              "disturbances:\n  - {link: a, force: [1, 0, 0], start: 1, duration: 1}\n"
+                                              "  - {link: b, force: [2, 0, 0], start: 2, duration: 1}\n";
+  std::ofstream(dir / "lib" / "mid.yaml") << "base: walk.yaml\nphysics: {friction: 0.6}\n";
+  const std::string top = "base: lib/mid.yaml\ndescription: push\n"
+                          "disturbances:\n  - {link: c, force: [0, -3, 0], start: 3, duration: 1}\n";
+  const Scenario s = parseScenario(top, "top.yaml", dir.string());
+  EXPECT_EQ(s.description, "push");
+  EXPECT_EQ(s.robot, (dir / "lib" / "r.urdf").string());  // beside the base that names it
+  EXPECT_DOUBLE_EQ(s.duration, 4);
+  EXPECT_DOUBLE_EQ(s.physics.friction, 0.6);  // mid over walk
+  EXPECT_EQ(s.physics.substeps, 2);           // the map merged, not replaced
+  ASSERT_EQ(s.disturbances.size(), 1u);       // the list replaced
+  EXPECT_EQ(s.disturbances[0].link, "c");
+  const YAML::Node effective = YAML::Load(s.effective_yaml);
+  EXPECT_FALSE(effective["base"].IsDefined());
+  EXPECT_EQ(effective["robot"].as<std::string>(), (dir / "lib" / "r.urdf").string());
+
+  const auto error = [&](const std::string& text, const std::vector<std::string>& sets = {}) -> std::string {
+    try {
+      parseScenario(text, "top.yaml", dir.string(), sets);
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  std::ofstream(dir / "lib" / "bad.yaml") << "base: walk.yaml\n\nphysics: {friction: -1}\n";
+  EXPECT_EQ(error("base: lib/bad.yaml\n"), (dir / "lib" / "bad.yaml").string() + ":3: physics.friction: must be >= 0, got -1");
+  EXPECT_EQ(error("base: lib/mid.yaml\nduration: -2\n"), "top.yaml:2: duration: must be > 0, got -2");
+  EXPECT_EQ(error("base: lib/mid.yaml\n", {"physics.friction=-3"}), "top.yaml: --set physics.friction: must be >= 0, got -3");
+  EXPECT_EQ(error("base: lib/mid.yaml\nphysic: {}\n").rfind("top.yaml:2: physic: unknown key", 0), 0u);
+  std::ofstream(dir / "lib" / "loop_a.yaml") << "base: loop_b.yaml\n";
+  std::ofstream(dir / "lib" / "loop_b.yaml") << "base: loop_a.yaml\n";
+  EXPECT_NE(error("base: lib/loop_a.yaml\n").find("is already in this chain of bases (a cycle)"), std::string::npos);
+  std::ofstream(dir / "lib" / "list.yaml") << "- 1\n- 2\n";
+  EXPECT_EQ(error("base: lib/list.yaml\n"),
+            "top.yaml:1: base: '" + (dir / "lib" / "list.yaml").string() + "' is a list, not a YAML map");
+  for (int i = 0; i <= pb::config::kMaxBaseDepth; ++i)
+    std::ofstream(dir / "lib" / ("d" + std::to_string(i) + ".yaml")) << "base: d" << i + 1 << ".yaml\n";
+  EXPECT_NE(error("base: lib/d0.yaml\n").find("bases in a chain"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -111,12 +111,30 @@ YAML::Node nodeAt(const YAML::Node& n, const std::string& key) {
   return YAML::Node(YAML::NodeType::Undefined);
 }
 
-// The document after the --set overrides, and the keys they replaced.
-YAML::Node withOverrides(const std::string& text, const std::string& file, const std::vector<std::string>& overrides,
-                         std::set<std::string>& overridden) {
+// The keys of a scenario that name files. In a `base:` they are made absolute
+// against the base's folder: a path names a file beside the document that wrote it.
+void localizePaths(YAML::Node& doc, const std::string& dir) {
+  if (!doc.IsMap()) return;
+  const YAML::Node& read = doc;  // const lookups: a missing key must not be created
+  const auto localize = [&](YAML::Node v) {
+    if (v.IsScalar() && !v.Scalar().empty()) v = pb::config::resolvePath(dir, v.Scalar());
+  };
+  for (const char* key : {"robot", "controller_config"})
+    if (read[key].IsDefined()) localize(doc[key]);
+  if (YAML::Node m = read["controller_configs"]; m.IsDefined() && m.IsMap())
+    for (auto kv : m) localize(kv.second);
+}
+
+// The document composed over its `base:` chain (when it has one; `origins`
+// then holds where each key came from), after the --set overrides, and the
+// keys they replaced.
+YAML::Node withOverrides(const std::string& text, const std::string& file, const std::string& base_dir,
+                         const std::vector<std::string>& overrides, std::set<std::string>& overridden,
+                         pb::config::Origins& origins) {
   YAML::Node root = pb::config::parse(text, file);
   const pb::config::Source plain(file);
   if (!root.IsMap()) plain.failFile("the scenario must be a YAML map");
+  if (root["base"].IsDefined()) root = pb::config::composeOverBases(root, file, &origins, localizePaths, base_dir);
   for (const auto& spec : overrides) overridden.insert(pb::config::applySet(root, spec, plain));
   return root;
 }
@@ -173,8 +191,12 @@ Scenario parseScenario(const std::string& text, const std::string& file, const s
                        const std::vector<std::string>& overrides) {
   try {
     std::set<std::string> overridden;
-    YAML::Node doc = withOverrides(text, file, overrides, overridden);
-    Scenario s = parseDocument(doc, pb::config::Source(file, overridden), base_dir);
+    pb::config::Origins origins;
+    YAML::Node doc = withOverrides(text, file, base_dir, overrides, overridden, origins);
+    // A composed document was re-built: its own line marks are gone, its keys' places are in `origins`.
+    const bool composed = !origins.empty();
+    Scenario s = parseDocument(doc, pb::config::Source(file, overridden, !composed, composed ? &origins : nullptr),
+                               base_dir);
     s.file = file;
     s.name = fs::path(file).stem().string();
     return s;

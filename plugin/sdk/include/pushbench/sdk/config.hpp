@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <limits>
 #include <map>
@@ -81,14 +82,21 @@ inline Range atMost(double hi) { return {-std::numeric_limits<double>::infinity(
 inline Range between(double lo, double hi) { return {lo, hi}; }
 inline Range aboveUpTo(double lo, double hi) { return {lo, hi, true}; }
 
+// Where each key of a composed configuration came from: dotted key -> the
+// place a message about it names, "FILE:LINE: key" or "FILE: --set key"
+// (Source::where), with the key as its reader would write it.
+using Origins = std::map<std::string, std::string>;
+
 // Which document is read: the name used in messages, the dotted keys that
 // --set replaced (a value at or under one of them is reported as "--set KEY"),
-// and whether YAML line numbers mean anything (not for a composed document
-// that was re-emitted).
+// whether YAML line numbers mean anything (not for a composed document
+// that was re-emitted), and, for a document composed over `base:` files, the
+// place of each key (which file and line set it; not copied, must outlive this).
 class Source {
  public:
-  explicit Source(std::string file, std::set<std::string> overridden = {}, bool lines = true)
-      : file_(std::move(file)), overridden_(std::move(overridden)), lines_(lines) {}
+  explicit Source(std::string file, std::set<std::string> overridden = {}, bool lines = true,
+                  const Origins* origins = nullptr)
+      : file_(std::move(file)), overridden_(std::move(overridden)), lines_(lines), origins_(origins) {}
 
   const std::string& file() const { return file_; }
 
@@ -111,6 +119,8 @@ class Source {
   std::string where(const YAML::Node& node, const std::string& path) const {
     const std::string key = path.empty() ? std::string("(top level)") : path;
     if (fromOverride(path)) return file_ + ": --set " + key;
+    if (origins_)
+      if (const auto it = origins_->find(path); it != origins_->end()) return it->second;
     if (const std::string set = createdBy(node, path); !set.empty()) return file_ + ": --set " + set;
     if (lines_ && node.IsDefined() && !node.Mark().is_null())
       return file_ + ":" + std::to_string(node.Mark().line + 1) + ": " + key;
@@ -126,6 +136,7 @@ class Source {
   std::string file_;
   std::set<std::string> overridden_;
   bool lines_;
+  const Origins* origins_;
 };
 
 // A YAML node with its dotted key path and its Source: every read names its key.
@@ -444,11 +455,6 @@ inline std::string readFile(const std::string& path) {
   return text;
 }
 
-// Where each key of a composed configuration came from: dotted key -> the
-// place a message about it names, "FILE:LINE: key" or "FILE: --set key"
-// (Source::where), with the key as its reader would write it.
-using Origins = std::map<std::string, std::string>;
-
 // Records the place of every key and list element of `node` (the document at
 // `path` of `src`) under `prefix` + its dotted path; what a later layer
 // replaces is re-recorded (a map merges, anything else replaces the subtree).
@@ -473,36 +479,47 @@ inline void recordOrigins(const YAML::Node& node, const std::string& path, const
 // How many files a chain of `base:` may hold below the file named.
 constexpr int kMaxBaseDepth = 8;
 
-// A configuration file as one document: when its top level has `base: FILE`
-// (relative to the file), that file's document (itself composed the same way)
-// with this one deep-merged over it, without the `base` key. A chain is at
-// most kMaxBaseDepth bases deep; a file that is its own base, directly or
-// further down, is refused. `origins`, when given, receives the place of every
-// key of the result (the file that set it last).
-inline YAML::Node loadComposed(const std::string& path, Origins* origins = nullptr) {
-  std::vector<std::pair<std::string, YAML::Node>> chain;  // the file, its base, its base's base, ...
-  std::vector<std::string> seen;                            // their canonical paths
-  std::string file = path, text = readFile(path);
+// A configuration document composed over its bases: when its top level has
+// `base: FILE` (relative to the file), that file's document (itself composed
+// the same way) with this one deep-merged over it, without the `base` key. A
+// chain is at most kMaxBaseDepth bases deep; a file that is its own base,
+// directly or further down, is refused. `origins`, when given, receives the
+// place of every key of the result (the file that set it last). `localize`,
+// when given, is called on each base's document with that base's folder
+// before merging (to make its relative paths absolute: a path in a base names
+// a file beside the base, not beside the document that uses it). `top_dir`
+// is the folder the top document's `base:` is relative to (default: its file's).
+using Localize = std::function<void(YAML::Node& doc, const std::string& dir)>;
+inline YAML::Node composeOverBases(const YAML::Node& top, const std::string& top_file, Origins* origins = nullptr,
+                                   const Localize& localize = {}, const std::string& top_dir = "") {
+  std::vector<std::pair<std::string, YAML::Node>> chain{{top_file, top}};  // the file, its base, its base's base, ...
+  std::vector<std::string> seen;                                            // their canonical paths
   for (;;) {
-    YAML::Node doc = parse(text, file);
+    const auto& [file, doc] = chain.back();
     std::error_code ec;
     const std::filesystem::path canon = std::filesystem::weakly_canonical(file, ec);
     seen.push_back(ec ? file : canon.string());
-    chain.emplace_back(file, doc);
     if (!doc.IsMap() || !doc["base"].IsDefined()) break;
     const Source src(file);
     const Value base_key = Value(doc, "", src)["base"];
-    const std::string dir = std::filesystem::path(file).parent_path().string();
+    const std::string dir =
+        chain.size() == 1 && !top_dir.empty() ? top_dir : std::filesystem::path(file).parent_path().string();
     const std::string base_path = resolvePath(dir.empty() ? "." : dir, base_key.name());
     const std::filesystem::path base_canon = std::filesystem::weakly_canonical(base_path, ec);
     const std::string base_id = ec ? base_path : base_canon.string();
     for (const auto& s : seen)
       if (s == base_id) base_key.fail("'" + base_path + "' is already in this chain of bases (a cycle)");
     if (static_cast<int>(chain.size()) > kMaxBaseDepth)
-      base_key.fail("more than " + std::to_string(kMaxBaseDepth) + " bases in a chain (" + path + " and below)");
-    std::string problem;
+      base_key.fail("more than " + std::to_string(kMaxBaseDepth) + " bases in a chain (" + top_file + " and below)");
+    std::string text, problem;
     if (!pb::sdk::readInputFile(base_path, text, problem)) base_key.fail("cannot read '" + base_path + "': " + problem);
-    file = base_path;
+    YAML::Node base_doc = parse(text, base_path);
+    if (!base_doc.IsMap()) base_key.fail("'" + base_path + "' is " + describe(base_doc) + ", not a YAML map");
+    if (localize) {
+      const std::string base_dir = std::filesystem::path(base_path).parent_path().string();
+      localize(base_doc, base_dir.empty() ? "." : base_dir);
+    }
+    chain.emplace_back(base_path, base_doc);
   }
   YAML::Node out;
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
@@ -512,6 +529,11 @@ inline YAML::Node loadComposed(const std::string& path, Origins* origins = nullp
     out = it == chain.rbegin() ? doc : merge(out, doc);
   }
   return out;
+}
+
+// The file at `path` as one document composed over its bases (composeOverBases).
+inline YAML::Node loadComposed(const std::string& path, Origins* origins = nullptr) {
+  return composeOverBases(parse(readFile(path), path), path, origins);
 }
 
 }  // namespace pb::config
