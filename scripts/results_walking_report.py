@@ -17,6 +17,8 @@ SECTION = "## Walking (paper 4.3)"
 SETTINGS = {
     "fixed": "`wblc_fixed`",
     "adaptive": "`wblc_adaptive`, the paper's law and estimate (eqs. 15-17 with the velocity difference, planned contacts)",
+    "fixed_measured_dcm": "`fixed` with the CoM reference restarted from the measured DCM at every touchdown (`walking.com_restart: measured_dcm`, the authors' replanning; the others keep `reference`)",
+    "adaptive_measured_dcm": "`adaptive` with `walking.com_restart: measured_dcm`",
     "adaptive_eq15": "`adaptive` with eq. (15) as printed (`estimate_acceleration: paper`)",
     "adaptive_dynamics": "`adaptive` with the estimate from the dynamics (`estimate_contacts: dynamics`)",
     "invariant": "`adaptive` with `law: invariant`",
