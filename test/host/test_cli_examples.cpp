@@ -23,8 +23,16 @@ namespace {
 const std::string kSrc = PB_SOURCE_DIR;
 const std::string kExe = PB_PUSHBENCH;
 const pbtest::Scratch kScratch(fs::temp_directory_path(), "pb_cli_examples_");
+// The commands whose --help examples run here (a few seconds each).
 const std::vector<std::string> kCommands = {"run",       "compare", "sweep",  "list", "model inspect",
                                             "threshold", "view",    "export", "bound"};
+// Every command, for the options docs/cli.md must name: campaign and tune examples run minutes-long
+// studies, so their examples are run by their own tests (test_campaign, test_tune), not here.
+const std::vector<std::string> kEveryCommand = [] {
+  std::vector<std::string> all = kCommands;
+  all.insert(all.end(), {"campaign", "tune"});
+  return all;
+}();
 
 struct Proc {
   int status;
@@ -241,7 +249,7 @@ TEST(CliExamples, BoundBadInputIsOneLineAndExitTwo) {
 
 TEST(CliExamples, EveryOptionInHelpIsInTheDocs) {
   const std::string doc = slurp(kSrc + "/docs/cli.md");
-  for (const auto& c : kCommands) {
+  for (const auto& c : kEveryCommand) {
     // The command's section: from "## `<command>`" to the next "## ".
     const std::string title = "## `" + c + "`";
     const std::size_t at = doc.find(title);
