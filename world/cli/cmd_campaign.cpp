@@ -125,7 +125,7 @@ void registerCampaign(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1L, 10000000L));
   cmd->add_option("--task", a->task, "run one Slurm array task of --manifest (what task.sh calls)")->group("");
   cmd->add_option("--manifest", a->manifest, "the Slurm manifest (with --task)")->group("");
-  cmd->add_flag("--keep-log", a->keep_log, "with --task: keep log.csv")->group("");
+  cmd->add_flag("--keep-log", a->keep_log, "with --task: keep each run's log (keep: log)")->group("");
   cmd->footer(
       "Runs every sample of the campaign with every controller; a run is named by a hash of its\n"
       "effective scenario and controller configuration, so running the command again resumes\n"

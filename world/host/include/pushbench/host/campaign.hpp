@@ -67,7 +67,7 @@ struct CampaignSpec {
   std::vector<std::string> repetition_keys;  // integer keys set to repetition index + their base (e.g. sensors.seed)
   std::string magnitude_key;  // axis plotted as "magnitude" (default: the first push axis, else the first axis)
   double timeout = 600;       // [s] wall time per run, then it is killed and recorded as "timeout"
-  bool keep_log = false;      // keep: log keeps log.csv; summary (default) deletes it
+  bool keep_log = false;      // keep: log keeps each run's log; summary (default) runs with log.format: none and removes any log
   CampaignExecutor executor;
   std::string out_dir;        // default runs/campaign-<file stem>
 };

@@ -20,7 +20,8 @@ namespace pb::host {
 
 // The log is refused before the run when its estimate exceeds this, unless forced.
 constexpr double kMaxLogBytes = 2.0 * 1024 * 1024 * 1024;
-// Bytes per log cell in the estimate: a %.17g number and its separator.
+// Bytes per log cell in the estimate: a %.17g number and its separator, as log.csv stores it
+// (log.h5 stores 8, so the estimate bounds either format).
 constexpr double kLogBytesPerCell = 24.0;
 
 struct RunOptions {
@@ -50,10 +51,11 @@ struct AllocationCounter {
 };
 void setStepAllocationCounter(AllocationCounter counter);
 
-// Estimated log.csv size [bytes] of a run: ticks x columns x kLogBytesPerCell.
+// Estimated log size [bytes] of a run, an upper bound for both formats: ticks x columns x kLogBytesPerCell.
 double estimatedLogBytes(long ticks, std::size_t columns);
 
-// Runs the scenario (in a fresh output folder, see prepareOutputFolder) and writes log.csv, summary.json, scenario.yaml and
+// Runs the scenario (in a fresh output folder, see prepareOutputFolder) and writes the log (log.h5, or log.csv;
+// none under `log.format: none`), timing.h5, summary.json, scenario.yaml and
 // controller.yaml into the output folder. A controller failure (create or
 // reset error, PB_ERROR, non-finite torque) is a result ("failed"), not an
 // exception. Throws ScenarioError / PluginError / WorldError / HostError for
