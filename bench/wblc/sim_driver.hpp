@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/scenario/scenario.hpp"
 #include "pushbench/wblc/plugin_glue.hpp"
 #include "pushbench/world/world.hpp"
 

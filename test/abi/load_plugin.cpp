@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "pushbench/host/plugin.hpp"
+#include "pushbench/host/run/plugin.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

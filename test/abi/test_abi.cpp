@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "pushbench/host/plugin.hpp"
+#include "pushbench/host/run/plugin.hpp"
 
 extern std::atomic<long> g_pb_test_allocations;  // alloc_count.cpp
 

@@ -1,11 +1,11 @@
 // The tests' names for the process-wide allocation counter
-// (pushbench/host/alloc_counter.hpp, linked in as pb_test_alloc_counter).
+// (pushbench/host/util/alloc_counter.hpp, linked in as pb_test_alloc_counter).
 #pragma once
 #include <gtest/gtest.h>
 
 #include <cstddef>
 
-#include "pushbench/host/alloc_counter.hpp"
+#include "pushbench/host/util/alloc_counter.hpp"
 
 // GTEST_SKIP ends only the function it is written in: pbtest::startCountingAllocations()
 // marks the test skipped, and the test goes on with a count that stays 0. A test that

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pushbench/host/log_reader.hpp"
+#include "pushbench/host/record/log_reader.hpp"
 
 namespace pbtest {
 

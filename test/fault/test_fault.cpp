@@ -19,13 +19,13 @@
 #include <sstream>
 #include <thread>
 
-#include "pushbench/host/log_reader.hpp"
-#include "pushbench/host/compare.hpp"
-#include "pushbench/host/run_folder.hpp"
-#include "pushbench/host/run_record.hpp"
-#include "pushbench/host/runner.hpp"
-#include "pushbench/host/sanitizers.hpp"
-#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/record/log_reader.hpp"
+#include "pushbench/host/batch/compare.hpp"
+#include "pushbench/host/record/run_folder.hpp"
+#include "pushbench/host/record/run_record.hpp"
+#include "pushbench/host/run/runner.hpp"
+#include "pushbench/host/util/sanitizers.hpp"
+#include "pushbench/host/scenario/scenario.hpp"
 #include "pushbench/world/input_file.hpp"
 #include "pushbench/world/world.hpp"
 #include "scratch.hpp"

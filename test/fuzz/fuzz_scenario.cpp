@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -15,11 +15,11 @@
 #include <sstream>
 #include <thread>
 
-#include "pushbench/host/campaign.hpp"
-#include "pushbench/host/campaign_report.hpp"
-#include "pushbench/host/compare.hpp"
-#include "pushbench/host/reports.hpp"
-#include "pushbench/host/campaign_stats.hpp"
+#include "pushbench/host/batch/campaign.hpp"
+#include "pushbench/host/report/campaign_report.hpp"
+#include "pushbench/host/batch/compare.hpp"
+#include "pushbench/host/report/reports.hpp"
+#include "pushbench/host/batch/campaign_stats.hpp"
 #include "campaign_test_util.hpp"
 
 namespace fs = std::filesystem;
@@ -429,10 +429,10 @@ TEST(Campaign, StableHashIsFnv1a) {
   EXPECT_EQ(stableHash("a"), "af63dc4c8601ec8c");
 }
 
-#include "pushbench/host/model_mismatch.hpp"
-#include "pushbench/host/scenario.hpp"
-#include "pushbench/host/sensor_model.hpp"
-#include "pushbench/host/text_file.hpp"
+#include "pushbench/host/run/model_mismatch.hpp"
+#include "pushbench/host/scenario/scenario.hpp"
+#include "pushbench/host/run/sensor_model.hpp"
+#include "pushbench/host/util/text_file.hpp"
 #include "pushbench/world/world.hpp"
 
 TEST(SensorModel, DelayQuantisationAndNoiseLevel) {

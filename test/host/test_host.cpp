@@ -12,11 +12,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "pushbench/host/compare.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/log_reader.hpp"
-#include "pushbench/host/plugin.hpp"
-#include "pushbench/host/runner.hpp"
+#include "pushbench/host/batch/compare.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/record/log_reader.hpp"
+#include "pushbench/host/run/plugin.hpp"
+#include "pushbench/host/run/runner.hpp"
 #include "pushbench/world/world.hpp"
 #include "scratch.hpp"
 

@@ -14,9 +14,9 @@
 #include <sstream>
 
 #include "alloc_counter.hpp"
-#include "pushbench/host/log_reader.hpp"
-#include "pushbench/host/run_log.hpp"
-#include "pushbench/host/runner.hpp"
+#include "pushbench/host/record/log_reader.hpp"
+#include "pushbench/host/record/run_log.hpp"
+#include "pushbench/host/run/runner.hpp"
 #include "scratch.hpp"
 
 namespace fs = std::filesystem;

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "pushbench/host/plot_style.hpp"
-#include "pushbench/host/svg_plot.hpp"
+#include "pushbench/host/report/plot_style.hpp"
+#include "pushbench/host/report/svg_plot.hpp"
 
 namespace {
 

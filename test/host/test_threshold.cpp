@@ -4,7 +4,7 @@
 #include <cmath>
 #include <functional>
 
-#include "pushbench/host/threshold.hpp"
+#include "pushbench/host/batch/threshold.hpp"
 
 using pb::host::ThresholdResult;
 using pb::host::ThresholdSearch;

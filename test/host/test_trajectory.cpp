@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/log_reader.hpp"
-#include "pushbench/host/trajectory.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/record/log_reader.hpp"
+#include "pushbench/host/report/trajectory.hpp"
 
 namespace {
 

@@ -12,9 +12,9 @@
 #include <stdexcept>
 
 #include "campaign_test_util.hpp"
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/run_store.hpp"
-#include "pushbench/host/tune.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/batch/run_store.hpp"
+#include "pushbench/host/tune/tune.hpp"
 
 namespace fs = std::filesystem;
 using namespace pb::host;

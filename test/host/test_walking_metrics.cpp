@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pushbench/host/run_record.hpp"
-#include "pushbench/host/walking_metrics.hpp"
+#include "pushbench/host/record/run_record.hpp"
+#include "pushbench/host/record/walking_metrics.hpp"
 
 using pb::host::WalkingFootSample;
 using pb::host::WalkingMeter;

@@ -13,9 +13,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "pushbench/host/log_reader.hpp"
+#include "pushbench/host/record/log_reader.hpp"
 #include "log_rows.hpp"
-#include "pushbench/host/runner.hpp"
+#include "pushbench/host/run/runner.hpp"
 #include "scratch.hpp"
 
 namespace fs = std::filesystem;

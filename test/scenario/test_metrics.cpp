@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "pushbench/host/metrics.hpp"
+#include "pushbench/host/record/metrics.hpp"
 
 using pb::host::computeMetrics;
 using pb::host::MetricSamples;

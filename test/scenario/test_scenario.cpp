@@ -9,7 +9,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/scenario/scenario.hpp"
 
 using pb::host::parseScenario;
 using pb::host::Scenario;

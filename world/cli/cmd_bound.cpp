@@ -16,10 +16,10 @@
 #include <stdexcept>
 
 #include "commands.hpp"
-#include "pushbench/host/compare.hpp"
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/batch/compare.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/scenario/scenario.hpp"
 
 namespace pb::cli {
 

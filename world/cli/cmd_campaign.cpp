@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "pushbench/host/campaign.hpp"
-#include "pushbench/host/campaign_report.hpp"
-#include "pushbench/host/format.hpp"
+#include "pushbench/host/batch/campaign.hpp"
+#include "pushbench/host/report/campaign_report.hpp"
+#include "pushbench/host/util/format.hpp"
 
 namespace pb::cli {
 

@@ -3,10 +3,10 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "pushbench/host/compare.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/reports.hpp"
-#include "pushbench/host/walking_report.hpp"
+#include "pushbench/host/batch/compare.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/report/reports.hpp"
+#include "pushbench/host/report/walking_report.hpp"
 
 namespace pb::cli {
 

@@ -9,11 +9,11 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "pushbench/host/csv_log.hpp"
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/log_reader.hpp"
-#include "pushbench/host/run_folder.hpp"
+#include "pushbench/host/record/csv_log.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/record/log_reader.hpp"
+#include "pushbench/host/record/run_folder.hpp"
 
 namespace fs = std::filesystem;
 

@@ -14,11 +14,11 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/job_pool.hpp"
-#include "pushbench/host/plugin.hpp"
-#include "pushbench/host/run_guard.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/batch/job_pool.hpp"
+#include "pushbench/host/run/plugin.hpp"
+#include "pushbench/host/run/run_guard.hpp"
 
 namespace fs = std::filesystem;
 

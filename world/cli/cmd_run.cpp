@@ -8,11 +8,11 @@
 
 #include "commands.hpp"
 #include "crash_report.hpp"
-#include "pushbench/host/alloc_counter.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/plugin.hpp"
-#include "pushbench/host/run_log_files.hpp"
-#include "pushbench/host/runner.hpp"
+#include "pushbench/host/util/alloc_counter.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/run/plugin.hpp"
+#include "pushbench/host/record/run_log_files.hpp"
+#include "pushbench/host/run/runner.hpp"
 
 namespace pb::cli {
 

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "pushbench/host/compare.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/reports.hpp"
+#include "pushbench/host/batch/compare.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/report/reports.hpp"
 
 namespace pb::cli {
 

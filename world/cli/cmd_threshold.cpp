@@ -1,5 +1,5 @@
 // `pushbench threshold` (docs/cli.md): the largest disturbance amplitude each
-// controller survives, by bisection (pushbench/host/threshold.hpp), every run a
+// controller survives, by bisection (pushbench/host/batch/threshold.hpp), every run a
 // child process like compare/sweep.
 #include "commands.hpp"
 
@@ -10,15 +10,15 @@
 #include <fstream>
 #include <memory>
 
-#include "pushbench/host/compare.hpp"
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/plugin.hpp"
-#include "pushbench/host/reports.hpp"
-#include "pushbench/host/run_folder.hpp"
-#include "pushbench/host/scenario.hpp"
-#include "pushbench/host/threshold.hpp"
-#include "pushbench/host/walking_report.hpp"
+#include "pushbench/host/batch/compare.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/run/plugin.hpp"
+#include "pushbench/host/report/reports.hpp"
+#include "pushbench/host/record/run_folder.hpp"
+#include "pushbench/host/scenario/scenario.hpp"
+#include "pushbench/host/batch/threshold.hpp"
+#include "pushbench/host/report/walking_report.hpp"
 
 namespace fs = std::filesystem;
 

@@ -7,9 +7,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "pushbench/host/campaign_stats.hpp"
-#include "pushbench/host/format.hpp"
-#include "pushbench/host/tune.hpp"
+#include "pushbench/host/batch/campaign_stats.hpp"
+#include "pushbench/host/util/format.hpp"
+#include "pushbench/host/tune/tune.hpp"
 
 namespace pb::cli {
 

@@ -23,12 +23,12 @@
 #include <httplib.h>
 #endif
 
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/run_folder.hpp"
-#include "pushbench/host/log_reader.hpp"
-#include "pushbench/host/plot_style.hpp"
-#include "pushbench/host/text_file.hpp"
-#include "pushbench/host/trajectory.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/record/run_folder.hpp"
+#include "pushbench/host/record/log_reader.hpp"
+#include "pushbench/host/report/plot_style.hpp"
+#include "pushbench/host/util/text_file.hpp"
+#include "pushbench/host/report/trajectory.hpp"
 
 namespace fs = std::filesystem;
 using pb::host::HostError;

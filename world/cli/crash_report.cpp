@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <cstring>
 
-#include "pushbench/host/run_guard.hpp"
-#include "pushbench/host/run_log.hpp"
-#include "pushbench/host/runner.hpp"
+#include "pushbench/host/run/run_guard.hpp"
+#include "pushbench/host/record/run_log.hpp"
+#include "pushbench/host/run/runner.hpp"
 
 namespace pb::cli {
 

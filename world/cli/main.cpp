@@ -8,8 +8,8 @@
 
 #include "commands.hpp"
 #include "pushbench/controller_abi.h"
-#include "pushbench/host/errors.hpp"
-#include "pushbench/host/job_pool.hpp"
+#include "pushbench/host/util/errors.hpp"
+#include "pushbench/host/batch/job_pool.hpp"
 
 #ifndef PUSHBENCH_VERSION
 #define PUSHBENCH_VERSION "0.0.0"

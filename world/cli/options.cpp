@@ -1,6 +1,6 @@
 // Options several commands share.
 #include "commands.hpp"
-#include "pushbench/host/compare.hpp"
+#include "pushbench/host/batch/compare.hpp"
 
 namespace pb::cli {
 

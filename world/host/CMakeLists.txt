@@ -5,40 +5,40 @@ find_package(nlohmann_json 3 REQUIRED)
 # The run log's default format (Debian libhdf5-dev; the C library only).
 find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(pb_host_core STATIC
-  src/plugin.cpp
-  src/scenario.cpp
-  src/scenario_limits.cpp
-  src/scenario_contacts.cpp
-  src/scenario_controller.cpp
-  src/scenario_disturbances.cpp
-  src/scenario_harness.cpp
-  src/scenario_initial.cpp
-  src/scenario_metrics.cpp
-  src/scenario_physics.cpp
-  src/scenario_termination.cpp
-  src/metrics.cpp
-  src/walking_metrics.cpp
-  src/format.cpp
-  src/csv_log.cpp
-  src/hdf5_log.cpp
-  src/run_log.cpp
-  src/run_log_files.cpp
-  src/scenario_log.cpp
-  src/run_record.cpp
-  src/run_folder.cpp
-  src/run_store.cpp
-  src/log_table.cpp
-  src/log_reader.cpp
-  src/text_file.cpp
-  src/trajectory.cpp
-  src/svg_plot.cpp
-  src/plot_style.cpp
-  src/threshold.cpp
-  src/campaign_stats.cpp
-  src/sensor_model.cpp
-  src/scenario_sensors.cpp
-  src/scenario_model_mismatch.cpp
-  src/scenario_random_pushes.cpp)
+  src/run/plugin.cpp
+  src/scenario/scenario.cpp
+  src/scenario/scenario_limits.cpp
+  src/scenario/scenario_contacts.cpp
+  src/scenario/scenario_controller.cpp
+  src/scenario/scenario_disturbances.cpp
+  src/scenario/scenario_harness.cpp
+  src/scenario/scenario_initial.cpp
+  src/scenario/scenario_metrics.cpp
+  src/scenario/scenario_physics.cpp
+  src/scenario/scenario_termination.cpp
+  src/record/metrics.cpp
+  src/record/walking_metrics.cpp
+  src/util/format.cpp
+  src/record/csv_log.cpp
+  src/record/hdf5_log.cpp
+  src/record/run_log.cpp
+  src/record/run_log_files.cpp
+  src/scenario/scenario_log.cpp
+  src/record/run_record.cpp
+  src/record/run_folder.cpp
+  src/batch/run_store.cpp
+  src/record/log_table.cpp
+  src/record/log_reader.cpp
+  src/util/text_file.cpp
+  src/report/trajectory.cpp
+  src/report/svg_plot.cpp
+  src/report/plot_style.cpp
+  src/batch/threshold.cpp
+  src/batch/campaign_stats.cpp
+  src/run/sensor_model.cpp
+  src/scenario/scenario_sensors.cpp
+  src/scenario/scenario_model_mismatch.cpp
+  src/scenario/scenario_random_pushes.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # world.hpp for PhysicsSettings/HarnessSettings (header only here)
@@ -50,25 +50,25 @@ target_compile_definitions(pb_host_core PRIVATE
   PUSHBENCH_INSTALL_PLUGIN_DIR="${PUSHBENCH_INSTALL_PLUGIN_DIR}")
 
 add_library(pb_host STATIC
-  src/runner.cpp
-  src/termination.cpp
-  src/job_pool.cpp
-  src/run_guard.cpp
-  src/compare.cpp
-  src/reports.cpp
-  src/walking_report.cpp
-  src/campaign.cpp
-  src/campaign_exec.cpp
-  src/campaign_report.cpp
-  src/tune.cpp
-  src/tune_driver.cpp
-  src/tune_campaign.cpp
-  src/model_mismatch.cpp)
+  src/run/runner.cpp
+  src/run/termination.cpp
+  src/batch/job_pool.cpp
+  src/run/run_guard.cpp
+  src/batch/compare.cpp
+  src/report/reports.cpp
+  src/report/walking_report.cpp
+  src/batch/campaign.cpp
+  src/batch/campaign_exec.cpp
+  src/report/campaign_report.cpp
+  src/tune/tune.cpp
+  src/tune/tune_driver.cpp
+  src/tune/tune_campaign.cpp
+  src/run/model_mismatch.cpp)
 target_link_libraries(pb_host PUBLIC pb_host_core pb_world_sim Threads::Threads PRIVATE PkgConfig::TINYXML NLopt::nlopt)
 
 # The process-wide heap-allocation counter (alloc_counter.hpp): an OBJECT
 # library, so that its malloc definitions land in the executable itself.
-add_library(pb_alloc_counter OBJECT src/alloc_counter.cpp)
+add_library(pb_alloc_counter OBJECT src/util/alloc_counter.cpp)
 target_include_directories(pb_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 if(PUSHBENCH_SANITIZE)
   target_compile_definitions(pb_alloc_counter PRIVATE PB_ALLOC_COUNTER_DISABLED)
