@@ -381,46 +381,70 @@ void Wblc::setContactAccelerationWeight(int i, double w) {
 
 bool Wblc::step(const RobotInput& in, double* tau_out) {
   const auto t0 = std::chrono::steady_clock::now();
+  acceptState(in);
+  const double t = in.time;
+  updateModel(t);
+  solveKinematics(t);
+  setQpInput();
+  const bool ok = solveDynamics();
+  jointCommand(tau_out);
+  out_.com = data_.com;
+  out_.vcom = data_.vcom;
+  out_.tick_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  publish();
+  return ok;
+}
+
+// The tick's steps (wblc.hpp "One tick"), in the order step() runs them; none allocates.
+
+// The measured state becomes (q, v); the previous one (q^P, qd^P).
+void Wblc::acceptState(const RobotInput& in) {
   if (in.q.size() != nq_ || in.v.size() != nv_) throw std::invalid_argument("wblc: step: state has the wrong size");
   if (!in.q.allFinite() || !in.v.allFinite()) throw std::invalid_argument("wblc: step: non-finite state");
   q_prev_ = q_;
   v_prev_ = v_;
   q_ = in.q;
   v_ = in.v;
-  const double t = in.time;
-  out_.time = t;
+  out_.time = in.time;
+}
 
-  // 1. model quantities at (q, v).
+// 1. model quantities at (q, v), the walking references, and each contact's Jacobian and cone.
+void Wblc::updateModel(double t) {
   pm::forwardKinematics(model_, data_, q_, v_);
   pm::centerOfMass(model_, data_);
   pm::crba(model_, data_, q_);
   pm::nonLinearEffects(model_, data_, q_, v_);
   if (walk_) updateWalking(t);
-  for (std::size_t i = 0; i < slots_.size(); ++i) {
-    const ContactSlot& s = slots_[i];
-    const ContactConfig& c = cfg_.contacts[i];
-    const int d = contactDim(s.type);
-    pm::frameJacobian(model_, data_, s.frame_id, J6_);
-    const pm::Vector6d a = pm::frameJdotV(model_, data_, s.frame_id);
-    const Eigen::Isometry3d X = pm::framePlacement(model_, data_, s.frame_id);
-    Jc_.middleRows(s.offset, d) = J6_.topRows(d);
-    Jcdot_v_.segment(s.offset, d) = a.head(d);
-    ContactOutput& co = out_.contacts[i];
-    co.point = X.translation();
-    co.rotation = X.rotation();
-    const double ext = cap_external_[i];
-    co.cap = std::isnan(ext) ? c.f_max * contactCapScale(cfg_, static_cast<int>(i), t) : ext;
-    const double fmin = std::min(c.f_min, co.cap);  // a ramped-down cap wins over f_min
-    const int r = contactRows(s.type);
-    if (s.type == ContactType::Point)
-      pointContactConstraints(c.normal, c.mu, c.pyramid, fmin, co.cap, dyn_.U_c.block(s.rows_offset, s.offset, r, d),
-                              dyn_.u_c.segment(s.rows_offset, r));
-    else
-      surfaceContactConstraints(s.cwc_local, X.rotation(), fmin, co.cap, dyn_.U_c.block(s.rows_offset, s.offset, r, d),
-                                dyn_.u_c.segment(s.rows_offset, r));
-  }
+  for (std::size_t i = 0; i < slots_.size(); ++i) updateContact(i, t);
+}
 
-  // 2.-3. tasks and the kinematic level (3)-(4).
+// Contact i: rows of J_c and Jdot_c v, its application point, its normal-force cap and its cone rows.
+void Wblc::updateContact(std::size_t i, double t) {
+  const ContactSlot& s = slots_[i];
+  const ContactConfig& c = cfg_.contacts[i];
+  const int d = contactDim(s.type);
+  pm::frameJacobian(model_, data_, s.frame_id, J6_);
+  const pm::Vector6d a = pm::frameJdotV(model_, data_, s.frame_id);
+  const Eigen::Isometry3d X = pm::framePlacement(model_, data_, s.frame_id);
+  Jc_.middleRows(s.offset, d) = J6_.topRows(d);
+  Jcdot_v_.segment(s.offset, d) = a.head(d);
+  ContactOutput& co = out_.contacts[i];
+  co.point = X.translation();
+  co.rotation = X.rotation();
+  const double ext = cap_external_[i];
+  co.cap = std::isnan(ext) ? c.f_max * contactCapScale(cfg_, static_cast<int>(i), t) : ext;
+  const double fmin = std::min(c.f_min, co.cap);  // a ramped-down cap wins over f_min
+  const int r = contactRows(s.type);
+  if (s.type == ContactType::Point)
+    pointContactConstraints(c.normal, c.mu, c.pyramid, fmin, co.cap, dyn_.U_c.block(s.rows_offset, s.offset, r, d),
+                            dyn_.u_c.segment(s.rows_offset, r));
+  else
+    surfaceContactConstraints(s.cwc_local, X.rotation(), fmin, co.cap, dyn_.U_c.block(s.rows_offset, s.offset, r, d),
+                              dyn_.u_c.segment(s.rows_offset, r));
+}
+
+// 2.-3. tasks and the kinematic level (3)-(4): q^d, qd^d, qdd^d.
+void Wblc::solveKinematics(double t) {
   evaluateTasks(t);
   if (kin_off_count_ == 0) {
     kin_.solve(Jc_, tasks_, cfg_.pinv_threshold);
@@ -435,9 +459,12 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
   pm::integrateInPlace(model_, out_.q_des, kin_.dq, 1.0);
   out_.qd_des = kin_.qd_des;
   out_.qdd_des = kin_.qdd_des;
+}
 
-  // 4. QP input acceleration: floating rows 0 (or qdd^d), actuated rows with K_p^h, K_d^h.
-  auto e = kin_.dq.tail(nj_);
+// 4. QP input acceleration: floating rows 0 (or qdd^d), actuated rows with K_p^h, K_d^h;
+// the contact force reference when it follows the CoM feed-forward.
+void Wblc::setQpInput() {
+  const auto e = kin_.dq.tail(nj_);
   if (cfg_.floating_base_feedforward)
     out_.qdd_cmd.head<6>() = kin_.qdd_des.head<6>();
   else
@@ -450,8 +477,10 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
     dyn_.f_ref.setZero();
     for (const ContactSlot& s : slots_) dyn_.f_ref.segment<3>(s.offset) = share;
   }
+}
 
-  // 5. dynamic level (5)-(6).
+// 5. dynamic level (5)-(6): contact forces, dqdd, tau_ff; on a failed QP the safe feed-forward.
+bool Wblc::solveDynamics() {
   if (external_on_) b_external_ = data_.b - external_;
   const bool ok = dyn_.solve(data_.M, external_on_ ? b_external_ : data_.b, Jc_, Jcdot_v_, out_.qdd_cmd);
   out_.qp_status = dyn_.status;
@@ -480,8 +509,12 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
     out_.dqdd.setZero();
   }
   out_.qdd_star = out_.qdd_cmd + out_.dqdd;
+  return ok;
+}
 
-  // 6. joint command (2).
+// 6. joint command (2), in the configured form, written to tau_out.
+void Wblc::jointCommand(double* tau_out) {
+  const auto e = kin_.dq.tail(nj_);
   pd_ = kp_.cwiseProduct(e) + kd_.cwiseProduct(kin_.qd_des.tail(nj_) - v_.tail(nj_));
   if (cfg_.pd_form == JointPdForm::MassWeighted) {
     pd_full_.head<6>().setZero();
@@ -491,12 +524,6 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
   }
   out_.tau_cmd = out_.tau_ff + pd_;
   for (int j = 0; j < nj_; ++j) tau_out[j] = out_.tau_cmd[j];
-
-  out_.com = data_.com;
-  out_.vcom = data_.vcom;
-  out_.tick_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  publish();
-  return ok;
 }
 
 void Wblc::publish() {

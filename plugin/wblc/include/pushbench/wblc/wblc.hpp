@@ -190,6 +190,15 @@ class Wblc {
   void buildBuffers();
   void buildTelemetry();
 
+  // The tick's steps, in order (the numbers of "One tick" above).
+  void acceptState(const RobotInput& in);
+  void updateModel(double t);                   // 1.
+  void updateContact(std::size_t i, double t);  // 1., contact i
+  void solveKinematics(double t);               // 2.-3.
+  void setQpInput();                            // 4.
+  bool solveDynamics();                         // 5.
+  void jointCommand(double* tau_out);           // 6.
+
   void evaluateTasks(double t);
   void updateWalking(double t);
   void publish();
