@@ -257,6 +257,114 @@ void parseReference(const Node& r, WblcConfig& cfg) {
   }
 }
 
+void parseModel(const Node& m, WblcConfig& cfg) {
+  m.allowKeys({"urdf"});
+  if (m.has("urdf")) cfg.model_urdf = m.child("urdf").text();
+}
+
+void parseJointPd(const Node& j, WblcConfig& cfg) {
+  j.allowKeys({"form", "kp", "kd"});
+  if (j.has("form")) cfg.pd_form = j.child("form").oneOf({"plain", "mass_weighted"}) == "plain" ? JointPdForm::Plain : JointPdForm::MassWeighted;
+  if (j.has("kp")) cfg.kp = j.child("kp").gains(0, kBig);
+  if (j.has("kd")) cfg.kd = j.child("kd").gains(0, kBig);
+}
+
+void parseQp(const Node& q, WblcConfig& cfg) {
+  q.allowKeys({"solver", "max_iterations", "kp_h", "kd_h", "w_qddot", "w_force", "w_force_x", "w_force_y", "w_force_normal",
+               "w_contact_acc", "torque_limits", "floating_base_feedforward", "force_reference"});
+  if (q.has("solver")) cfg.solver = q.child("solver").oneOf({"goldfarb_idnani", "nlopt_slsqp"});
+  if (q.has("max_iterations")) cfg.max_iterations = static_cast<int>(q.child("max_iterations").number(0, 1e6));
+  if (q.has("kp_h")) cfg.kp_h = q.child("kp_h").gains(-kBig, kBig);
+  if (q.has("kd_h")) cfg.kd_h = q.child("kd_h").gains(-kBig, kBig);
+  if (q.has("w_qddot")) cfg.w_qddot = q.child("w_qddot").number(1e-9, kBig);
+  if (q.has("w_force")) cfg.w_force = q.child("w_force").number(1e-9, kBig);
+  if (q.has("w_force_x")) cfg.w_force_x = q.child("w_force_x").number(1e-9, kBig);
+  if (q.has("w_force_y")) cfg.w_force_y = q.child("w_force_y").number(1e-9, kBig);
+  if (q.has("floating_base_feedforward")) cfg.floating_base_feedforward = q.child("floating_base_feedforward").boolean();
+  if (q.has("force_reference")) cfg.force_reference_com = q.child("force_reference").oneOf({"zero", "com_feedforward"}) == "com_feedforward";
+  if (q.has("w_force_normal")) cfg.w_force_normal = q.child("w_force_normal").number(1e-9, kBig);
+  if (q.has("w_contact_acc")) cfg.w_contact_acc = q.child("w_contact_acc").number(1e-9, kBig);
+  if (q.has("torque_limits")) cfg.torque_limits = q.child("torque_limits").boolean();
+}
+
+void parseIk(const Node& k, WblcConfig& cfg) {
+  k.allowKeys({"pinv_threshold", "task_feedback"});
+  if (k.has("pinv_threshold")) cfg.pinv_threshold = k.child("pinv_threshold").number(0, 1);
+  if (k.has("task_feedback")) cfg.task_feedback = k.child("task_feedback").boolean();
+}
+
+// After `ik:` (task gains need ik.task_feedback).
+void parseTasks(const Node& t, WblcConfig& cfg) {
+  if (!t.n.IsSequence() || t.n.size() == 0) t.fail("expected a non-empty list of tasks");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < t.n.size(); ++i) {
+    cfg.tasks.push_back(parseTask(t.item(i)));
+    if (!names.insert(cfg.tasks.back().name).second) t.item(i).child("name").fail("duplicate task name");
+    // Gains that would silently do nothing are refused.
+    for (const char* g : {"kp", "kd"})
+      if (!cfg.task_feedback && t.item(i).has(g))
+        t.item(i).child(g).fail("task gains act only with ik.task_feedback: true (eq. 4 has no task feedback)");
+  }
+}
+
+void parseContacts(const Node& c, WblcConfig& cfg) {
+  c.allowKeys({"defaults", "list"});
+  ContactConfig defaults;
+  if (c.has("defaults")) defaults = parseContact(c.child("defaults"), defaults, true);
+  if (!c.has("list")) c.fail("missing 'list'");
+  const Node l = c.child("list");
+  if (!l.n.IsSequence() || l.n.size() == 0) l.fail("expected a non-empty list of contacts");
+  std::set<std::string> frames;
+  for (std::size_t i = 0; i < l.n.size(); ++i) {
+    cfg.contacts.push_back(parseContact(l.item(i), defaults, false));
+    if (!frames.insert(cfg.contacts.back().frame).second) l.item(i).child("frame").fail("duplicate contact frame");
+  }
+}
+
+// `walking_map:` names a contact, a frame_pose task per foot and the pelvis task: after the tasks and contacts.
+void parseWalkingMap(const Node& m, WblcConfig& cfg) {
+  m.allowKeys({"contacts", "foot_tasks", "pelvis_task"});
+  for (const char* k : {"contacts", "foot_tasks", "pelvis_task"})
+    if (!m.has(k)) m.fail(std::string("missing '") + k + "'");
+  for (const char* k : {"contacts", "foot_tasks"}) {
+    const Node l = m.child(k);
+    if (!l.n.IsSequence() || l.n.size() != 2) l.fail("expected [left, right]");
+  }
+  for (std::size_t s = 0; s < 2; ++s) {
+    const Node c = m.child("contacts").item(s), t = m.child("foot_tasks").item(s);
+    cfg.walk_contacts[s] = c.text();
+    cfg.walk_foot_tasks[s] = t.text();
+    bool found = false;
+    for (const auto& cc : cfg.contacts) found = found || cc.frame == cfg.walk_contacts[s];
+    if (!found) c.fail("'" + cfg.walk_contacts[s] + "' is not a configured contact");
+    const TaskConfig* tc = nullptr;
+    for (const auto& tt : cfg.tasks)
+      if (tt.name == cfg.walk_foot_tasks[s]) tc = &tt;
+    if (!tc || tc->type != "frame_pose") t.fail("'" + cfg.walk_foot_tasks[s] + "' is not a frame_pose task");
+  }
+  cfg.walk_pelvis_task = m.child("pelvis_task").text();
+  const TaskConfig* pc = nullptr;
+  for (const auto& tt : cfg.tasks)
+    if (tt.name == cfg.walk_pelvis_task) pc = &tt;
+  if (!pc || pc->type != "base_orientation")
+    m.child("pelvis_task").fail("'" + cfg.walk_pelvis_task + "' is not a base_orientation task");
+}
+
+// `walking:` (pb_locomotion reads it) with its `walking_map:`; walking needs a CoM task.
+void parseWalking(const Node& r, const std::string& source, WblcConfig& cfg) {
+  cfg.walking = true;
+  try {
+    cfg.walk = pb::locomotion::parseWalkingConfig(r.child("walking").n, source, false);
+  } catch (const pb::locomotion::WalkingConfigError& e) {
+    throw ConfigError(e.what());
+  }
+  parseWalkingMap(r.child("walking_map"), cfg);
+  bool com = false;
+  for (const auto& tt : cfg.tasks) com = com || tt.type == "com";
+  if (!com) r.child("tasks").fail("walking needs a com task");
+}
+
+// One reader per top-level section, in an order where each finds what it refers to.
 WblcConfig parseDocument(const std::string& yaml_text, const std::string& source, const std::set<std::string>& plugin_keys) {
   WblcConfig cfg;
   cfg.source = source;
@@ -268,114 +376,21 @@ WblcConfig parseDocument(const std::string& yaml_text, const std::string& source
   allowed.insert(plugin_keys.begin(), plugin_keys.end());
   r.v.allowKeys(allowed);
 
-  if (r.has("model")) {
-    const Node m = r.child("model");
-    m.allowKeys({"urdf"});
-    if (m.has("urdf")) cfg.model_urdf = m.child("urdf").text();
-  }
+  if (r.has("model")) parseModel(r.child("model"), cfg);
   cfg.kp.default_value = 100.0;
   cfg.kd.default_value = 20.0;
-  if (r.has("joint_pd")) {
-    const Node j = r.child("joint_pd");
-    j.allowKeys({"form", "kp", "kd"});
-    if (j.has("form")) cfg.pd_form = j.child("form").oneOf({"plain", "mass_weighted"}) == "plain" ? JointPdForm::Plain : JointPdForm::MassWeighted;
-    if (j.has("kp")) cfg.kp = j.child("kp").gains(0, kBig);
-    if (j.has("kd")) cfg.kd = j.child("kd").gains(0, kBig);
-  }
+  if (r.has("joint_pd")) parseJointPd(r.child("joint_pd"), cfg);
   cfg.kp_h.default_value = 150.0;
   cfg.kd_h.default_value = 10.0;
-  if (r.has("qp")) {
-    const Node q = r.child("qp");
-    q.allowKeys({"solver", "max_iterations", "kp_h", "kd_h", "w_qddot", "w_force", "w_force_x", "w_force_y", "w_force_normal",
-                 "w_contact_acc", "torque_limits", "floating_base_feedforward", "force_reference"});
-    if (q.has("solver")) cfg.solver = q.child("solver").oneOf({"goldfarb_idnani", "nlopt_slsqp"});
-    if (q.has("max_iterations")) cfg.max_iterations = static_cast<int>(q.child("max_iterations").number(0, 1e6));
-    if (q.has("kp_h")) cfg.kp_h = q.child("kp_h").gains(-kBig, kBig);
-    if (q.has("kd_h")) cfg.kd_h = q.child("kd_h").gains(-kBig, kBig);
-    if (q.has("w_qddot")) cfg.w_qddot = q.child("w_qddot").number(1e-9, kBig);
-    if (q.has("w_force")) cfg.w_force = q.child("w_force").number(1e-9, kBig);
-    if (q.has("w_force_x")) cfg.w_force_x = q.child("w_force_x").number(1e-9, kBig);
-    if (q.has("w_force_y")) cfg.w_force_y = q.child("w_force_y").number(1e-9, kBig);
-    if (q.has("floating_base_feedforward")) cfg.floating_base_feedforward = q.child("floating_base_feedforward").boolean();
-    if (q.has("force_reference")) cfg.force_reference_com = q.child("force_reference").oneOf({"zero", "com_feedforward"}) == "com_feedforward";
-    if (q.has("w_force_normal")) cfg.w_force_normal = q.child("w_force_normal").number(1e-9, kBig);
-    if (q.has("w_contact_acc")) cfg.w_contact_acc = q.child("w_contact_acc").number(1e-9, kBig);
-    if (q.has("torque_limits")) cfg.torque_limits = q.child("torque_limits").boolean();
-  }
-  if (r.has("ik")) {
-    const Node k = r.child("ik");
-    k.allowKeys({"pinv_threshold", "task_feedback"});
-    if (k.has("pinv_threshold")) cfg.pinv_threshold = k.child("pinv_threshold").number(0, 1);
-    if (k.has("task_feedback")) cfg.task_feedback = k.child("task_feedback").boolean();
-  }
+  if (r.has("qp")) parseQp(r.child("qp"), cfg);
+  if (r.has("ik")) parseIk(r.child("ik"), cfg);
   if (!r.has("tasks")) r.fail("missing 'tasks'");
-  {
-    const Node t = r.child("tasks");
-    if (!t.n.IsSequence() || t.n.size() == 0) t.fail("expected a non-empty list of tasks");
-    std::set<std::string> names;
-    for (std::size_t i = 0; i < t.n.size(); ++i) {
-      cfg.tasks.push_back(parseTask(t.item(i)));
-      if (!names.insert(cfg.tasks.back().name).second) t.item(i).child("name").fail("duplicate task name");
-      // Gains that would silently do nothing are refused.
-      for (const char* g : {"kp", "kd"})
-        if (!cfg.task_feedback && t.item(i).has(g))
-          t.item(i).child(g).fail("task gains act only with ik.task_feedback: true (eq. 4 has no task feedback)");
-    }
-  }
+  parseTasks(r.child("tasks"), cfg);
   if (!r.has("contacts")) r.fail("missing 'contacts'");
-  {
-    const Node c = r.child("contacts");
-    c.allowKeys({"defaults", "list"});
-    ContactConfig defaults;
-    if (c.has("defaults")) defaults = parseContact(c.child("defaults"), defaults, true);
-    if (!c.has("list")) c.fail("missing 'list'");
-    const Node l = c.child("list");
-    if (!l.n.IsSequence() || l.n.size() == 0) l.fail("expected a non-empty list of contacts");
-    std::set<std::string> frames;
-    for (std::size_t i = 0; i < l.n.size(); ++i) {
-      cfg.contacts.push_back(parseContact(l.item(i), defaults, false));
-      if (!frames.insert(cfg.contacts.back().frame).second) l.item(i).child("frame").fail("duplicate contact frame");
-    }
-  }
+  parseContacts(r.child("contacts"), cfg);
   if (r.has("reference")) parseReference(r.child("reference"), cfg);
   if (r.has("walking") != r.has("walking_map")) r.fail("'walking' and 'walking_map' go together");
-  if (r.has("walking")) {
-    cfg.walking = true;
-    try {
-      cfg.walk = pb::locomotion::parseWalkingConfig(r.child("walking").n, source, false);
-    } catch (const pb::locomotion::WalkingConfigError& e) {
-      throw ConfigError(e.what());
-    }
-    const Node m = r.child("walking_map");
-    m.allowKeys({"contacts", "foot_tasks", "pelvis_task"});
-    for (const char* k : {"contacts", "foot_tasks", "pelvis_task"})
-      if (!m.has(k)) m.fail(std::string("missing '") + k + "'");
-    for (const char* k : {"contacts", "foot_tasks"}) {
-      const Node l = m.child(k);
-      if (!l.n.IsSequence() || l.n.size() != 2) l.fail("expected [left, right]");
-    }
-    for (std::size_t s = 0; s < 2; ++s) {
-      const Node c = m.child("contacts").item(s), t = m.child("foot_tasks").item(s);
-      cfg.walk_contacts[s] = c.text();
-      cfg.walk_foot_tasks[s] = t.text();
-      bool found = false;
-      for (const auto& cc : cfg.contacts) found = found || cc.frame == cfg.walk_contacts[s];
-      if (!found) c.fail("'" + cfg.walk_contacts[s] + "' is not a configured contact");
-      const TaskConfig* tc = nullptr;
-      for (const auto& tt : cfg.tasks)
-        if (tt.name == cfg.walk_foot_tasks[s]) tc = &tt;
-      if (!tc || tc->type != "frame_pose") t.fail("'" + cfg.walk_foot_tasks[s] + "' is not a frame_pose task");
-    }
-    cfg.walk_pelvis_task = m.child("pelvis_task").text();
-    const TaskConfig* pc = nullptr;
-    for (const auto& tt : cfg.tasks)
-      if (tt.name == cfg.walk_pelvis_task) pc = &tt;
-    if (!pc || pc->type != "base_orientation")
-      m.child("pelvis_task").fail("'" + cfg.walk_pelvis_task + "' is not a base_orientation task");
-    bool com = false;
-    for (const auto& tt : cfg.tasks) com = com || tt.type == "com";
-    if (!com) r.child("tasks").fail("walking needs a com task");
-  }
+  if (r.has("walking")) parseWalking(r, source, cfg);
   return cfg;
 }
 
