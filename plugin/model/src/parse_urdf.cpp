@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <functional>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -61,10 +60,9 @@ SpatialInertia linkInertia(const urdf::Link& link) {
   return detail::fromBodyInertia(body);
 }
 
-}  // namespace
-
-Model buildModelFromUrdfString(const std::string& xml, const std::string& src) {
-  std::map<std::string, int> joint_order;  // joint name -> document index
+// The shared raw-document check; returns the document order of the joints (name -> index).
+std::map<std::string, int> checkedJointOrder(const std::string& xml, const std::string& src) {
+  std::map<std::string, int> joint_order;
   try {
     const urdf_check::Document doc = urdf_check::checkUrdf(xml);
     for (const urdf_check::Joint& j : doc.joints) joint_order.emplace(j.name, static_cast<int>(joint_order.size()));
@@ -74,7 +72,11 @@ Model buildModelFromUrdfString(const std::string& xml, const std::string& src) {
   } catch (const urdf_check::UrdfDefect& e) {
     fail(src, e.place(), e.problem());
   }
+  return joint_order;
+}
 
+// urdfdom's tree of the document, its message (one line) as the error if it refuses it.
+urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const std::string& src) {
   // urdfdom reports through console_bridge: capture instead of printing. The
   // handler is static because console_bridge keeps a pointer to it as its
   // "previous" handler after the restore; the mutex serialises the global state.
@@ -103,66 +105,83 @@ Model buildModelFromUrdfString(const std::string& xml, const std::string& src) {
       if (c == '\n' || c == '\r') c = ' ';
     fail(src, "urdf", msg);
   }
-  const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
-  if (!root) fail(src, "urdf", "no root link");
+  return urdf_model;
+}
 
-  Model model;
-  std::vector<SpatialInertia> Y;  // per body, about the body origin
+// The bodies, frames and joints of the model from the link tree, depth first, each link's
+// child joints in document order; `Y` receives each body's spatial inertia about its origin.
+class BodyTree {
+ public:
+  BodyTree(const urdf::ModelInterface& urdf, const std::map<std::string, int>& joint_order, const std::string& src,
+           Model& model, std::vector<SpatialInertia>& Y)
+      : urdf_(urdf), joint_order_(joint_order), src_(src), model_(model), Y_(Y) {}
 
-  auto docIndex = [&](const std::string& joint) {
-    auto it = joint_order.find(joint);
-    return it == joint_order.end() ? 0 : it->second;
-  };
+  void build(const urdf::Link& root) {
+    model_.body_names.push_back(root.name);
+    model_.parent.push_back(-1);
+    model_.joint_placement.push_back(Eigen::Isometry3d::Identity());
+    model_.joint_axis.push_back(Eigen::Vector3d::Zero());
+    Y_.emplace_back();
+    visit(root, 0, Eigen::Isometry3d::Identity());
+  }
 
-  std::function<void(const urdf::Link&, int, const Eigen::Isometry3d&)> visit =
-      [&](const urdf::Link& link, int body, const Eigen::Isometry3d& bTl) {
-        Frame fr;
-        fr.name = link.name;
-        fr.body = body;
-        fr.placement = bTl;
-        model.frames.push_back(fr);
-        detail::addInertiaToParent(bTl, linkInertia(link), Y[body]);
+ private:
+  int docIndex(const std::string& joint) const {
+    auto it = joint_order_.find(joint);
+    return it == joint_order_.end() ? 0 : it->second;
+  }
 
-        std::vector<urdf::JointSharedPtr> joints = link.child_joints;
-        std::sort(joints.begin(), joints.end(), [&](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) {
-          return docIndex(a->name) < docIndex(b->name);
-        });
-        for (const urdf::JointSharedPtr& j : joints) {
-          const urdf::LinkConstSharedPtr child = urdf_model->getLink(j->child_link_name);
-          if (!child) fail(src, "joint '" + j->name + "'", "child link '" + j->child_link_name + "' not found");
-          const Eigen::Isometry3d bTj = bTl * toIsometry(j->parent_to_joint_origin_transform);
-          const std::string place = "joint '" + j->name + "'";
-          switch (j->type) {
-            case urdf::Joint::FIXED:
-              visit(*child, body, bTj);
-              break;
-            case urdf::Joint::REVOLUTE:
-            case urdf::Joint::CONTINUOUS: {
-              const Eigen::Vector3d axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z).normalized();
-              const int nb = static_cast<int>(model.body_names.size());
-              model.body_names.push_back(child->name);
-              model.parent.push_back(body);
-              model.joint_placement.push_back(bTj);
-              model.joint_axis.push_back(axis);
-              model.joint_names.push_back(j->name);
-              Y.emplace_back();
-              visit(*child, nb, Eigen::Isometry3d::Identity());
-              break;
-            }
-            default:  // checkUrdf lets only revolute, continuous and fixed joints through
-              fail(src, place, "unsupported joint type");
-          }
-        }
-      };
+  // `link` is part of `body`, at bTl from its origin.
+  void visit(const urdf::Link& link, int body, const Eigen::Isometry3d& bTl) {
+    Frame fr;
+    fr.name = link.name;
+    fr.body = body;
+    fr.placement = bTl;
+    model_.frames.push_back(fr);
+    detail::addInertiaToParent(bTl, linkInertia(link), Y_[body]);
 
-  model.body_names.push_back(root->name);
-  model.parent.push_back(-1);
-  model.joint_placement.push_back(Eigen::Isometry3d::Identity());
-  model.joint_axis.push_back(Eigen::Vector3d::Zero());
-  Y.emplace_back();
-  visit(*root, 0, Eigen::Isometry3d::Identity());
+    std::vector<urdf::JointSharedPtr> joints = link.child_joints;
+    std::sort(joints.begin(), joints.end(), [&](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) {
+      return docIndex(a->name) < docIndex(b->name);
+    });
+    for (const urdf::JointSharedPtr& j : joints) visitJoint(*j, body, bTl);
+  }
 
-  // Limits in joint order (looked up again by name: the body order is DFS).
+  void visitJoint(const urdf::Joint& j, int body, const Eigen::Isometry3d& bTl) {
+    const urdf::LinkConstSharedPtr child = urdf_.getLink(j.child_link_name);
+    if (!child) fail(src_, "joint '" + j.name + "'", "child link '" + j.child_link_name + "' not found");
+    const Eigen::Isometry3d bTj = bTl * toIsometry(j.parent_to_joint_origin_transform);
+    switch (j.type) {
+      case urdf::Joint::FIXED:
+        visit(*child, body, bTj);
+        break;
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS: {
+        const Eigen::Vector3d axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z).normalized();
+        const int nb = static_cast<int>(model_.body_names.size());
+        model_.body_names.push_back(child->name);
+        model_.parent.push_back(body);
+        model_.joint_placement.push_back(bTj);
+        model_.joint_axis.push_back(axis);
+        model_.joint_names.push_back(j.name);
+        Y_.emplace_back();
+        visit(*child, nb, Eigen::Isometry3d::Identity());
+        break;
+      }
+      default:  // checkUrdf lets only revolute, continuous and fixed joints through
+        fail(src_, "joint '" + j.name + "'", "unsupported joint type");
+    }
+  }
+
+  const urdf::ModelInterface& urdf_;
+  const std::map<std::string, int>& joint_order_;
+  const std::string& src_;
+  Model& model_;
+  std::vector<SpatialInertia>& Y_;
+};
+
+// Sizes and limits in joint order (looked up again by name: the body order is DFS).
+void setJointLimits(const urdf::ModelInterface& urdf, Model& model) {
   model.nj = static_cast<int>(model.joint_names.size());
   model.nq = 7 + model.nj;
   model.nv = 6 + model.nj;
@@ -172,15 +191,17 @@ Model buildModelFromUrdfString(const std::string& xml, const std::string& src) {
   model.effort_limit.resize(model.nj);
   const double inf = std::numeric_limits<double>::infinity();
   for (int k = 0; k < model.nj; ++k) {
-    const urdf::JointConstSharedPtr j = urdf_model->getJoint(model.joint_names[k]);
+    const urdf::JointConstSharedPtr j = urdf.getJoint(model.joint_names[k]);
     const bool bounded = j->type == urdf::Joint::REVOLUTE && j->limits;
     model.lower[k] = bounded ? j->limits->lower : -inf;
     model.upper[k] = bounded ? j->limits->upper : inf;
     model.velocity_limit[k] = (j->limits && j->limits->velocity > 0) ? j->limits->velocity : inf;
     model.effort_limit[k] = j->limits ? j->limits->effort : inf;  // > 0 (checkUrdf)
   }
+}
 
-  // Body inertias back to (mass, CoM, inertia about the CoM).
+// Body inertias back to (mass, CoM, inertia about the CoM), and the total mass.
+void setBodyInertias(const std::vector<SpatialInertia>& Y, const std::string& src, Model& model) {
   model.inertias.resize(Y.size());
   model.total_mass = 0;
   for (std::size_t i = 0; i < Y.size(); ++i) {
@@ -193,6 +214,20 @@ Model buildModelFromUrdfString(const std::string& xml, const std::string& src) {
     model.total_mass += in.mass;
   }
   if (!(model.total_mass > 0)) fail(src, "urdf", "total mass is zero");
+}
+
+}  // namespace
+
+Model buildModelFromUrdfString(const std::string& xml, const std::string& src) {
+  const std::map<std::string, int> joint_order = checkedJointOrder(xml, src);
+  const urdf::ModelInterfaceSharedPtr urdf_model = parseWithUrdfdom(xml, src);
+  const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
+  if (!root) fail(src, "urdf", "no root link");
+  Model model;
+  std::vector<SpatialInertia> Y;  // per body, about the body origin
+  BodyTree(*urdf_model, joint_order, src, model, Y).build(*root);
+  setJointLimits(*urdf_model, model);
+  setBodyInertias(Y, src, model);
   return model;
 }
 
