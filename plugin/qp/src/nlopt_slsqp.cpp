@@ -62,6 +62,95 @@ struct OptGuard {
   }
 };
 
+// The problem in y = L'x (see Transformed).
+Transformed transformed(const Problem& p, const Eigen::LLT<Eigen::MatrixXd>& llt) {
+  const int n = p.n();
+  Transformed cb;
+  const auto L = llt.matrixL();
+  cb.c = L.solve(p.c);
+  // No rows, no solve: Eigen's triangular solve takes a reference to element (0, 0)
+  // of an empty right-hand side (undefined behaviour).
+  cb.A_eq = p.b_eq.size() > 0 ? Eigen::MatrixXd(L.solve(p.A_eq.transpose()).transpose()) : Eigen::MatrixXd(0, n);
+  cb.A_in = p.b_in.size() > 0 ? Eigen::MatrixXd(L.solve(p.A_in.transpose()).transpose()) : Eigen::MatrixXd(0, n);
+  cb.b_eq = p.b_eq;
+  cb.b_in = p.b_in;
+  return cb;
+}
+
+// The objective and the constraints of `cb` on `opt`, with their tolerances and the evaluation budget.
+void configure(nlopt_opt opt, Transformed& cb, const NloptSlsqpSolver& s) {
+  const int m_eq = static_cast<int>(cb.b_eq.size());
+  const int m_in = static_cast<int>(cb.b_in.size());
+  nlopt_set_min_objective(opt, objective, &cb);
+  nlopt_set_xtol_rel(opt, s.xtol_rel);
+  nlopt_set_ftol_rel(opt, s.ftol_rel);
+  nlopt_set_maxeval(opt, s.max_iterations > 0 ? s.max_iterations : 20000);
+  if (m_eq > 0) {
+    const std::vector<double> tol(m_eq, s.constraint_tol);
+    nlopt_add_equality_mconstraint(opt, m_eq, equalities, &cb, tol.data());
+  }
+  if (m_in > 0) {
+    const std::vector<double> tol(m_in, s.constraint_tol);
+    nlopt_add_inequality_mconstraint(opt, m_in, inequalities, &cb, tol.data());
+  }
+}
+
+// The largest constraint violation at x, each row scaled by 1 + |b_i|.
+double violation(const Problem& p, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd r_eq = p.A_eq * x - p.b_eq;
+  const Eigen::VectorXd s_in = p.A_in * x - p.b_in;
+  double v = 0.0;
+  for (int i = 0; i < r_eq.size(); ++i) v = std::max(v, std::abs(r_eq[i]) / (1.0 + std::abs(p.b_eq[i])));
+  for (int i = 0; i < s_in.size(); ++i) v = std::max(v, -s_in[i] / (1.0 + std::abs(p.b_in[i])));
+  return v;
+}
+
+// Multipliers: least squares on H x + c = [A_eq; A_act]' [l_eq; l_act], the active set
+// being the inequalities with slack <= active_tol (1 + |b_i|).
+void setMultipliers(const Problem& p, const Eigen::MatrixXd& Hs, const Eigen::VectorXd& x, double active_tol,
+                    Result& result) {
+  const int n = p.n();
+  const int m_eq = static_cast<int>(p.b_eq.size());
+  const int m_in = static_cast<int>(p.b_in.size());
+  const Eigen::VectorXd s_in = p.A_in * x - p.b_in;
+  std::vector<int> act;
+  for (int i = 0; i < m_in; ++i)
+    if (s_in[i] <= active_tol * (1.0 + std::abs(p.b_in[i]))) act.push_back(i);
+  const int na = static_cast<int>(act.size());
+  Eigen::MatrixXd N(n, m_eq + na);
+  if (m_eq > 0) N.leftCols(m_eq) = p.A_eq.transpose();
+  for (int j = 0; j < na; ++j) N.col(m_eq + j) = p.A_in.row(act[j]).transpose();
+  const Eigen::VectorXd g = Hs * x + p.c;
+  if (m_eq + na > 0) {
+    const Eigen::VectorXd lambda = N.completeOrthogonalDecomposition().solve(g);
+    if (lambda.allFinite()) {
+      result.multipliers_eq = lambda.head(m_eq);
+      for (int j = 0; j < na; ++j) {
+        result.active[act[j]] = 1;
+        result.multipliers_in[act[j]] = lambda[m_eq + j];
+      }
+    }
+  }
+}
+
+// NLopt's ending, judged with the feasibility of its point.
+Status statusOf(nlopt_result code, bool feasible) {
+  if (!feasible) return Status::Infeasible;
+  switch (code) {
+    case NLOPT_SUCCESS:
+    case NLOPT_STOPVAL_REACHED:
+    case NLOPT_FTOL_REACHED:
+    case NLOPT_XTOL_REACHED:
+    case NLOPT_ROUNDOFF_LIMITED:  // converged as far as double allows
+      return Status::Optimal;
+    case NLOPT_MAXEVAL_REACHED:
+    case NLOPT_MAXTIME_REACHED:
+      return Status::MaxIterations;
+    default:
+      return Status::NumericalError;
+  }
+}
+
 }  // namespace
 
 void NloptSlsqpSolver::resize(int n, int, int) { Hs_.setZero(n, n); }
@@ -70,9 +159,6 @@ Status NloptSlsqpSolver::solve(const Problem& p, Result& result) {
   detail::sizeResultFor(p, result);
   if (!detail::validProblem(p)) return result.status = Status::InvalidInput;
   const int n = p.n();
-  const int m_eq = static_cast<int>(p.b_eq.size());
-  const int m_in = static_cast<int>(p.b_in.size());
-
   Hs_ = 0.5 * (p.H + p.H.transpose());
   if (n == 0) {
     const bool ok = (p.b_eq.array() == 0.0).all() && (p.b_in.array() <= 0.0).all();
@@ -84,88 +170,23 @@ Status NloptSlsqpSolver::solve(const Problem& p, Result& result) {
                   llt.matrixLLT().diagonal().minCoeff() > std::sqrt(pd_tol * max_diag);
   if (!pd) return result.status = Status::NotConvex;
 
-  Transformed cb;
-  const auto L = llt.matrixL();
-  cb.c = L.solve(p.c);
-  // No rows, no solve: Eigen's triangular solve takes a reference to element (0, 0)
-  // of an empty right-hand side (undefined behaviour).
-  cb.A_eq = m_eq > 0 ? Eigen::MatrixXd(L.solve(p.A_eq.transpose()).transpose()) : Eigen::MatrixXd(0, n);
-  cb.A_in = m_in > 0 ? Eigen::MatrixXd(L.solve(p.A_in.transpose()).transpose()) : Eigen::MatrixXd(0, n);
-  cb.b_eq = p.b_eq;
-  cb.b_in = p.b_in;
+  Transformed cb = transformed(p, llt);
   OptGuard guard{nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n))};
   if (!guard.opt) return result.status = Status::NumericalError;
-  nlopt_opt opt = guard.opt;
-  nlopt_set_min_objective(opt, objective, &cb);
-  nlopt_set_xtol_rel(opt, xtol_rel);
-  nlopt_set_ftol_rel(opt, ftol_rel);
-  nlopt_set_maxeval(opt, max_iterations > 0 ? max_iterations : 20000);
-  if (m_eq > 0) {
-    const std::vector<double> tol(m_eq, constraint_tol);
-    nlopt_add_equality_mconstraint(opt, m_eq, equalities, &cb, tol.data());
-  }
-  if (m_in > 0) {
-    const std::vector<double> tol(m_in, constraint_tol);
-    nlopt_add_inequality_mconstraint(opt, m_in, inequalities, &cb, tol.data());
-  }
-
+  configure(guard.opt, cb, *this);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
   double f = 0.0;
-  const nlopt_result code = nlopt_optimize(opt, y.data(), &f);
+  const nlopt_result code = nlopt_optimize(guard.opt, y.data(), &f);
   last_nlopt_code = static_cast<int>(code);
-  result.iterations = nlopt_get_numevals(opt);
+  result.iterations = nlopt_get_numevals(guard.opt);
   if (!y.allFinite()) return result.status = Status::NumericalError;
   const Eigen::VectorXd x = llt.matrixU().solve(y);  // x = L^-T y
   if (!x.allFinite()) return result.status = Status::NumericalError;
   result.x = x;
   result.objective = 0.5 * x.dot(Hs_ * x) + p.c.dot(x);
-
-  // Feasibility, scaled like the constraint rows.
-  const Eigen::VectorXd r_eq = p.A_eq * x - p.b_eq;
-  const Eigen::VectorXd s_in = p.A_in * x - p.b_in;
-  double violation = 0.0;
-  for (int i = 0; i < m_eq; ++i)
-    violation = std::max(violation, std::abs(r_eq[i]) / (1.0 + std::abs(p.b_eq[i])));
-  for (int i = 0; i < m_in; ++i)
-    violation = std::max(violation, -s_in[i] / (1.0 + std::abs(p.b_in[i])));
-  const bool feasible = violation <= feasibility_tol;
-
-  // Multipliers: least squares on H x + c = [A_eq; A_act]' [l_eq; l_act].
-  std::vector<int> act;
-  for (int i = 0; i < m_in; ++i)
-    if (s_in[i] <= active_tol * (1.0 + std::abs(p.b_in[i]))) act.push_back(i);
-  const int na = static_cast<int>(act.size());
-  Eigen::MatrixXd N(n, m_eq + na);
-  if (m_eq > 0) N.leftCols(m_eq) = p.A_eq.transpose();
-  for (int j = 0; j < na; ++j) N.col(m_eq + j) = p.A_in.row(act[j]).transpose();
-  const Eigen::VectorXd g = Hs_ * x + p.c;
-  if (m_eq + na > 0) {
-    const Eigen::VectorXd lambda = N.completeOrthogonalDecomposition().solve(g);
-    if (lambda.allFinite()) {
-      result.multipliers_eq = lambda.head(m_eq);
-      for (int j = 0; j < na; ++j) {
-        result.active[act[j]] = 1;
-        result.multipliers_in[act[j]] = lambda[m_eq + j];
-      }
-    }
-  }
-
-  switch (code) {
-    case NLOPT_SUCCESS:
-    case NLOPT_STOPVAL_REACHED:
-    case NLOPT_FTOL_REACHED:
-    case NLOPT_XTOL_REACHED:
-    case NLOPT_ROUNDOFF_LIMITED:  // converged as far as double allows
-      result.status = feasible ? Status::Optimal : Status::Infeasible;
-      break;
-    case NLOPT_MAXEVAL_REACHED:
-    case NLOPT_MAXTIME_REACHED:
-      result.status = feasible ? Status::MaxIterations : Status::Infeasible;
-      break;
-    default:
-      result.status = feasible ? Status::NumericalError : Status::Infeasible;
-  }
-  return result.status;
+  const bool feasible = violation(p, x) <= feasibility_tol;
+  setMultipliers(p, Hs_, x, active_tol, result);
+  return result.status = statusOf(code, feasible);
 }
 
 }  // namespace pb::qp
