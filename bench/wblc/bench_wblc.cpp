@@ -40,8 +40,8 @@ const Recording& recording() {
     }
     r.urdf_text = sim.world.urdfText();
     r.urdf_path = sim.world.urdfPath();
-    r.config_text = sim.sc.controller_config_text;
-    r.config_path = sim.sc.controller_config_path;
+    r.config_text = sim.sc.configFor("default").text;
+    r.config_path = sim.sc.configFor("default").path;
     r.joint_names = sim.world.jointNames();
     return r;
   }();

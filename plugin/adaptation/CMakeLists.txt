@@ -14,4 +14,4 @@ pb_add_core_library(pb_adaptation
   src/support_weight.cpp
   src/gain_update.cpp
   src/adapt_gains.cpp)
-target_link_libraries(pb_adaptation PUBLIC pb_model Eigen3::Eigen PRIVATE pushbench_abi yaml-cpp)
+target_link_libraries(pb_adaptation PUBLIC pb_model Eigen3::Eigen pushbench_abi PRIVATE yaml-cpp)  # pushbench_abi: sdk/config_error.hpp in adaptation.hpp

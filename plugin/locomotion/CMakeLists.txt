@@ -12,7 +12,7 @@ pb_add_core_library(pb_locomotion
   src/contact_transition.cpp
   src/walking_generator.cpp
   src/telemetry.cpp)
-target_link_libraries(pb_locomotion PUBLIC Eigen3::Eigen PRIVATE pushbench_abi yaml-cpp)
+target_link_libraries(pb_locomotion PUBLIC Eigen3::Eigen pushbench_abi PRIVATE yaml-cpp)  # pushbench_abi: sdk/config_error.hpp in config.hpp
 
 # The LIP push bound (docs/locomotion.md, "The LIP bound"): a linear program
 # solved with GLPK, in its own library so that the controllers do not link GLPK.

@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   YAML::Node root;
   try {
     root = pb::config::parse(text, source);
-    pb::config::Value(root, "", pb::config::Source(source, {}, false)).requireMap();
+    pb::config::Value(root, "", pb::config::Source::composed(source, {})).requireMap();
   } catch (const pb::config::ConfigError&) {
     return 0;
   }

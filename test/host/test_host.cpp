@@ -420,15 +420,7 @@ TEST(Host, SetKeysAreNamedAsTheSourceOfAControllerError) {
   EXPECT_EQ(r.outcome, "failed");
   EXPECT_EQ(r.reason, pb::host::resolveController("joint_pd") + ": create failed: " + kHang +
                           ": --set controller.kd.lFoo: no joint 'lFoo' in the robot");
-  // A key of the file keeps naming the file, now with the line of the nearest key there is (kd:).
-  const Scenario sc = pb::host::loadScenario(kHang);
-  const pb::host::ControllerConfig& cfg = sc.configFor("joint_pd");
-  bool bad_config = false;
-  EXPECT_EQ(sc.attributeConfigError(cfg, cfg.path + ": kd.lFoo: bad", &bad_config), cfg.path + ":10: kd.lFoo: bad");
-  EXPECT_TRUE(bad_config);
-  // A message that does not name the configuration is left alone and is no configuration error.
-  EXPECT_EQ(sc.attributeConfigError(cfg, "out of memory", &bad_config), "out of memory");
-  EXPECT_FALSE(bad_config);
+  EXPECT_TRUE(r.bad_config);  // the plugin said so (pb_create_info.config_refused)
 }
 
 // The hang scenario configures joint_pd by name: another controller does not receive its gains.

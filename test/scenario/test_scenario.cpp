@@ -34,7 +34,7 @@ TEST(Scenario, DefaultsAndRelativePaths) {
   const Scenario s = parseScenario(kMinimal, "scenarios/x.yaml", "/base/scenarios");
   EXPECT_EQ(s.name, "x");
   EXPECT_EQ(s.robot, "/base/scenarios/robot.urdf");
-  EXPECT_EQ(s.controller_config_path, "");
+  EXPECT_EQ(s.configFor("default").path, "");
   EXPECT_DOUBLE_EQ(s.duration, 5.0);
   EXPECT_DOUBLE_EQ(s.physics.control_period, 1e-3);
   EXPECT_EQ(s.ticks(), 5000);
@@ -141,7 +141,7 @@ TEST(Scenario, SetOverridesAnyKey) {
   EXPECT_DOUBLE_EQ(s.physics.friction, 0.3);
   EXPECT_TRUE(s.harness.enabled);
   EXPECT_DOUBLE_EQ(s.harness.release_time, 2);
-  EXPECT_DOUBLE_EQ(YAML::Load(s.controller_config_text)["com"]["amplitude"].as<double>(), 0.02);
+  EXPECT_DOUBLE_EQ(YAML::Load(s.configFor("default").text)["com"]["amplitude"].as<double>(), 0.02);
   // The override is part of the effective scenario written to the run folder.
   EXPECT_DOUBLE_EQ(YAML::Load(s.effective_yaml)["duration"].as<double>(), 8);
 }
@@ -170,8 +170,8 @@ TEST(Scenario, ControllerMapIsDeepMergedOverTheConfigFile) {
   const Scenario s = parseScenario(
       "robot: r.urdf\ncontroller_config: ctrl.yaml\ncontroller: {com: {amplitude: 0.02}, gains: [3], kd: 4}\n", "x.yaml",
       dir.string(), {"controller.kp=7"});
-  EXPECT_EQ(s.controller_config_path, (dir / "ctrl.yaml").string());
-  const YAML::Node c = YAML::Load(s.controller_config_text);
+  EXPECT_EQ(s.configFor("default").path, (dir / "ctrl.yaml").string());
+  const YAML::Node c = YAML::Load(s.configFor("default").text);
   EXPECT_DOUBLE_EQ(c["kp"].as<double>(), 7);               // --set beats both
   EXPECT_DOUBLE_EQ(c["kd"].as<double>(), 4);               // only in the scenario
   EXPECT_DOUBLE_EQ(c["com"]["amplitude"].as<double>(), 0.02);  // nested override
@@ -257,7 +257,7 @@ TEST(ShippedScenarios, AllParseAndReferExistingFiles) {
     Scenario s;
     ASSERT_NO_THROW(s = pb::host::loadScenario(entry.path().string()));
     EXPECT_TRUE(fs::exists(s.robot));
-    EXPECT_TRUE(s.controller_config_path.empty() || fs::exists(s.controller_config_path));
+    EXPECT_TRUE(s.configFor("default").path.empty() || fs::exists(s.configFor("default").path));
     EXPECT_GT(s.duration, 0.0);
     EXPECT_FALSE(s.contact_frames.empty());
     ++count;

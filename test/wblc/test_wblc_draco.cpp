@@ -231,7 +231,7 @@ TEST(WblcDraco, BadConfigAgainstTheModel) {
     Wblc w(parseConfig(bad_frame, "c.yaml"), m, 1e-3);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "c.yaml: contacts.list[0].frame: 'nowhere' is not a frame of the model");
+    EXPECT_STREQ(e.what(), "c.yaml: contacts.list.0.frame: 'nowhere' is not a frame of the model");
   }
 }
 

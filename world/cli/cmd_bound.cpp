@@ -12,6 +12,7 @@
 #include <pushbench/locomotion/orientation.hpp>
 #include <pushbench/locomotion/walking_support.hpp>
 #include <pushbench/model/model.hpp>
+#include <pushbench/sdk/config.hpp>
 #include <pushbench/wblc/config.hpp>
 #include <stdexcept>
 
@@ -94,7 +95,7 @@ pb::wblc::WblcConfig walkingConfig(const pb::host::Scenario& sc, const std::stri
   for (const char* k : {"ik", "tasks", "contacts", "walking", "walking_map"})
     if (root[k]) part[k] = root[k];
   try {
-    return pb::wblc::parseConfig(YAML::Dump(part), source);
+    return pb::wblc::parseConfig(YAML::Dump(part), pb::config::Source::composed(source, cc.origins));
   } catch (const pb::wblc::ConfigError& e) {
     throw UsageError(e.what());
   }

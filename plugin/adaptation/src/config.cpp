@@ -109,8 +109,12 @@ Config parseSection(const pc::Value& root) {
 
 Config parseConfig(const YAML::Node& node, const std::string& source) {
   // The section arrives inside a document the host composed: its lines are not the file's.
+  return parseConfig(node, pc::Source::composed(source, {}));
+}
+
+Config parseConfig(const YAML::Node& node, const pc::Source& source) {
   try {
-    return parseSection(pc::Value(node, "adaptation", pc::Source(source, {}, false)));
+    return parseSection(pc::Value(node, "adaptation", source));
   } catch (const pc::ConfigError& e) {
     throw AdaptationError(e.what());
   }

@@ -10,10 +10,11 @@
  *   - allocate in create() only; step() writes into the host's buffers;
  *   - copy what is needed from pb_create_info and pb_state, keep no pointer;
  *   - no mutable global state: two controllers of one plugin share nothing;
- *   - reject unknown configuration keys, with one-line errors
- *     "CONFIG_PATH: KEY: PROBLEM", or "joint_hold_c config: KEY: PROBLEM" when the
- *     configuration has no file (the host rewrites either into the file line or
- *     the `--set` the key came from, and exits 2).
+ *   - reject unknown configuration keys, with one-line errors "PLACE: PROBLEM",
+ *     PLACE where the key came from as the host recorded it (config_origins:
+ *     "FILE:LINE: KEY" or "FILE: --set KEY"), else "CONFIG_PATH: KEY" (or
+ *     "joint_hold_c config: KEY" without a file), and say so through
+ *     config_refused (the host then exits 2).
  *
  * Configuration (YAML, top-level scalars only; the host hands over the composed text):
  *   kp: 100    # [N m/rad] >= 0
@@ -55,14 +56,26 @@ static void trim(const char** begin, const char** end) {
   while (*end > *begin && ((*end)[-1] == ' ' || (*end)[-1] == '\t' || (*end)[-1] == '\r')) --*end;
 }
 
+/* Where the configuration key `key` came from: the host's origin of it (minor 2), else "PATH: KEY". */
+static void placeOf(const pb_create_info* info, const char* path, const char* key, char* out, size_t capacity) {
+  uint32_t i;
+  if (PB_HAS_FIELD(info, pb_create_info, config_origins) && info->config_origin_keys && info->config_origins)
+    for (i = 0; i < info->num_config_origins; ++i)
+      if (info->config_origin_keys[i] && info->config_origins[i] && strcmp(info->config_origin_keys[i], key) == 0) {
+        snprintf(out, capacity, "%s", info->config_origins[i]);
+        return;
+      }
+  snprintf(out, capacity, "%s: %s", path, key);
+}
+
 /* One "key: value" line (trimmed, comment removed) into kp / kd. Returns 0 on
  * success, else writes the one-line error. `seen` marks keys already given. */
-static int parseLine(const char* begin, const char* end, int nested, const char* path, double* kp, double* kd,
-                     int seen[2], char* error, uint32_t capacity) {
+static int parseLine(const pb_create_info* info, const char* begin, const char* end, int nested, const char* path,
+                     double* kp, double* kd, int seen[2], char* error, uint32_t capacity) {
   const char* colon = memchr(begin, ':', (size_t)(end - begin));
   const char* key_end = colon ? colon : end;
   const char* value = colon ? colon + 1 : end;
-  char key[64], number[64], *stop;
+  char key[64], number[64], place[512], *stop;
   double v;
   int which;
   if (nested) {
@@ -71,32 +84,33 @@ static int parseLine(const char* begin, const char* end, int nested, const char*
   }
   trim(&begin, &key_end);
   snprintf(key, sizeof key, "%.*s", (int)(key_end - begin), begin);
+  placeOf(info, path, key, place, sizeof place);
   if (strcmp(key, "kp") == 0) {
     which = 0;
   } else if (strcmp(key, "kd") == 0) {
     which = 1;
   } else {
-    formatError(error, capacity, "%s: %s: unknown key (allowed: kd, kp)", path, key);
+    formatError(error, capacity, "%s: unknown key (allowed: kd, kp)", place);
     return -1;
   }
   if (seen[which]++) {
-    formatError(error, capacity, "%s: %s: given twice", path, key);
+    formatError(error, capacity, "%s: given twice", place);
     return -1;
   }
   trim(&value, &end);
   if (value == end || (size_t)(end - value) >= sizeof number) {
-    formatError(error, capacity, "%s: %s: must be a number", path, key);
+    formatError(error, capacity, "%s: must be a number", place);
     return -1;
   }
   snprintf(number, sizeof number, "%.*s", (int)(end - value), value);
   errno = 0;
   v = strtod(number, &stop);
   if (*stop != '\0' || errno != 0 || !isfinite(v)) {
-    formatError(error, capacity, "%s: %s: must be a number", path, key);
+    formatError(error, capacity, "%s: must be a number", place);
     return -1;
   }
   if (v < 0) {
-    formatError(error, capacity, "%s: %s: must be >= 0", path, key);
+    formatError(error, capacity, "%s: must be >= 0", place);
     return -1;
   }
   *(which == 0 ? kp : kd) = v;
@@ -125,7 +139,7 @@ static int parseConfig(const pb_create_info* info, double* kp, double* kd, char*
     nested = b < e && (*b == ' ' || *b == '\t');
     trim(&b, &e);
     if (b != e && !isText(b, e, "{}") && !isText(b, e, "---") &&
-        parseLine(b, e, nested, path, kp, kd, seen, error, capacity) != 0)
+        parseLine(info, b, e, nested, path, kp, kd, seen, error, capacity) != 0)
       return -1;
     text = line_end + 1;
   }
@@ -139,7 +153,10 @@ static pb_controller* holdCreate(const pb_create_info* info, char* error, uint32
     formatError(error, capacity, "joint_hold_c: create: null create info");
     return NULL;
   }
-  if (parseConfig(info, &kp, &kd, error, capacity) != 0) return NULL;
+  if (parseConfig(info, &kp, &kd, error, capacity) != 0) {
+    if (PB_HAS_FIELD(info, pb_create_info, config_refused) && info->config_refused) *info->config_refused = 1;
+    return NULL;
+  }
   c = (pb_controller*)calloc(1, sizeof *c);
   if (!c) {
     formatError(error, capacity, "joint_hold_c: create: out of memory");

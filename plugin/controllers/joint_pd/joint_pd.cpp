@@ -22,8 +22,10 @@
 //   - keep nothing of the create info or the state past the call (copy);
 //   - map the host's joint order (joint_names) onto yours by name;
 //   - reject configuration keys you do not know, and report errors as one line
-//     "FILE: PLACE: PROBLEM" (config path first): <pushbench/sdk/config.hpp>
-//     does both (docs/config.md).
+//     "PLACE: KEY: PROBLEM", PLACE where the key came from (the host hands the
+//     origin of every key over with the text): <pushbench/sdk/config.hpp>
+//     does both (docs/config.md), and the glue tells the host that a
+//     pb::config::ConfigError refused the configuration.
 #include <pushbench/sdk/config.hpp>
 #include <pushbench/sdk/plugin_glue.hpp>
 
@@ -61,8 +63,10 @@ std::vector<double> perJoint(const pc::Value& v, const std::vector<std::string>&
 class JointPd {
  public:
   explicit JointPd(const pb::sdk::CreateContext& ctx) {
-    // The host composed the document (file + overrides) and re-emitted it: its lines are not the file's.
-    const pc::Source src(ctx.config_path.empty() ? std::string("joint_pd config") : ctx.config_path, {}, false);
+    // The host composed the document (file, bases, `controller:`, --set) and re-emitted it: its lines
+    // are not the file's, and the origins it handed over name the place of each key instead.
+    const pc::Source src =
+        pc::Source::composed(ctx.config_path.empty() ? std::string("joint_pd config") : ctx.config_path, ctx.config_origins);
     const YAML::Node doc = pc::parse(ctx.config_text, src.file());
     const pc::Value config(doc, "", src);
     // Reject unknown keys: a misspelt "kd" must not silently become 0.

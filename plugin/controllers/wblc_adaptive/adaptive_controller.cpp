@@ -11,40 +11,38 @@ namespace pb::wblc_adaptive {
 
 namespace pa = pb::adaptation;
 
-SplitConfig splitConfig(const std::string& text, const std::string& path) {
-  const std::string source = path.empty() ? std::string("wblc_adaptive config") : path;
+SplitConfig splitConfig(const std::string& text, const std::string& path, const pb::config::Origins& origins) {
+  SplitConfig out;
+  out.source = pb::config::Source::composed(path.empty() ? std::string("wblc_adaptive config") : path, origins);
   YAML::Node root;
   try {
-    root = pb::config::parse(text, source);
-    pb::config::Value(root, "", pb::config::Source(source, {}, false)).requireMap();
+    root = pb::config::parse(text, out.source.file());
+    pb::config::Value(root, "", out.source).requireMap();
   } catch (const pb::config::ConfigError& e) {
     throw pa::AdaptationError(e.what());
   }
-  SplitConfig out;
-  out.adaptation_source = root["adaptation"] ? source : std::string("defaults");
-  out.adaptation = pa::parseConfig(root["adaptation"], out.adaptation_source);
+  out.adaptation = pa::parseConfig(root["adaptation"], out.source);
   YAML::Node wblc(YAML::NodeType::Map);
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (key != "adaptation") wblc[key] = YAML::Clone(kv.second);
   }
-  out.wblc_source = source;
   out.wblc_text = pb::config::emit(wblc);
   return out;
 }
 
 AdaptiveController::AdaptiveController(const pb::wblc::CreateContext& ctx) {
-  const SplitConfig sc = splitConfig(ctx.config_text, ctx.config_path);
+  const SplitConfig sc = splitConfig(ctx.config_text, ctx.config_path, ctx.config_origins);
   wblc_ = pb::wblc::makeWblc(sc.wblc_text, ctx.config_path, ctx.urdf_text, ctx.urdf_path, pb::wblc::gravityOf(ctx),
-                             ctx.control_period, {"adaptation"});
+                             ctx.control_period, {"adaptation"}, ctx.config_origins);
   const pb::model::Model& m = wblc_->model();
   // The contacts in the order of the QP's forces (TickOutput::contacts), for the support weight.
   std::vector<pa::SupportContact> support;
   for (const auto& c : wblc_->config().contacts)
     support.push_back({c.frame, c.normal, c.type != pb::wblc::ContactType::Point, c.half_length, c.half_width, c.center});
-  am_ = std::make_unique<pa::AdaptationModel>(m, sc.adaptation, ctx.control_period, sc.wblc_source, support);
+  am_ = std::make_unique<pa::AdaptationModel>(m, sc.adaptation, ctx.control_period, sc.source, support);
   if (sc.adaptation.push_lean && wblc_->walking() == nullptr)
-    throw pa::AdaptationError(sc.adaptation_source + ": adaptation.push_lean: needs a walking: section (it leans the walking plan)");
+    throw pa::AdaptationError(sc.source.at("adaptation.push_lean") + ": needs a walking: section (it leans the walking plan)");
   external_.setZero(m.nv);
   ad_ = std::make_unique<pa::AdaptationData>(*am_);
   for (auto& s : snaps_) s = std::make_unique<pa::Snapshot>(m, *am_);

@@ -12,19 +12,20 @@
 #include <chrono>
 #include <memory>
 #include <pushbench/adaptation/adaptation.hpp>
+#include <pushbench/sdk/config.hpp>
 #include <pushbench/wblc/plugin_glue.hpp>
 #include <string>
 
 namespace pb::wblc_adaptive {
 
 // The config text split into the WBLC part and the `adaptation:` part. Throws pb::adaptation::AdaptationError on bad input.
+// `origins`: where each key of `text` came from (CreateContext::config_origins).
 struct SplitConfig {
   std::string wblc_text;
-  std::string wblc_source;  // file named in the WBLC's messages
+  pb::config::Source source{"wblc_adaptive config"};  // names the place of a key in messages (Source::at)
   pb::adaptation::Config adaptation;
-  std::string adaptation_source;  // file the adaptation section came from, or "defaults"
 };
-SplitConfig splitConfig(const std::string& text, const std::string& path);
+SplitConfig splitConfig(const std::string& text, const std::string& path, const pb::config::Origins& origins);
 
 class AdaptiveController {
  public:

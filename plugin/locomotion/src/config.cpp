@@ -99,9 +99,13 @@ WalkingConfig parseSection(const YAML::Node& node, const pc::Source& source) {
 
 }  // namespace
 
-WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source, bool lines) {
+WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source) {
+  return parseWalkingConfig(node, pc::Source(source));
+}
+
+WalkingConfig parseWalkingConfig(const YAML::Node& node, const pc::Source& source) {
   try {
-    return parseSection(node, pc::Source(source, {}, lines));
+    return parseSection(node, source);
   } catch (const pc::ConfigError& e) {
     throw WalkingConfigError(e.what());
   }

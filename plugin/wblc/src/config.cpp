@@ -351,10 +351,10 @@ void parseWalkingMap(const Node& m, WblcConfig& cfg) {
 }
 
 // `walking:` (pb_locomotion reads it) with its `walking_map:`; walking needs a CoM task.
-void parseWalking(const Node& r, const std::string& source, WblcConfig& cfg) {
+void parseWalking(const Node& r, const pc::Source& source, WblcConfig& cfg) {
   cfg.walking = true;
   try {
-    cfg.walk = pb::locomotion::parseWalkingConfig(r.child("walking").n, source, false);
+    cfg.walk = pb::locomotion::parseWalkingConfig(r.child("walking").n, source);
   } catch (const pb::locomotion::WalkingConfigError& e) {
     throw ConfigError(e.what());
   }
@@ -365,12 +365,11 @@ void parseWalking(const Node& r, const std::string& source, WblcConfig& cfg) {
 }
 
 // One reader per top-level section, in an order where each finds what it refers to.
-WblcConfig parseDocument(const std::string& yaml_text, const std::string& source, const std::set<std::string>& plugin_keys) {
+WblcConfig parseDocument(const std::string& yaml_text, const pc::Source& src, const std::set<std::string>& plugin_keys) {
   WblcConfig cfg;
-  cfg.source = source;
-  // The text was composed and re-emitted by the host: its lines are not the file's.
-  const pc::Source src(source, {}, false);
-  const YAML::Node root = pc::parse(yaml_text, source);
+  cfg.source = src.file();
+  cfg.origins = src.origins();
+  const YAML::Node root = pc::parse(yaml_text, src.file());
   const Node r(pc::Value(root, "", src));
   std::set<std::string> allowed = {"model", "joint_pd", "qp", "ik", "tasks", "contacts", "reference", "walking", "walking_map"};
   allowed.insert(plugin_keys.begin(), plugin_keys.end());
@@ -390,13 +389,20 @@ WblcConfig parseDocument(const std::string& yaml_text, const std::string& source
   parseContacts(r.child("contacts"), cfg);
   if (r.has("reference")) parseReference(r.child("reference"), cfg);
   if (r.has("walking") != r.has("walking_map")) r.fail("'walking' and 'walking_map' go together");
-  if (r.has("walking")) parseWalking(r, source, cfg);
+  if (r.has("walking")) parseWalking(r, src, cfg);
   return cfg;
 }
 
 }  // namespace
 
+pc::Source WblcConfig::places() const { return pc::Source::composed(source, origins); }
+
 WblcConfig parseConfig(const std::string& yaml_text, const std::string& source, const std::set<std::string>& plugin_keys) {
+  // The text was composed and re-emitted: its lines are not the file's, and no origins came with it.
+  return parseConfig(yaml_text, pc::Source::composed(source, {}), plugin_keys);
+}
+
+WblcConfig parseConfig(const std::string& yaml_text, const pc::Source& source, const std::set<std::string>& plugin_keys) {
   try {
     return parseDocument(yaml_text, source, plugin_keys);
   } catch (const pc::ConfigError& e) {
@@ -414,6 +420,11 @@ WblcConfig loadConfigFile(const std::string& path) {
 
 Eigen::VectorXd resolveGains(const GainSpec& g, const std::vector<std::string>& joint_names, const std::string& source,
                              const std::string& key) {
+  return resolveGains(g, joint_names, pc::Source::composed(source, {}), key);
+}
+
+Eigen::VectorXd resolveGains(const GainSpec& g, const std::vector<std::string>& joint_names, const pc::Source& source,
+                             const std::string& key) {
   Eigen::VectorXd v = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(joint_names.size()), g.default_value);
   for (const auto& [name, value] : g.per_joint) {
     bool found = false;
@@ -422,7 +433,7 @@ Eigen::VectorXd resolveGains(const GainSpec& g, const std::vector<std::string>& 
         v[static_cast<Eigen::Index>(i)] = value;
         found = true;
       }
-    if (!found) throw ConfigError(source + ": " + key + "." + name + ": not a joint of the model");
+    if (!found) throw ConfigError(source.at(key + "." + name) + ": not a joint of the model");
   }
   return v;
 }

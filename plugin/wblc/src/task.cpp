@@ -2,6 +2,8 @@
 // orientation error and the frame-pose task base.
 #include "pushbench/wblc/task.hpp"
 
+#include <pushbench/sdk/config.hpp>
+
 namespace pb::wblc {
 
 namespace pm = pb::model;
@@ -92,16 +94,16 @@ const TaskKind* findTaskKind(const std::string& name) {
   return nullptr;
 }
 
-std::unique_ptr<Task> makeTask(const TaskConfig& c, const pm::Model& model, const std::string& source, int index) {
-  const std::string key = "tasks[" + std::to_string(index) + "]";
+std::unique_ptr<Task> makeTask(const TaskConfig& c, const pm::Model& model, const pb::config::Source& source, int index) {
+  const std::string key = "tasks." + std::to_string(index);
   const Entry* entry = nullptr;
   for (const Entry& e : entries())
     if (c.type == e.kind.name) entry = &e;
-  if (!entry) throw ConfigError(source + ": " + key + ".type: unknown task type '" + c.type + "'");
+  if (!entry) throw ConfigError(source.at(key + ".type") + ": unknown task type '" + c.type + "'");
   int frame_id = -1;
   if (entry->kind.needs_frame) {
     frame_id = model.frameId(c.frame);
-    if (frame_id < 0) throw ConfigError(source + ": " + key + ".frame: '" + c.frame + "' is not a frame of the model");
+    if (frame_id < 0) throw ConfigError(source.at(key + ".frame") + ": '" + c.frame + "' is not a frame of the model");
   }
   std::unique_ptr<Task> task = entry->make(c, model, frame_id);
   if (auto* p = dynamic_cast<TaskJointPosture*>(task.get())) {
@@ -109,7 +111,7 @@ std::unique_ptr<Task> makeTask(const TaskConfig& c, const pm::Model& model, cons
     p->kd = resolveGains(c.posture_kd, model.joint_names, source, key + ".kd");
     for (const auto& [name, value] : c.posture_target) {
       const int j = model.jointId(name);
-      if (j < 0) throw ConfigError(source + ": " + key + ".target." + name + ": not a joint of the model");
+      if (j < 0) throw ConfigError(source.at(key + ".target." + name) + ": not a joint of the model");
       p->ref_pos[j] = value;
       p->given[static_cast<std::size_t>(j)] = 1;
     }

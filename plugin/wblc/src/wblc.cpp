@@ -1,6 +1,7 @@
 // The fixed-gain WBLC tick (Section 2.1, eqs. 1-6).
 #include "pushbench/wblc/wblc.hpp"
 
+#include <pushbench/sdk/config.hpp>
 #include <pushbench/telemetry_names.h>
 
 #include <algorithm>
@@ -21,9 +22,9 @@ int Telemetry::add(const std::string& name) {
 
 Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
     : cfg_(config), model_(std::move(model)), data_(model_), dt_(control_period) {
-  const std::string& src = cfg_.source;
+  const pb::config::Source src = cfg_.places();
   if (!(control_period > 0.0) || !std::isfinite(control_period))
-    throw ConfigError(src + ": control_period: must be a positive number");
+    throw ConfigError(src.file() + ": control_period: must be a positive number");
   nq_ = model_.nq;
   nv_ = model_.nv;
   nj_ = model_.nj;
@@ -41,7 +42,7 @@ Wblc::Wblc(const WblcConfig& config, pm::Model model, double control_period)
 
 // Joint PD and QP gains in model joint order.
 void Wblc::buildGains() {
-  const std::string& src = cfg_.source;
+  const pb::config::Source src = cfg_.places();
   const auto& jn = model_.joint_names;
   kp_ = resolveGains(cfg_.kp, jn, src, "joint_pd.kp");
   kd_ = resolveGains(cfg_.kd, jn, src, "joint_pd.kd");
@@ -53,13 +54,13 @@ void Wblc::buildGains() {
 
 // Contact slots: frame, type, offsets into the stacked forces and cone rows.
 void Wblc::buildContacts() {
-  const std::string& src = cfg_.source;
+  const pb::config::Source src = cfg_.places();
   for (std::size_t i = 0; i < cfg_.contacts.size(); ++i) {
     const ContactConfig& c = cfg_.contacts[i];
     ContactSlot s;
     s.frame_id = model_.frameId(c.frame);
     if (s.frame_id < 0)
-      throw ConfigError(src + ": contacts.list[" + std::to_string(i) + "].frame: '" + c.frame + "' is not a frame of the model");
+      throw ConfigError(src.at("contacts.list." + std::to_string(i) + ".frame") + ": '" + c.frame + "' is not a frame of the model");
     s.type = c.type;
     s.offset = nc_;
     s.rows_offset = ncr_;
@@ -74,7 +75,7 @@ void Wblc::buildContacts() {
 
 // Tasks in hierarchy order and their per-tick state; returns their dimensions.
 std::vector<int> Wblc::buildTasks() {
-  const std::string& src = cfg_.source;
+  const pb::config::Source src = cfg_.places();
   std::vector<int> dims;
   for (std::size_t k = 0; k < cfg_.tasks.size(); ++k) {
     task_objs_.push_back(makeTask(cfg_.tasks[k], model_, src, static_cast<int>(k)));
@@ -125,7 +126,7 @@ void Wblc::buildWalking() {
 
 // The kinematic WBC and the contact QP (eqs. 3-6): sizes, solver, weights, torque limits.
 void Wblc::buildQp(const std::vector<int>& dims) {
-  const std::string& src = cfg_.source;
+  const pb::config::Source src = cfg_.places();
   const auto& jn = model_.joint_names;
   kin_.resize(nv_, nc_, dims);
   DynamicWbcSizes sz;
@@ -136,7 +137,7 @@ void Wblc::buildQp(const std::vector<int>& dims) {
   try {
     dyn_.configure(sz, cfg_.solver, cfg_.max_iterations);
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(src + ": qp.solver: " + e.what());
+    throw ConfigError(src.at("qp.solver") + ": " + e.what());
   }
   dyn_.w_qdd.setConstant(cfg_.w_qddot);
   dyn_.w_xc.setConstant(cfg_.w_contact_acc);
@@ -150,7 +151,7 @@ void Wblc::buildQp(const std::vector<int>& dims) {
   if (cfg_.torque_limits) {
     for (int j = 0; j < nj_; ++j) {
       const double lim = model_.effort_limit[j];
-      if (!(lim > 0.0)) throw ConfigError(src + ": qp.torque_limits: joint '" + jn[static_cast<std::size_t>(j)] + "' has no positive effort limit in the model");
+      if (!(lim > 0.0)) throw ConfigError(src.at("qp.torque_limits") + ": joint '" + jn[static_cast<std::size_t>(j)] + "' has no positive effort limit in the model");
       dyn_.tau_max[j] = lim;
     }
   }
@@ -551,9 +552,9 @@ void Wblc::publish() {
 
 std::unique_ptr<Wblc> makeWblc(const std::string& config_text, const std::string& config_path, const std::string& urdf_text,
                                const std::string& urdf_path, const Eigen::Vector3d& gravity, double control_period,
-                               const std::set<std::string>& plugin_keys) {
+                               const std::set<std::string>& plugin_keys, const std::map<std::string, std::string>& config_origins) {
   const std::string source = config_path.empty() ? std::string("wblc config") : config_path;
-  WblcConfig cfg = parseConfig(config_text, source, plugin_keys);
+  WblcConfig cfg = parseConfig(config_text, pb::config::Source::composed(source, config_origins), plugin_keys);
   pm::Model model;
   if (!cfg.model_urdf.empty()) {
     std::string path = cfg.model_urdf;

@@ -122,31 +122,39 @@ double disturbanceEnd(const Scenario& sc, const pb::world::World& world) {
 // only the copy), kept twice over to tell afterwards (intact()).
 struct CreateInfo {
   struct Text {
-    std::vector<std::string> joints, frames;
+    std::vector<std::string> joints, frames, origin_keys, origins;
     std::string urdf, urdf_path, config, config_path;
     bool operator==(const Text& o) const {
-      return joints == o.joints && frames == o.frames && urdf == o.urdf && urdf_path == o.urdf_path &&
-             config == o.config && config_path == o.config_path;
+      return joints == o.joints && frames == o.frames && origin_keys == o.origin_keys && origins == o.origins &&
+             urdf == o.urdf && urdf_path == o.urdf_path && config == o.config && config_path == o.config_path;
     }
   };
   Text text, original;
-  std::vector<const char*> joints, frames;
+  std::vector<const char*> joints, frames, origin_keys, origins;
   std::string nominal_urdf;  // with model_mismatch: the scenario's URDF, not the world's
   pb_robot_description robot{}, robot_original{};
   pb_create_info info{}, info_original{};
-  std::vector<const char*> joints_original, frames_original;
+  std::vector<const char*> joints_original, frames_original, origin_keys_original, origins_original;
+  int32_t config_refused = 0;  // the plugin's answer (pb_create_info.config_refused)
   bool intact() const {
     return text == original && joints == joints_original && frames == frames_original &&
+           origin_keys == origin_keys_original && origins == origins_original &&
            std::memcmp(&robot, &robot_original, sizeof robot) == 0 && std::memcmp(&info, &info_original, sizeof info) == 0;
   }
 };
 
 void fillCreateInfo(const Scenario& sc, const ControllerConfig& config, const pb::world::World& world, CreateInfo& c) {
-  c.text = {world.jointNames(), sc.contact_frames, c.nominal_urdf.empty() ? world.urdfText() : c.nominal_urdf,
+  c.text = {world.jointNames(), sc.contact_frames, {}, {}, c.nominal_urdf.empty() ? world.urdfText() : c.nominal_urdf,
             sc.robot, config.text, config.path};
+  for (const auto& [key, origin] : config.origins) {
+    c.text.origin_keys.push_back(key);
+    c.text.origins.push_back(origin);
+  }
   c.original = c.text;
   for (const auto& j : c.text.joints) c.joints.push_back(j.c_str());
   for (const auto& f : c.text.frames) c.frames.push_back(f.c_str());
+  for (const auto& k : c.text.origin_keys) c.origin_keys.push_back(k.c_str());
+  for (const auto& o : c.text.origins) c.origins.push_back(o.c_str());
   c.robot.struct_size = sizeof(c.robot);
   const std::string& urdf = c.text.urdf;
   c.robot.urdf_text = urdf.c_str();
@@ -165,11 +173,17 @@ void fillCreateInfo(const Scenario& sc, const ControllerConfig& config, const pb
   c.info.config_path = c.text.config_path.c_str();
   c.info.host_abi_major = PB_ABI_MAJOR;
   c.info.host_abi_minor = PB_ABI_MINOR;
+  c.info.num_config_origins = static_cast<uint32_t>(c.origins.size());
+  c.info.config_origin_keys = c.origin_keys.data();
+  c.info.config_origins = c.origins.data();
+  c.info.config_refused = &c.config_refused;
   // memcpy, padding included: intact() compares the bytes.
   std::memcpy(&c.robot_original, &c.robot, sizeof c.robot);
   std::memcpy(&c.info_original, &c.info, sizeof c.info);
   c.joints_original = c.joints;
   c.frames_original = c.frames;
+  c.origin_keys_original = c.origin_keys;
+  c.origins_original = c.origins;
 }
 
 // Indices of three telemetry channels, or -1 if any is missing.
@@ -770,7 +784,8 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     } catch (const InputWritten&) {
       reason = "controller create wrote into its input (const pb_create_info)";
     } catch (const PluginError& e) {
-      reason = sc.attributeConfigError(config, e.what(), &r.bad_config);
+      reason = e.what();  // the plugin names the origin of a bad key itself (pb_create_info.config_origins)
+      r.bad_config = create.config_refused != 0;
     } catch (...) {
       reason = thrownBy("controller create");
     }

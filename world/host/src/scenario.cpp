@@ -58,46 +58,6 @@ const ControllerConfig& Scenario::configFor(const std::string& controller_name) 
 
 namespace {
 
-// "KEY: problem" -> the origin of KEY (or of the nearest map above it) with
-// the rest of KEY, then ": problem"; "" if no part of KEY has an origin.
-std::string attributed(const std::map<std::string, std::string>& origins, const std::string& rest) {
-  const std::size_t colon = rest.find(": ");
-  const std::string key = rest.substr(0, colon);
-  for (std::string prefix = key;;) {
-    if (auto it = origins.find(prefix); it != origins.end())
-      return it->second + key.substr(prefix.size()) + (colon == std::string::npos ? "" : rest.substr(colon));
-    const std::size_t cut = prefix.find_last_of(".[");
-    if (cut == std::string::npos) return "";
-    prefix.resize(cut);
-  }
-}
-
-}  // namespace
-
-std::string Scenario::attributeConfigError(const ControllerConfig& config, const std::string& message,
-                                           bool* bad_config) const {
-  if (bad_config) *bad_config = false;
-  // Where the plugin's own text starts: after the file it names, or without a file after its
-  // host's "create failed: " and the name it gives its configuration ("joint_pd config: ").
-  std::size_t at = std::string::npos, rest_at = 0;
-  if (!config.path.empty()) {
-    at = message.find(config.path + ": ");
-    rest_at = at + config.path.size() + 2;
-  } else if (const std::size_t cf = message.find("create failed: "); cf != std::string::npos) {
-    const std::size_t name_end = message.find(": ", cf + 15);
-    if (name_end != std::string::npos && message.compare(name_end - 7, 7, " config") == 0) {
-      at = cf + 15;
-      rest_at = name_end + 2;
-    }
-  }
-  if (at == std::string::npos) return message;
-  if (bad_config) *bad_config = true;
-  const std::string place = attributed(config.origins, message.substr(rest_at));
-  return place.empty() ? message : message.substr(0, at) + place;
-}
-
-namespace {
-
 // The node at a dotted key ("disturbances.0.force"), undefined if absent.
 // Only const access: yaml-cpp's non-const operator[] would insert the key.
 YAML::Node nodeAt(const YAML::Node& n, const std::string& key) {
@@ -133,8 +93,6 @@ Scenario parseDocument(YAML::Node& doc, const pb::config::Source& src, const std
   s.duration = root.number("duration", 5.0, aboveUpTo(0.0, 1e6));
 
   s.controller_configs = parseControllerConfigs(root, base_dir);
-  s.controller_config_path = s.controller_configs.at("default").path;
-  s.controller_config_text = s.controller_configs.at("default").text;
   // Physics first: the control period bounds other values.
   s.physics = parsePhysics(root["physics"]);
   if (s.duration < s.physics.control_period)

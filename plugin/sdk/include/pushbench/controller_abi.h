@@ -56,7 +56,7 @@
 #include <stdint.h>
 
 #define PB_ABI_MAJOR 1
-#define PB_ABI_MINOR 1
+#define PB_ABI_MINOR 2
 
 /* The one exported symbol, as a string for dlsym(). */
 #define PB_ENTRY_SYMBOL "pushbench_controller_entry"
@@ -118,6 +118,18 @@ typedef struct pb_create_info {
   /* Since minor 1 (check with PB_HAS_FIELD): the ABI the host was built with. */
   uint32_t host_abi_major;
   uint32_t host_abi_minor;
+  /* Since minor 2 (check with PB_HAS_FIELD): config_text is composed (a file, its bases, the
+   * scenario's `controller:` map, --set), so its lines are not the files'. config_origins[i]
+   * is where the dotted key config_origin_keys[i] (list elements by index: "tasks.0.kp") came
+   * from, as a message names it: "FILE:LINE: KEY" or "FILE: --set KEY" (KEY as written there).
+   * A message about a key names the origin of the key or of the nearest key above it, then
+   * the rest of the key and the problem (pb::config::Source::composed does this). */
+  uint32_t num_config_origins;
+  const char* const* config_origin_keys; /* [num_config_origins] */
+  const char* const* config_origins;     /* [num_config_origins] */
+  /* Host-owned: create() that fails because of its configuration sets *config_refused = 1
+   * (the host then reports bad input, exit 2); NULL if the host does not ask. */
+  int32_t* config_refused;
 } pb_create_info;
 
 /* Measured robot state handed to reset() and step(). No contact forces: the

@@ -29,6 +29,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <pushbench/model/model.hpp>
+#include <pushbench/sdk/config_error.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,13 +37,19 @@
 namespace YAML {
 class Node;
 }
+namespace pb::config {
+class Source;
+}
 
 namespace pb::adaptation {
 
-// Bad configuration or inconsistent input; what() is "FILE: PLACE: PROBLEM".
-class AdaptationError : public std::runtime_error {
+// Bad configuration or inconsistent input; what() is "FILE: PLACE: PROBLEM". A
+// pb::config::ConfigError: raised while a controller is created, it is always about
+// the configuration (a refused configuration to the plugin glue); raised by a step,
+// the step fails.
+class AdaptationError : public pb::config::ConfigError {
  public:
-  using std::runtime_error::runtime_error;
+  using pb::config::ConfigError::ConfigError;
 };
 
 // The `adaptation:` section of a controller config. Defaults are the paper's
@@ -158,6 +165,8 @@ struct Config {
 // Parse `node` (the adaptation map; a null/undefined node gives the defaults).
 // `source` names the file in error messages; unknown keys are errors.
 Config parseConfig(const YAML::Node& node, const std::string& source);
+// The same inside a document read through `source` (e.g. one the host composed, pb::config::Source::composed).
+Config parseConfig(const YAML::Node& node, const pb::config::Source& source);
 
 // A point contact of the controller, as the support weight needs it: the model
 // frame it sits on (contacts on frames of the same body form one foot) and its
@@ -175,6 +184,9 @@ struct SupportContact {
 // Static part: resolved frame, joint masks, coefficients.
 struct AdaptationModel {
   // `contacts` is needed only with config.support_weight (else it may be empty).
+  // `source` names where each key came from in messages (Source::at).
+  AdaptationModel(const model::Model& model, const Config& config, double dt, const pb::config::Source& source,
+                  const std::vector<SupportContact>& contacts = {});
   AdaptationModel(const model::Model& model, const Config& config, double dt, const std::string& source = "adaptation",
                   const std::vector<SupportContact>& contacts = {});
 

@@ -5,18 +5,24 @@
 // throws WalkingConfigError whose what() is one line "FILE: walking.KEY: PROBLEM".
 #pragma once
 
+#include <pushbench/sdk/config_error.hpp>
+
 #include <stdexcept>
 #include <string>
 
 namespace YAML {
 class Node;
 }
+namespace pb::config {
+class Source;
+}
 
 namespace pb::locomotion {
 
-class WalkingConfigError : public std::runtime_error {
+// A refused `walking:` section (a configuration error to the plugin glue).
+class WalkingConfigError : public pb::config::ConfigError {
  public:
-  using std::runtime_error::runtime_error;
+  using pb::config::ConfigError::ConfigError;
 };
 
 // Index of a foot in every per-foot array of this library.
@@ -82,7 +88,9 @@ struct WalkingConfig {
 };
 
 // Parses the `walking:` map (node may be null: defaults). source names the file in errors.
-WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source, bool lines = true);
+WalkingConfig parseWalkingConfig(const YAML::Node& node, const std::string& source);
+// The same inside a document read through `source` (e.g. one the host composed, pb::config::Source::composed).
+WalkingConfig parseWalkingConfig(const YAML::Node& node, const pb::config::Source& source);
 // Parses the `walking:` key of a YAML document (absent: defaults).
 WalkingConfig parseWalkingConfigText(const std::string& yaml_text, const std::string& source);
 

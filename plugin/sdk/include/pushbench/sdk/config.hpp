@@ -11,6 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "pushbench/sdk/config_error.hpp"
 #include "pushbench/sdk/input_file.hpp"
 
 #include <cmath>
@@ -29,12 +30,6 @@
 #include <vector>
 
 namespace pb::config {
-
-// Every problem found while reading a configuration; what() is one line.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Numbers in messages: the shortest text that reads back to the same double
 // (0.6, 1e-09; never 0.59999999999999998).
@@ -81,16 +76,35 @@ inline Range atMost(double hi) { return {-std::numeric_limits<double>::infinity(
 inline Range between(double lo, double hi) { return {lo, hi}; }
 inline Range aboveUpTo(double lo, double hi) { return {lo, hi, true}; }
 
+// Where each key of a composed configuration came from: dotted key (list
+// elements by index, "tasks.0.kp") -> how a message names it, "FILE:LINE: key"
+// or "FILE: --set key" (Source::where of the layer that set it last), with the
+// key as that layer writes it (the scenario's `controller:` map writes
+// "controller.key").
+using Origins = std::map<std::string, std::string>;
+
 // Which document is read: the name used in messages, the dotted keys that
 // --set replaced (a value at or under one of them is reported as "--set KEY"),
-// and whether YAML line numbers mean anything (not for a composed document
-// that was re-emitted).
+// and where its lines come from: the document's own (a file read as it is), or,
+// for a document the host composed and re-emitted (its lines are not the
+// files'), the Origins the host handed over with it (Source::composed).
 class Source {
  public:
-  explicit Source(std::string file, std::set<std::string> overridden = {}, bool lines = true)
-      : file_(std::move(file)), overridden_(std::move(overridden)), lines_(lines) {}
+  explicit Source(std::string file, std::set<std::string> overridden = {})
+      : file_(std::move(file)), overridden_(std::move(overridden)) {}
+
+  // A composed document: a message about a key names the origin of the key, or of the
+  // nearest map above it, with the rest of the key; without one (no Origins were given,
+  // or the key is the top level), "FILE: key".
+  static Source composed(std::string file, Origins origins) {
+    Source s(std::move(file));
+    s.composed_ = true;
+    s.origins_ = std::move(origins);
+    return s;
+  }
 
   const std::string& file() const { return file_; }
+  const Origins& origins() const { return origins_; }
 
   bool fromOverride(const std::string& path) const {
     for (const auto& o : overridden_)
@@ -110,22 +124,38 @@ class Source {
 
   std::string where(const YAML::Node& node, const std::string& path) const {
     const std::string key = path.empty() ? std::string("(top level)") : path;
+    if (composed_) return origin(path);
     if (fromOverride(path)) return file_ + ": --set " + key;
     if (const std::string set = createdBy(node, path); !set.empty()) return file_ + ": --set " + set;
-    if (lines_ && node.IsDefined() && !node.Mark().is_null())
-      return file_ + ":" + std::to_string(node.Mark().line + 1) + ": " + key;
+    if (node.IsDefined() && !node.Mark().is_null()) return file_ + ":" + std::to_string(node.Mark().line + 1) + ": " + key;
     return file_ + ": " + key;
   }
+  // The place of a dotted key checked after reading (a name the model lacks, ...).
+  std::string at(const std::string& path) const { return where(YAML::Node(YAML::NodeType::Undefined), path); }
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& problem) const {
     throw ConfigError(where(node, path) + ": " + problem);
   }
+  [[noreturn]] void failAt(const std::string& path, const std::string& problem) const {
+    throw ConfigError(at(path) + ": " + problem);
+  }
   [[noreturn]] void failFile(const std::string& problem) const { throw ConfigError(file_ + ": " + problem); }
 
  private:
+  // The origin of `path` or of the nearest key above it that has one, with the rest of `path`.
+  std::string origin(const std::string& path) const {
+    for (std::string prefix = path; !prefix.empty();) {
+      if (auto it = origins_.find(prefix); it != origins_.end()) return it->second + path.substr(prefix.size());
+      const std::size_t cut = prefix.find_last_of('.');
+      prefix.resize(cut == std::string::npos ? 0 : cut);
+    }
+    return file_ + ": " + (path.empty() ? std::string("(top level)") : path);
+  }
+
   std::string file_;
   std::set<std::string> overridden_;
-  bool lines_;
+  bool composed_ = false;
+  Origins origins_;
 };
 
 // A YAML node with its dotted key path and its Source: every read names its key.
@@ -443,11 +473,6 @@ inline std::string readFile(const std::string& path) {
   if (!pb::sdk::readInputFile(path, text, problem)) throw ConfigError(path + ": cannot read the file: " + problem);
   return text;
 }
-
-// Where each key of a composed configuration came from: dotted key -> the
-// place a message about it names, "FILE:LINE: key" or "FILE: --set key"
-// (Source::where), with the key as its reader would write it.
-using Origins = std::map<std::string, std::string>;
 
 // Records the place of every key and list element of `node` (the document at
 // `path` of `src`) under `prefix` + its dotted path; what a later layer

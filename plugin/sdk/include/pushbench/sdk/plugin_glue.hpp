@@ -4,8 +4,10 @@
 // one PB_DEFINE_PLUGIN line:
 //   - create() inputs arrive as C++ values (CreateContext), copied: nothing of
 //     pb_create_info is kept after create returns;
-//   - every exception is caught: create -> NULL + the message; reset/step ->
-//     PB_ERROR + last_error();
+//   - every exception is caught: create -> NULL + the message (a
+//     pb::config::ConfigError also sets pb_create_info.config_refused: the host
+//     reports a refused configuration as bad input); reset/step -> PB_ERROR +
+//     last_error();
 //   - state and command sizes are checked against the robot's joint count;
 //   - the telemetry name array is owned here, the values point into the class.
 //
@@ -23,12 +25,14 @@
 #include <array>
 #include <cstring>
 #include <exception>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "pushbench/controller_abi.h"
+#include "pushbench/sdk/config_error.hpp"
 
 namespace pb::sdk {
 
@@ -40,6 +44,9 @@ struct CreateContext {
   std::array<double, 3> gravity = {0, 0, -9.81};  // [m/s^2] world frame
   double control_period = 1e-3;                   // [s]
   std::string config_text, config_path;           // composed by the host; path for messages and relative paths
+  // Where each dotted key of config_text came from (pb_create_info.config_origins; empty from a
+  // host before minor 2): hand it to pb::config::Source::composed so messages name that place.
+  std::map<std::string, std::string> config_origins;
 };
 
 // pb_create_info -> CreateContext. Throws std::invalid_argument on a null pointer.
@@ -55,6 +62,10 @@ inline CreateContext createContext(const pb_create_info* info) {
   ctx.control_period = info->control_period;
   if (info->config_text) ctx.config_text.assign(info->config_text, info->config_length);
   if (info->config_path) ctx.config_path = info->config_path;
+  if (PB_HAS_FIELD(info, pb_create_info, config_origins) && info->config_origin_keys && info->config_origins)
+    for (uint32_t i = 0; i < info->num_config_origins; ++i)
+      if (info->config_origin_keys[i] && info->config_origins[i])
+        ctx.config_origins[info->config_origin_keys[i]] = info->config_origins[i];
   return ctx;
 }
 
@@ -94,6 +105,9 @@ struct PluginGlue {
       inst->nj = static_cast<uint32_t>(ctx.joint_names.size());
       for (const auto& n : inst->ctrl->telemetryNames()) inst->tel_names.push_back(n.c_str());
       return reinterpret_cast<pb_controller*>(inst.release());
+    } catch (const pb::config::ConfigError& e) {
+      glue_detail::copyError(e.what(), error, error_capacity);
+      if (info && PB_HAS_FIELD(info, pb_create_info, config_refused) && info->config_refused) *info->config_refused = 1;
     } catch (const std::exception& e) {
       glue_detail::copyError(e.what(), error, error_capacity);
     } catch (...) {

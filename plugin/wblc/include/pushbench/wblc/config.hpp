@@ -2,7 +2,9 @@
 // documents every key), parsed and validated once in create().
 //
 // Every key is checked: an unknown key, a wrong type or an out-of-range value
-// throws ConfigError with a one-line message "FILE: key.path: problem".
+// throws ConfigError with a one-line message "PLACE: key.path: problem", PLACE
+// where the key came from (pb::config::Source::composed: the file line, base,
+// scenario line or --set the host recorded), or the file when it recorded none.
 // Per-joint gains are written either as one number for every joint or as a map
 // {default: x, <joint>: y, ...}; they are resolved against the model's joint
 // names by resolveGains().
@@ -15,14 +17,21 @@
 #include <string>
 #include <vector>
 
+#include <pushbench/sdk/config_error.hpp>
+
 #include "pushbench/locomotion/config.hpp"
 #include "pushbench/wblc/trajectory.hpp"
 
+namespace pb::config {
+class Source;
+}
+
 namespace pb::wblc {
 
-class ConfigError : public std::runtime_error {
+// A refused configuration (the plugin glue reports it as such to the host).
+class ConfigError : public pb::config::ConfigError {
  public:
-  using std::runtime_error::runtime_error;
+  using pb::config::ConfigError::ConfigError;
 };
 
 // A per-joint gain as written in the file.
@@ -99,7 +108,10 @@ struct ComReferenceConfig {
 };
 
 struct WblcConfig {
-  std::string source;                // file name for messages
+  std::string source = "wblc config";              // file name for messages
+  std::map<std::string, std::string> origins;      // where each key came from (pb::config::Origins), for messages
+  // The two as the reader that names a key's place in a message (Source::at).
+  pb::config::Source places() const;
   std::string model_urdf;            // optional: controller model URDF ("" = the host's robot)
 
   JointPdForm pd_form = JointPdForm::Plain;
@@ -144,10 +156,15 @@ struct WblcConfig {
 // of an "unknown key" message, which must name every key the plugin accepts.
 WblcConfig parseConfig(const std::string& yaml_text, const std::string& source,
                        const std::set<std::string>& plugin_keys = {});
+// The same for a document the host composed: `source` (pb::config::Source::composed) knows where each key came from.
+WblcConfig parseConfig(const std::string& yaml_text, const pb::config::Source& source,
+                       const std::set<std::string>& plugin_keys = {});
 WblcConfig loadConfigFile(const std::string& path);
 
 // GainSpec -> vector in `joint_names` order; unknown joint names throw
-// ConfigError "SOURCE: KEY.<joint>: not a joint of the model".
+// ConfigError "PLACE: KEY.<joint>: not a joint of the model" (source.at).
+Eigen::VectorXd resolveGains(const GainSpec& g, const std::vector<std::string>& joint_names,
+                             const pb::config::Source& source, const std::string& key);
 Eigen::VectorXd resolveGains(const GainSpec& g, const std::vector<std::string>& joint_names,
                              const std::string& source, const std::string& key);
 

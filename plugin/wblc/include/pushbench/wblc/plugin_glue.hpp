@@ -108,7 +108,8 @@ using PluginGlue = pb::sdk::PluginGlue<ModelOrderAdapter<Controller>>;
 class WblcController {
  public:
   explicit WblcController(const CreateContext& ctx)
-      : wblc_(makeWblc(ctx.config_text, ctx.config_path, ctx.urdf_text, ctx.urdf_path, gravityOf(ctx), ctx.control_period)) {}
+      : wblc_(makeWblc(ctx.config_text, ctx.config_path, ctx.urdf_text, ctx.urdf_path, gravityOf(ctx), ctx.control_period,
+                       {}, ctx.config_origins)) {}
   const pb::model::Model& model() const { return wblc_->model(); }
   void reset(const RobotInput& in) { wblc_->reset(in); }
   bool step(const RobotInput& in, double* tau) { return wblc_->step(in, tau); }

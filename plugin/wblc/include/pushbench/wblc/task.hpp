@@ -192,6 +192,6 @@ const TaskKind* findTaskKind(const std::string& name);
 
 // Build the task of tasks[index] for `model` (frames, joints resolved; errors
 // as ConfigError "SOURCE: tasks[i].key: problem").
-std::unique_ptr<Task> makeTask(const TaskConfig& c, const pb::model::Model& model, const std::string& source, int index);
+std::unique_ptr<Task> makeTask(const TaskConfig& c, const pb::model::Model& model, const pb::config::Source& source, int index);
 
 }  // namespace pb::wblc

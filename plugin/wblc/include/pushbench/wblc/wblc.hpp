@@ -254,10 +254,12 @@ class Wblc {
 
 // Build from the plugin's inputs: the model from `urdf_text` (or from the
 // config's model.urdf, resolved relative to config_path), gravity overridden.
-// `plugin_keys`: as parseConfig's.
+// `plugin_keys`: as parseConfig's; `config_origins`: where each key of
+// config_text came from (CreateContext::config_origins), named by every message.
 std::unique_ptr<Wblc> makeWblc(const std::string& config_text, const std::string& config_path,
                                const std::string& urdf_text, const std::string& urdf_path,
                                const Eigen::Vector3d& gravity, double control_period,
-                               const std::set<std::string>& plugin_keys = {});
+                               const std::set<std::string>& plugin_keys = {},
+                               const std::map<std::string, std::string>& config_origins = {});
 
 }  // namespace pb::wblc

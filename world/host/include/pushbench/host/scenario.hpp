@@ -64,6 +64,8 @@ struct ControllerConfig {
   // Where each dotted key of `text` came from, as a message names it:
   // "FILE:LINE: key" (the file, one of its bases, or the scenario's
   // `controller.key`) or "SCENARIO: --set controller.key" (pb::config::Origins).
+  // Handed to the plugin with the text (pb_create_info.config_origins): its
+  // messages name these places themselves.
   std::map<std::string, std::string> origins;
 };
 
@@ -72,8 +74,6 @@ struct Scenario {
   std::string name;          // file stem, e.g. "draco2_hang"
   std::string description;
   std::string robot;         // absolute URDF path
-  std::string controller_config_path;  // the default configuration's file (absolute, "" if none)
-  std::string controller_config_text;  // the default configuration: file with `controller:` merged over it
   // Per controller (plugin) name, and "default" for any other (always present):
   // `controller_config` is the default, `controller_configs` names them; with
   // neither, the default is the `controller:` map alone.
@@ -97,17 +97,9 @@ struct Scenario {
 
   // Number of control ticks the run lasts.
   long ticks() const;
-  // The configuration for a controller (by plugin name), else the default.
+  // The configuration for a controller (by plugin name), else the default
+  // (configFor("default") is the default configuration).
   const ControllerConfig& configFor(const std::string& controller_name) const;
-  // A plugin names a bad key of its configuration as "SOURCE: KEY: problem",
-  // SOURCE the configuration's file (no line: it reads the composed text) or,
-  // without one, a name of its own. Returns the message with "SOURCE: KEY"
-  // replaced by where KEY (or the nearest map above it) came from
-  // (ControllerConfig::origins); unchanged if it names no configuration
-  // source. `bad_config`, when given, is set to whether it does: the
-  // configuration was refused, which is bad input.
-  std::string attributeConfigError(const ControllerConfig& config, const std::string& message,
-                                   bool* bad_config = nullptr) const;
 };
 
 // Read and validate a scenario file, applying `--set key=value` overrides
