@@ -325,6 +325,78 @@ TEST(JointHoldC, BadConfigIsAOneLineCreateError) {
   }
 }
 
+// Minor 2: the host hands over where each key came from (config_origins) and asks
+// whether a failed create refused the configuration (config_refused). The plugin's
+// message names the origin of the key, or of the nearest key above it, itself.
+struct OriginsRobot : FakeRobot {
+  std::vector<std::string> keys, places;
+  std::vector<const char*> key_ptrs, place_ptrs;
+  int32_t refused = 0;
+  OriginsRobot(const std::string& cfg, const std::vector<std::pair<std::string, std::string>>& origins) : FakeRobot(cfg) {
+    for (const auto& [k, o] : origins) {
+      keys.push_back(k);
+      places.push_back(o);
+    }
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      key_ptrs.push_back(keys[i].c_str());
+      place_ptrs.push_back(places[i].c_str());
+    }
+    info.num_config_origins = static_cast<uint32_t>(keys.size());
+    info.config_origin_keys = key_ptrs.data();
+    info.config_origins = place_ptrs.data();
+    info.config_refused = &refused;
+  }
+};
+
+std::string createError(const std::shared_ptr<Plugin>& p, const pb_create_info& info) {
+  try {
+    Controller c(p, info);
+  } catch (const PluginError& e) {
+    const std::string m = e.what();
+    const std::string lead = p->path() + ": create failed: ";
+    return m.rfind(lead, 0) == 0 ? m.substr(lead.size()) : m;
+  }
+  return "(created)";
+}
+
+TEST(Abi, PluginsNameTheOriginOfAKeyAndSayTheConfigurationWasRefused) {
+  auto pd = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_pd.so");
+  auto hold = Plugin::load(std::string(PB_PLUGIN_DIR) + "/joint_hold_c.so");
+  {
+    OriginsRobot r("kp: {a: 1, zz: 2}\n", {{"kp", "s.yaml:7: controller.kp"}, {"kp.zz", "s.yaml: --set controller.kp.zz"}});
+    EXPECT_EQ(createError(pd, r.info), "s.yaml: --set controller.kp.zz: no joint 'zz' in the robot");
+    EXPECT_EQ(r.refused, 1);
+  }
+  {  // no origin of the key itself: the nearest map above it, with the rest of the key
+    OriginsRobot r("kp: {a: 1, zz: 2}\n", {{"kp", "base.yaml:3: kp"}});
+    EXPECT_EQ(createError(pd, r.info), "base.yaml:3: kp.zz: no joint 'zz' in the robot");
+    EXPECT_EQ(r.refused, 1);
+  }
+  {  // no origin at all: the configuration's file
+    OriginsRobot r("kp: {zz: 2}\n", {});
+    EXPECT_EQ(createError(pd, r.info), "cfg.yaml: kp.zz: no joint 'zz' in the robot");
+    EXPECT_EQ(r.refused, 1);
+  }
+  {  // the plain-C plugin does the same by hand
+    OriginsRobot r("kp: 1\nkq: 2\n", {{"kp", "s.yaml:8: controller.kp"}, {"kq", "s.yaml:9: controller.kq"}});
+    EXPECT_EQ(createError(hold, r.info), "s.yaml:9: controller.kq: unknown key (allowed: kd, kp)");
+    EXPECT_EQ(r.refused, 1);
+  }
+  for (const auto& p : {pd, hold}) {
+    SCOPED_TRACE(p->name());
+    // A minor-1 host's create info ends before the minor-2 fields: neither is read nor written.
+    OriginsRobot old("kq: 1\n", {{"kq", "s.yaml:9: controller.kq"}});
+    old.info.struct_size = offsetof(pb_create_info, num_config_origins);
+    EXPECT_EQ(createError(p, old.info).rfind("cfg.yaml: kq: unknown key", 0), 0u) << createError(p, old.info);
+    EXPECT_EQ(old.refused, 0);
+    // A create that fails for another reason refuses no configuration.
+    OriginsRobot other("", {});
+    other.info.robot = nullptr;
+    EXPECT_NE(createError(p, other.info), "(created)");
+    EXPECT_EQ(other.refused, 0);
+  }
+}
+
 // The hot path does not allocate: 1000 steps (and telemetry reads) of joint_pd
 // make no operator new call, while create() visibly does (so the counter sees
 // the plugin's allocations at all).

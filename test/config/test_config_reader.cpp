@@ -116,13 +116,39 @@ TEST(ConfigReader, PathsResolveAgainstTheNamingFile) {
 
 TEST(ConfigReader, ComposedDocumentsCanOmitLines) {
   const YAML::Node doc = pc::parse("k: -1\n", "c.yaml");
-  const pc::Source src("c.yaml", {}, false);
+  const pc::Source src = pc::Source::composed("c.yaml", {});
   try {
     pc::Value(doc, "", src)["k"].number(pc::atLeast(0));
     FAIL();
   } catch (const pc::ConfigError& e) {
     EXPECT_STREQ(e.what(), "c.yaml: k: must be >= 0, got -1");
   }
+}
+
+// A composed document's messages name the origin the host recorded for the key, or for the
+// nearest key above it with the rest of the key; lines of the composed text are never used.
+TEST(ConfigReader, ComposedDocumentsNameTheOriginOfEachKey) {
+  const YAML::Node doc = pc::parse("\n\nm: {a: -1, b: {c: x}}\nl: [1, -2]\n", "c.yaml");
+  const pc::Source src = pc::Source::composed(
+      "c.yaml", {{"m", "s.yaml:4: controller.m"}, {"m.a", "s.yaml: --set controller.m.a"}, {"l", "base.yaml:9: l"}});
+  const pc::Value root(doc, "", src);
+  const auto message = [](const auto& read) {
+    try {
+      read();
+    } catch (const pc::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(message([&] { root["m"]["a"].number(pc::atLeast(0)); }), "s.yaml: --set controller.m.a: must be >= 0, got -1");
+  EXPECT_EQ(message([&] { root["m"]["b"]["c"].number(); }), "s.yaml:4: controller.m.b.c: must be a number, got 'x'");
+  EXPECT_EQ(message([&] { root["l"][1].number(pc::atLeast(0)); }), "base.yaml:9: l.1: must be >= 0, got -2");
+  EXPECT_EQ(message([&] { root.required("k"); }), "c.yaml: k: missing (required)");  // no origin: the file
+  EXPECT_EQ(message([&] { root["l"].requireMap(); }), "base.yaml:9: l: must be a map, got a list");
+  EXPECT_EQ(message([&] { pc::Value(doc["l"], "", src).requireMap(); }), "c.yaml: (top level): must be a map, got a list");
+  EXPECT_EQ(src.at("m.zz"), "s.yaml:4: controller.m.zz");  // a check after reading names the same place
+  // A key that only shares a prefix with a recorded one is not under it.
+  EXPECT_EQ(pc::Source::composed("c.yaml", {{"m", "s.yaml:4: controller.m"}}).at("mm.a"), "c.yaml: mm.a");
 }
 
 // A `base:` naming a device is refused by its type, before any read (/dev/zero would never end).

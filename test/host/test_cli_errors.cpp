@@ -47,6 +47,18 @@ std::string hangScenario(const std::string& config, const std::string& extra = "
 }
 
 const std::string kJointPd = kSrc + "/robots/draco2/joint_pd.yaml";
+const std::string kWblc = kSrc + "/robots/draco2/wblc.yaml";
+
+// The same few ticks with the WBLC (`run` below with --controller wblc_fixed, or wblc_adaptive): its
+// configuration is created, and refused, before the first tick.
+std::string wblcScenario(const std::string& config, const std::string& extra = "") {
+  return "robot: " + kSrc + "/robots/draco2/draco2.urdf\n"                      // line 1
+         "controller_configs: {wblc_fixed: " + config + ", wblc_adaptive: " + config + "}\n"  // line 2
+         "duration: 0.005\n"                                                       // line 3
+         "initial: {base_position: [0, 0, 1.1], q: {lAnkle: 1.0, rAnkle: 1.0}}\n"  // line 4
+         "harness: {enabled: true, release_time: .inf}\n"                          // line 5
+         + extra;                                                                   // line 6 on
+}
 
 struct Row {
   const char* name;
@@ -66,6 +78,7 @@ std::map<std::string, std::string> baseChain(int n) {
 
 std::vector<Row> rows() {
   const std::string run = "run s.yaml --controller joint_pd --out out --quiet ";
+  const std::string wblc = "run s.yaml --controller wblc_fixed --out out --quiet ";
   return {
       {"too many bases", baseChain(9), run, {"c8.yaml:1: base: more than 8 bases in a chain"}},
       // Scenario file keys.
@@ -129,6 +142,28 @@ std::vector<Row> rows() {
        {"c.yaml:2: base: cannot read '"}},
       {"a missing configuration file", {{"s.yaml", hangScenario("none.yaml")}}, run,
        {"s.yaml:2: controller_configs.joint_pd: cannot read '"}},
+      // The WBLC checks its configuration against the model after reading it; the place it names is the
+      // origin the host handed over, whichever layer set the key.
+      {"a WBLC key the model lacks, in the configuration file",
+       {{"s.yaml", wblcScenario("c.yaml")}, {"c.yaml", "base: " + kSrc + "/robots/draco2/wblc.yaml\njoint_pd:\n  kd: {default: 20, lFoo: 1}\n"}},
+       wblc, {"c.yaml:3: joint_pd.kd.lFoo: not a joint of the model"}},
+      {"a WBLC key the model lacks, in a base", {{"s.yaml", wblcScenario("c.yaml")}, {"c.yaml", "base: b.yaml\nqp: {kp_h: 150}\n"},
+                                                 {"b.yaml", "base: " + kSrc + "/robots/draco2/wblc.yaml\n# below\njoint_pd: {kp: {default: 100, rFoo: 1}}\n"}},
+       wblc, {"b.yaml:3: joint_pd.kp.rFoo: not a joint of the model"}},
+      {"a WBLC key the model lacks, in controller:", {{"s.yaml", wblcScenario(kWblc, "controller:\n  joint_pd: {kd: {default: 1, lFoo: 2}}\n")}},
+       wblc, {"s.yaml:7: controller.joint_pd.kd.lFoo: not a joint of the model"}},
+      {"a WBLC key the model lacks, by --set", {{"s.yaml", wblcScenario(kWblc)}}, wblc + "--set 'controller.joint_pd.kd={default: 1, lFoo: 2}'",
+       {"s.yaml: --set controller.joint_pd.kd.lFoo: not a joint of the model"}},
+      {"a WBLC contact frame the model lacks, in the configuration file",
+       {{"s.yaml", wblcScenario("c.yaml")},
+        {"c.yaml", "base: " + kSrc + "/robots/draco2/wblc.yaml\ncontacts:\n  list:\n    - {frame: lFootFront}\n    - {frame: nowhere}\n"}},
+       wblc, {"c.yaml:5: contacts.list.1.frame: 'nowhere' is not a frame of the model"}},
+      {"an adaptation frame the model lacks, by --set", {{"s.yaml", wblcScenario(kSrc + "/robots/draco2/wblc_adaptive.yaml")}},
+       "run s.yaml --controller wblc_adaptive --out out --quiet --set controller.adaptation.disturbance_frame=nowhere",
+       {"s.yaml: --set controller.adaptation.disturbance_frame: no frame 'nowhere' in the model"}},
+      {"an adaptation key in a base", {{"s.yaml", wblcScenario("c.yaml")}, {"c.yaml", "base: b.yaml\n"},
+                                       {"b.yaml", "base: " + kSrc + "/robots/draco2/wblc_adaptive.yaml\nadaptation:\n  xi: -1\n"}},
+       "run s.yaml --controller wblc_adaptive --out out --quiet", {"b.yaml:3: adaptation.xi: must be "}},
       // Batch commands: labels and per-controller --set.
       {"--set of a label no controller has", {{"s.yaml", hangScenario(kJointPd)}},
        "compare s.yaml --controller joint_pd@a --out out --set b:duration=1",
