@@ -190,6 +190,15 @@ class Wblc {
   void buildBuffers();
   void buildTelemetry();
 
+  // The tick's steps, in order (the numbers of "One tick" above).
+  void acceptState(const RobotInput& in);
+  void updateModel(double t);                   // 1.
+  void updateContact(std::size_t i, double t);  // 1., contact i
+  void solveKinematics(double t);               // 2.-3.
+  void setQpInput();                            // 4.
+  bool solveDynamics();                         // 5.
+  void jointCommand(double* tau_out);           // 6.
+
   void evaluateTasks(double t);
   void updateWalking(double t);
   void publish();
@@ -245,10 +254,12 @@ class Wblc {
 
 // Build from the plugin's inputs: the model from `urdf_text` (or from the
 // config's model.urdf, resolved relative to config_path), gravity overridden.
-// `plugin_keys`: as parseConfig's.
+// `plugin_keys`: as parseConfig's; `config_origins`: where each key of
+// config_text came from (CreateContext::config_origins), named by every message.
 std::unique_ptr<Wblc> makeWblc(const std::string& config_text, const std::string& config_path,
                                const std::string& urdf_text, const std::string& urdf_path,
                                const Eigen::Vector3d& gravity, double control_period,
-                               const std::set<std::string>& plugin_keys = {});
+                               const std::set<std::string>& plugin_keys = {},
+                               const std::map<std::string, std::string>& config_origins = {});
 
 }  // namespace pb::wblc
