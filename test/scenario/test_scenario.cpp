@@ -218,7 +218,7 @@ TEST(Scenario, ScenarioIsComposedOverItsBaseChain) {
   const auto dir = std::filesystem::temp_directory_path() / ("pb_test_scenario_chain_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "lib");
   std::ofstream(dir / "lib" / "walk.yaml") << "description: walk\nrobot: r.urdf\nduration: 4\n"
-                                              "physics: {friction: 0.8, substeps: 2}\n"
+                                              "physics: {friction: 0.8, substeps: 2}\ncontroller: {kp: 7}\n"
                                               "disturbances:\n  - {link: a, force: [1, 0, 0], start: 1, duration: 1}\n"
                                               "  - {link: b, force: [2, 0, 0], start: 2, duration: 1}\n";
   std::ofstream(dir / "lib" / "mid.yaml") << "base: walk.yaml\nphysics: {friction: 0.6}\n";
@@ -235,6 +235,8 @@ TEST(Scenario, ScenarioIsComposedOverItsBaseChain) {
   const YAML::Node effective = YAML::Load(s.effective_yaml);
   EXPECT_FALSE(effective["base"].IsDefined());
   EXPECT_EQ(effective["robot"].as<std::string>(), (dir / "lib" / "r.urdf").string());
+  // A controller key from a base's `controller:` section is handed to the plugin with the base's place.
+  EXPECT_EQ(s.configFor("default").origins.at("kp"), (dir / "lib" / "walk.yaml").string() + ":5: controller.kp");
 
   const auto error = [&](const std::string& text, const std::vector<std::string>& sets = {}) -> std::string {
     try {
