@@ -3,12 +3,16 @@
 set(PB_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 
 # One C99 source, one behaviour per definition (see test_plugin.c).
-set(_pb_test_plugins good wrong_major short_table null_fn empty_name null_table create_fails nan step_error segfault minor0 minor1 hang)
+set(_pb_test_plugins good wrong_major short_table null_fn empty_name null_table create_fails nan step_error segfault minor0 minor1 minor2 v1_1 hang)
 foreach(kind ${_pb_test_plugins})
   set(target pbtest_${kind})
   add_library(${target} MODULE plugins/test_plugin.c)
   string(TOUPPER ${kind} KIND)
   target_compile_definitions(${target} PRIVATE PB_TEST_${KIND} PB_TEST_NAME="pbtest_${kind}")
+  if(kind STREQUAL "v1_1")
+    # Built against the frozen 1.1 header, found before the current one: an old plugin.
+    target_include_directories(${target} BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugins/abi_1_1)
+  endif()
   target_link_libraries(${target} PRIVATE pushbench_abi)
   target_link_libraries(${target} PRIVATE m)
   set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so" C_STANDARD 99 C_STANDARD_REQUIRED ON

@@ -156,6 +156,79 @@ TEST(Abi, Minor1FieldsAreFilledByTheHost) {
   EXPECT_FALSE(pb_abi_compatible(PB_ABI_MAJOR + 1, 0));
 }
 
+// Minor 2 appended the contact wrenches to pb_state, after every field of 1.1: a plugin
+// compiled against the 1.1 header (pbtest_v1_1, plugins/abi_1_1) reads the state it knows
+// at the offsets it knows and runs unchanged on this host.
+TEST(Abi, PluginBuiltAgainstMinor1RunsUnchanged) {
+  EXPECT_EQ(offsetof(pb_state, num_contact_wrenches), 136u) << "minor 2's fields must follow qd, the last of 1.1";
+  auto p = Plugin::load(testPlugin("v1_1"));
+  EXPECT_EQ(p->api().abi_minor, 1u);
+  EXPECT_EQ(p->api().struct_size, pb::host::kMinor0TableSize);
+  FakeRobot r;
+  pb::host::Controller c(p, r.info);
+  std::vector<double> q = {0.1, -0.2, 0.3}, qd(3, 0.0), tau(3, NAN), wrench = {1, 2, 3, 4, 5, 6};
+  pb_state s{};
+  s.struct_size = sizeof s;
+  s.num_joints = 3;
+  s.time = 0.5;
+  s.base_orientation[0] = 1.0;
+  s.q = q.data();
+  s.qd = qd.data();
+  s.num_contact_wrenches = 1;
+  s.contact_wrench = wrench.data();
+  ASSERT_EQ(c.reset(s), PB_OK);
+  pb_command cmd{};
+  cmd.struct_size = sizeof cmd;
+  cmd.num_joints = 3;
+  cmd.tau = tau.data();
+  ASSERT_EQ(c.step(s, cmd), PB_OK);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(tau[i], q[i] + 0.5) << i;
+}
+
+// A plugin that needs the wrenches refuses, in create, a host that does not announce
+// minor 2 (a clear message, no crash), and fails its step cleanly on a state without them.
+TEST(Abi, PluginNeedingTheWrenchRefusesAnOlderHost) {
+  auto p = Plugin::load(testPlugin("minor2"));
+  const std::string f = testPlugin("minor2");
+  FakeRobot old;
+  old.info.host_abi_minor = 1;  // a minor-1 host
+  FakeRobot older;
+  older.info.struct_size = offsetof(pb_create_info, host_abi_major);  // a minor-0 host announces nothing
+  for (const auto& [host, text] : {std::pair<FakeRobot*, std::string>{&old, "1.1"}, {&older, "1.0"}}) {
+    try {
+      pb::host::Controller refused(p, host->info);
+      FAIL() << "create should have failed on a " << text << " host";
+    } catch (const PluginError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                f + ": create failed: test_plugin: needs the contact wrenches of ABI 1.2; the host speaks " + text);
+    }
+  }
+  FakeRobot r;
+  const char* frames[] = {"foot"};
+  r.robot.num_contacts = 1;
+  r.robot.contact_frames = frames;
+  pb::host::Controller c(p, r.info);
+  std::vector<double> q(3, 0.0), qd(3, 0.0), tau(3, 0.0), wrench = {1, 2, 3, 4, 5, 6};
+  pb_state s{};
+  s.struct_size = sizeof s;
+  s.num_joints = 3;
+  s.base_orientation[0] = 1.0;
+  s.q = q.data();
+  s.qd = qd.data();
+  s.num_contact_wrenches = 1;
+  s.contact_wrench = wrench.data();
+  pb_command cmd{};
+  cmd.struct_size = sizeof cmd;
+  cmd.num_joints = 3;
+  cmd.tau = tau.data();
+  ASSERT_EQ(c.step(s, cmd), PB_OK);
+  ASSERT_NE(c.telemetryValues(), nullptr);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(c.telemetryValues()[1 + i], wrench[static_cast<std::size_t>(i)]) << i;
+  s.struct_size = offsetof(pb_state, num_contact_wrenches);  // a state as a 1.1 host writes it
+  EXPECT_EQ(c.step(s, cmd), PB_ERROR);
+  EXPECT_EQ(c.lastError(), "test_plugin: the state carries no contact wrench per contact frame");
+}
+
 TEST(Abi, ResolveByNameAndSearchPath) {
   // Not on the build's plugin folder; found through PUSHBENCH_PLUGIN_PATH.
   ::setenv("PUSHBENCH_PLUGIN_PATH", (std::string("/nonexistent:") + PB_TEST_PLUGIN_DIR).c_str(), 1);

@@ -414,6 +414,73 @@ TEST(Host, PushOnAFreeRobotChangesMomentumByTheImpulse) {
   }
 }
 
+namespace {
+
+// A 10 kg, 0.2 m box on the ground, its link the one contact frame, driven by pbtest_minor2,
+// which echoes the wrench it is handed (w0.*) as telemetry.
+RunResult restingBox(const std::string& name, const std::string& sensors) {
+  const fs::path dir = outDir(name + "_in");
+  fs::create_directories(dir);
+  std::ofstream(dir / "box.urdf") << R"(<robot name="box"><link name="box"><inertial><mass value="10"/>
+  <origin xyz="0 0 0"/><inertia ixx="0.0666666666666667" iyy="0.0666666666666667" izz="0.0666666666666667" ixy="0" ixz="0" iyz="0"/>
+  </inertial><collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link></robot>)";
+  std::ofstream(dir / "box.yaml") << "description: a resting box\nrobot: box.urdf\nduration: 1.0\n"
+                                     "initial: {base_position: [0, 0, 0.1]}\ncontacts: {frames: [box]}\n" + sensors;
+  const Scenario sc = pb::host::loadScenario((dir / "box.yaml").string());
+  pb::host::RunOptions o;
+  o.controller = testPlugin("minor2");
+  o.out_dir = outDir(name).string();
+  return pb::host::runScenario(sc, o);
+}
+
+}  // namespace
+
+// pb_state.contact_wrench is ODE's contact feedback: at tick k+1 the plugin is handed the wrench
+// the log records (contact.box.*, the summed feedback, world axes) for the step of tick k, turned
+// into the box frame; resting, its normal force is m g. With force noise it is the measured
+// column (meas.wrench.*), off the feedback by about force_std.
+TEST(Host, TheMeasuredContactWrenchIsOdesContactFeedback) {
+  const double mg = 10 * 9.81;
+  for (const bool noisy : {false, true}) {
+    const RunResult r = restingBox(noisy ? "wrench_noisy" : "wrench", noisy ? "sensors: {seed: 3, force_std: 5, torque_std: 0.5}\n" : "");
+    ASSERT_EQ(r.outcome, "completed") << r.reason;
+    const Csv c = readLog(fs::path(r.out_dir));
+    const char* const axes[] = {"x", "y", "z"};
+    double worst = 0.0, noise2 = 0.0, fz_last = NAN;
+    int n = 0;
+    for (std::size_t k = 0; k + 1 < c.rows.size(); ++k) {
+      const auto& row = c.rows[k];
+      const auto& next = c.rows[k + 1];
+      const Eigen::Quaterniond q(next[c.col("contact.box.quat.w")], next[c.col("contact.box.quat.x")],
+                                 next[c.col("contact.box.quat.y")], next[c.col("contact.box.quat.z")]);
+      Eigen::Vector3d f, t, hf, ht, mf;
+      for (int a = 0; a < 3; ++a) {
+        f[a] = row[c.col(std::string("contact.box.force.") + axes[a])];
+        t[a] = row[c.col(std::string("contact.box.torque.") + axes[a])];
+        hf[a] = next[c.col(std::string("tm.w0.f") + axes[a])];
+        ht[a] = next[c.col(std::string("tm.w0.t") + axes[a])];
+        if (noisy) mf[a] = next[c.col(std::string("meas.wrench.box.force.") + axes[a])];
+      }
+      const Eigen::Matrix3d Rt = q.toRotationMatrix().transpose();
+      if (noisy) {
+        EXPECT_EQ(mf, hf) << "the plugin is handed the measured column, t=" << next[0];
+        noise2 += (hf - Rt * f).squaredNorm();
+        n += 3;
+      } else {
+        worst = std::max({worst, (hf - Rt * f).norm(), (ht - Rt * t).norm()});
+      }
+      fz_last = hf.z();
+    }
+    if (noisy) {
+      EXPECT_NEAR(std::sqrt(noise2 / n), 5.0, 0.25) << "rms force noise";
+    } else {
+      EXPECT_LT(worst, 1e-9 * mg) << "the handed wrench is the feedback in the box frame";
+      EXPECT_NEAR(fz_last, mg, 1e-3 * mg) << "resting: the normal force carries the weight";
+      EXPECT_EQ(c.rows[0][c.col("tm.w0.fz")], 0.0) << "before the first step nothing has been measured";
+    }
+  }
+}
+
 // A key that came from --set is named as such in the controller's create error, not as a key of the file.
 TEST(Host, SetKeysAreNamedAsTheSourceOfAControllerError) {
   const RunResult r = run(kHang, "joint_pd", "set_source", {"controller.kd.lFoo=1", "duration=0.01"});

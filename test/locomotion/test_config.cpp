@@ -35,7 +35,9 @@ walking:
   start_time: 1.5
   stand_time: 0.5
   com_height: 1.0
+  touchdown: force
   touchdown_tolerance: 0.003
+  touchdown_force: 12
   touchdown_after: 0.6
   touchdown_extension: 0.1
   nominal_cap: 1200
@@ -60,7 +62,9 @@ walking:
   EXPECT_DOUBLE_EQ(c.start_time, 1.5);
   EXPECT_DOUBLE_EQ(c.stand_time, 0.5);
   EXPECT_DOUBLE_EQ(c.com_height, 1.0);
+  EXPECT_EQ(c.touchdown, loco::Touchdown::kForce);
   EXPECT_DOUBLE_EQ(c.touchdown_tolerance, 0.003);
+  EXPECT_DOUBLE_EQ(c.touchdown_force, 12);
   EXPECT_DOUBLE_EQ(c.touchdown_after, 0.6);
   EXPECT_DOUBLE_EQ(c.touchdown_extension, 0.1);
   EXPECT_DOUBLE_EQ(c.nominal_cap, 1200);
@@ -95,8 +99,10 @@ TEST(LocomotionConfig, AbsentSectionGivesDefaults) {
 }
 
 TEST(LocomotionConfig, BadInputIsOneLineNamingFileLineAndKey) {
-  EXPECT_EQ(errorOf("walking:\n  stepz: 3\n"), "walk.yaml:2: walking.stepz: unknown key (allowed: alpha, com_height, com_restart, dcm_velocity_filter, first_side, initial_transfer, lean_margin, nominal_cap, replan_from, settle, square_up, stand_time, start_time, steps, stride, swing_height, t_ds, t_ss, touchdown_after, touchdown_extension, touchdown_tolerance, weights, width, yaw)");
+  EXPECT_EQ(errorOf("walking:\n  stepz: 3\n"), "walk.yaml:2: walking.stepz: unknown key (allowed: alpha, com_height, com_restart, dcm_velocity_filter, first_side, initial_transfer, lean_margin, nominal_cap, replan_from, settle, square_up, stand_time, start_time, steps, stride, swing_height, t_ds, t_ss, touchdown, touchdown_after, touchdown_extension, touchdown_force, touchdown_tolerance, weights, width, yaw)");
   EXPECT_EQ(errorOf("walking:\n  alpha: 1.5\n"), "walk.yaml:2: walking.alpha: must be <= 0.95, got 1.5");
+  EXPECT_EQ(errorOf("walking:\n  touchdown: contact\n"),
+            "walk.yaml:2: walking.touchdown: must be time or force, got 'contact'");
   EXPECT_EQ(errorOf("walking:\n  steps: 2.5\n"), "walk.yaml:2: walking.steps: must be an integer, got '2.5'");
   EXPECT_EQ(errorOf("walking:\n  t_ss: fast\n"), "walk.yaml:2: walking.t_ss: must be a number, got 'fast'");
   EXPECT_EQ(errorOf("walking:\n  first_side: up\n"),

@@ -4,6 +4,7 @@
 
 #include <alloc_counter.hpp>
 #include <cmath>
+#include <limits>
 #include <pushbench/locomotion/telemetry.hpp>
 #include <pushbench/locomotion/walking_generator.hpp>
 #include <string>
@@ -141,6 +142,43 @@ TEST(LocomotionGenerator, KinematicTouchdownEndsTheSwingEarly) {
   EXPECT_NEAR(gen.liftoffTime(1), landed + c.t_ds, 1.5e-3);
   // The landed foot is held where it was measured.
   EXPECT_NEAR(gen.reference().foot[loco::kLeft].pos.z(), 0.004, 1e-12);
+}
+
+// touchdown: force (the authors' rule): after half the swing a measured |Fz| of at least
+// touchdown_force (10 N) ends it. Before half the swing, below 10 N, or with the foot low
+// but unloaded it goes on; without a measurement the swing ends at its planned time.
+TEST(LocomotionGenerator, ForceTouchdownEndsTheSwingAfterHalfAtTenNewtons) {
+  const double swing0 = 2.675, t_ss = 0.75;
+  auto landing = [&](loco::Touchdown mode, bool measured, int& early) {
+    loco::WalkingConfig c;
+    c.touchdown = mode;
+    c.touchdown_tolerance = 0.005;
+    loco::WalkingGenerator gen(c);
+    pbtest::walk(
+        gen, pbtest::standingInput(), 1e-3, 3.6, [](const loco::WalkingReference&) {},
+        [&](loco::WalkingInput& in) {
+          const double tau = in.time - swing0;
+          double fz = 0.0;
+          if (tau > 0.2 * t_ss && tau < 0.45 * t_ss) fz = 50.0;  // too soon: ignored
+          if (tau >= 0.52 * t_ss && tau < 0.6 * t_ss) {
+            fz = 9.99;                               // below the threshold: ignored
+            in.foot_pos[loco::kLeft].z() = 0.004;    // low, but no force: no touchdown by force
+          }
+          if (tau >= 0.65 * t_ss && tau < t_ss) fz = -10.0;  // |Fz| = 10 N: landed (either sign)
+          in.foot_normal_force[loco::kLeft] = measured ? fz : std::numeric_limits<double>::quiet_NaN();
+          in.foot_normal_force[loco::kRight] = measured ? 700.0 : std::numeric_limits<double>::quiet_NaN();
+        });
+    early = gen.reference().touchdowns_early;
+    return gen.touchdownTime(0);
+  };
+  int early = -1;
+  EXPECT_NEAR(landing(loco::Touchdown::kForce, true, early), swing0 + 0.65 * t_ss, 1.5e-3);
+  EXPECT_EQ(early, 1);
+  EXPECT_NEAR(landing(loco::Touchdown::kForce, false, early), swing0 + t_ss, 1e-12) << "not measured: on time";
+  EXPECT_EQ(early, 0);
+  // The same input under touchdown: time lands on the height at 52 % instead.
+  EXPECT_NEAR(landing(loco::Touchdown::kTime, true, early), swing0 + 0.52 * t_ss, 1.5e-3);
+  EXPECT_EQ(early, 1);
 }
 
 // A foot still above the band at the planned end (held 1 cm up until 50 ms past

@@ -42,7 +42,7 @@ endif()
 # corrected measured-DCM one (11.2 s simulated each; 36-60 s of wall time each on a loaded 2-core machine).
 if(TARGET pushbench AND TARGET wblc_fixed)
   add_executable(test_walk_closed_loop test_walk_closed_loop.cpp)
-  target_link_libraries(test_walk_closed_loop PRIVATE pb_locomotion pb_model pb_host_core pb_test_common GTest::gtest_main)
+  target_link_libraries(test_walk_closed_loop PRIVATE pb_wblc pb_locomotion pb_model pb_host_core pb_test_common GTest::gtest_main)
   target_compile_definitions(test_walk_closed_loop PRIVATE
     PB_PUSHBENCH_EXE="$<TARGET_FILE:pushbench>"
     PB_WBLC_FIXED_SO="$<TARGET_FILE:wblc_fixed>"

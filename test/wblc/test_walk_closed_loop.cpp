@@ -11,7 +11,8 @@
 //   - the CoM reference the controller tracks (com.des) steps by at most 5 mm at
 //     a touchdown, where the DCM is replanned.
 // Both the default restart and the authors' measured-DCM restart (seed corrected,
-// com_restart: measured_dcm) are run.
+// com_restart: measured_dcm) are run, and touchdown by force (walking.touchdown: force,
+// the authors' rule on the host's measured foot wrench, ABI 1.2).
 // The plan is rebuilt here with pb_locomotion's footstep planner from the contact
 // frames measured (by pb_model on the logged q) at the walk start, the same
 // inputs the controller's generator uses. The run stops at 11.2 s, 0.08 s after
@@ -22,6 +23,7 @@
 #include <pushbench/locomotion/config.hpp>
 #include <pushbench/locomotion/footstep_plan.hpp>
 #include <pushbench/model/model.hpp>
+#include <pushbench/wblc/plugin_glue.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -33,7 +35,9 @@
 #include <string>
 #include <vector>
 
+#include "abi_create_info.hpp"
 #include "log_rows.hpp"
+#include "pushbench/host/scenario.hpp"
 
 namespace {
 
@@ -213,3 +217,45 @@ TEST(WblcWalking, ValkyrieWalksFiveStepsMeasuredDcmAdaptive) {
   walks(PB_WBLC_ADAPTIVE_SO, "-adaptive-measured-dcm", kMeasuredDcm);
 }
 #endif
+
+// The authors' touchdown: after half the swing, |Fz| >= 10 N on the swing foot ends it, read
+// from the host's measured contact wrench (pb_state.contact_wrench).
+const char* const kForceTouchdown = " --set controller.walking.touchdown=force";
+TEST(WblcWalking, ValkyrieWalksFiveStepsForceTouchdownFixed) { walks(PB_WBLC_FIXED_SO, "-fixed-force", kForceTouchdown); }
+
+#ifdef PB_WBLC_ADAPTIVE_SO
+TEST(WblcWalking, ValkyrieWalksFiveStepsForceTouchdownAdaptive) {
+  walks(PB_WBLC_ADAPTIVE_SO, "-adaptive-force", kForceTouchdown);
+}
+#endif
+
+// With touchdown: force the WBLC plugin needs the contact wrenches: create refuses a host below
+// ABI 1.2 and a scenario whose contacts.frames lack a walking contact, each with one line.
+TEST(WblcWalking, ForceTouchdownRefusesAHostWithoutTheWrench) {
+  const std::string scenario = std::string(PB_SOURCE_DIR) + "/scenarios/valkyrie_walk.yaml";
+  const pb::host::Scenario sc = pb::host::loadScenario(scenario, {"controller.walking.touchdown=force"});
+  const pb::host::ControllerConfig& cfg = sc.configFor("wblc_fixed");
+  const std::string urdf_path = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
+  std::ifstream uf(urdf_path);
+  std::stringstream us;
+  us << uf.rdbuf();
+  const pm::Model m = pm::buildModelFromUrdfFile(urdf_path);
+  const pb_controller_api api = pb::wblc::PluginGlue<pb::wblc::WblcController>::table("wblc_fixed", "1", "test");
+  char err[512] = "";
+  auto create = [&](const std::vector<std::string>& frames, uint32_t host_minor) {
+    const pbtest::AbiCreateInfo ci(us.str(), urdf_path, m.joint_names, frames, cfg.text, cfg.path);
+    pb_create_info info = *ci.get();
+    info.host_abi_minor = host_minor;
+    err[0] = '\0';
+    pb_controller* c = api.create(&info, err, sizeof err);
+    if (c) api.destroy(c);
+    return c != nullptr;
+  };
+  const std::vector<std::string> feet = {"leftCOP_Frame", "rightCOP_Frame"};
+  EXPECT_TRUE(create(feet, PB_ABI_MINOR)) << err;
+  EXPECT_FALSE(create(feet, 1));
+  EXPECT_EQ(std::string(err), cfg.path + ": walking.touchdown: force needs the measured contact wrenches of ABI 1.2; the host speaks 1.1");
+  EXPECT_FALSE(create({"leftCOP_Frame"}, PB_ABI_MINOR));
+  EXPECT_EQ(std::string(err),
+            cfg.path + ": walking.touchdown: force needs the wrench of 'rightCOP_Frame', which is not among the scenario's contacts.frames");
+}

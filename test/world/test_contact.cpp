@@ -149,6 +149,16 @@ TEST(WorldContact, BoxRestsOnATiltedTerrainBox) {
   EXPECT_NEAR(f.dot(n), mg * std::cos(th), 0.02 * mg);
   EXPECT_NEAR((f - f.dot(n) * n).norm(), mg * std::sin(th), 0.02 * mg);
   EXPECT_NEAR(f.z(), mg, 0.02 * mg);
+  // A sensor at the box frame reads the same wrench in its own axes: the normal force along
+  // the box's z, the friction along its x (the box is aligned with the ramp), about its origin.
+  pb::world::ContactReading c;
+  w.readContact(w.linkId("box"), c);
+  const Eigen::Matrix3d R = w.linkPose("box").linear();
+  EXPECT_LT((c.force_link - R.transpose() * c.force_world).norm(), 1e-12 * mg);
+  EXPECT_LT((c.torque_link - R.transpose() * c.torque_world).norm(), 1e-12 * mg);
+  EXPECT_NEAR(c.force_link.z(), mg * std::cos(th), 0.02 * mg);
+  EXPECT_NEAR(std::abs(c.force_link.x()), mg * std::sin(th), 0.02 * mg);
+  EXPECT_LT(std::abs(c.force_link.y()), 1e-3 * mg);
 }
 
 namespace {

@@ -43,8 +43,8 @@ WalkingConfig parseSection(const YAML::Node& node, const pc::Source& source) {
   const Reader r{source};
   r.allowKeys(node, "",
               {"steps", "stride", "width", "first_side", "yaw", "square_up", "swing_height", "t_ss", "t_ds", "alpha",
-               "initial_transfer", "settle", "start_time", "stand_time", "com_height", "touchdown_tolerance",
-               "touchdown_after", "touchdown_extension", "nominal_cap", "weights", "dcm_velocity_filter", "replan_from", "com_restart", "lean_margin"});
+               "initial_transfer", "settle", "start_time", "stand_time", "com_height", "touchdown", "touchdown_tolerance",
+               "touchdown_force", "touchdown_after", "touchdown_extension", "nominal_cap", "weights", "dcm_velocity_filter", "replan_from", "com_restart", "lean_margin"});
   auto has = [&](const char* k) { return node[k] && !node[k].IsNull(); };
   if (has("steps")) c.steps = r.integer(node["steps"], "steps", 1, 50);
   if (has("stride")) c.stride = r.number(node["stride"], "stride", -0.6, 0.8);
@@ -63,6 +63,9 @@ WalkingConfig parseSection(const YAML::Node& node, const pc::Source& source) {
   if (has("com_height")) c.com_height = r.number(node["com_height"], "com_height", 0.1, 3.0);
   if (has("touchdown_tolerance"))
     c.touchdown_tolerance = r.number(node["touchdown_tolerance"], "touchdown_tolerance", 0.0, 0.05);
+  if (has("touchdown"))
+    c.touchdown = r.oneOf(node["touchdown"], "touchdown", {"time", "force"}) == "time" ? Touchdown::kTime : Touchdown::kForce;
+  if (has("touchdown_force")) c.touchdown_force = r.number(node["touchdown_force"], "touchdown_force", 0.1, 1e4);
   if (has("touchdown_after")) c.touchdown_after = r.number(node["touchdown_after"], "touchdown_after", 0.0, 1.0);
   if (has("touchdown_extension"))
     c.touchdown_extension = r.number(node["touchdown_extension"], "touchdown_extension", 0.0, 1.0);

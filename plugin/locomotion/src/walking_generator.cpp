@@ -96,6 +96,11 @@ FootPose WalkingGenerator::measuredFoot(const WalkingInput& in, Side s) const {
   return FootPose{in.foot_pos[s], fromWxyz(in.foot_quat[s])};
 }
 
+bool WalkingGenerator::landed(const WalkingInput& in, const Footstep& f) const {
+  if (cfg_.touchdown == Touchdown::kForce) return std::abs(in.foot_normal_force[f.side]) >= cfg_.touchdown_force;  // NaN: false
+  return in.foot_pos[f.side].z() - f.pose.position.z() <= cfg_.touchdown_tolerance;
+}
+
 void WalkingGenerator::firstTick(const WalkingInput& in) {
   for (Side s : {kLeft, kRight}) {
     hold_[s] = measuredFoot(in, s);
@@ -302,14 +307,13 @@ bool WalkingGenerator::advance(const WalkingInput& in) {
       return true;
     case Phase::kSwing: {
       const Footstep& f = steps_[static_cast<std::size_t>(next_)];
-      const double ground = f.pose.position.z(), tol = cfg_.touchdown_tolerance;
-      const bool in_band = in.foot_pos[f.side].z() - ground <= tol;
+      const bool down = landed(in, f);
       const double late = t - phase_t1_;
       double td = t;
       if (late >= 0.0) {
-        // Past the planned end: land, unless the extension lets a foot still above the band
+        // Past the planned end: land, unless the extension lets a foot that has not landed
         // come down first (the reference holds the target at rest meanwhile).
-        if (!in_band && late < cfg_.touchdown_extension) {
+        if (!down && late < cfg_.touchdown_extension) {
           waiting_ = true;
           return false;
         }
@@ -319,13 +323,15 @@ bool WalkingGenerator::advance(const WalkingInput& in) {
           td = phase_t1_;
         }
       } else {
-        if (t - phase_t0_ < cfg_.touchdown_after * cfg_.t_ss || !in_band) return false;
-        // Landed early: the foot is within the tolerance of its target height while its
-        // reference is still above that band. A foot that tracks its reference enters the
-        // band with it and lands on time, so tracking alone never shortens a step.
-        FootMotion planned;
-        swing_.evaluate(t, planned);
-        if (planned.pos.z() - ground <= tol) return false;
+        if (t - phase_t0_ < cfg_.touchdown_after * cfg_.t_ss || !down) return false;
+        if (cfg_.touchdown == Touchdown::kTime) {
+          // Landed early by height only while the reference is still above the band: a foot
+          // that tracks its reference enters the band with it and lands on time, so tracking
+          // alone never shortens a step. A force needs no such guard: only the ground makes it.
+          FootMotion planned;
+          swing_.evaluate(t, planned);
+          if (planned.pos.z() - f.pose.position.z() <= cfg_.touchdown_tolerance) return false;
+        }
         ++early_;
       }
       hold_[f.side] = measuredFoot(in, f.side);

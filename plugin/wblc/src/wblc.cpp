@@ -257,6 +257,14 @@ void Wblc::setJointGains(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd) {
 
 void Wblc::reset(const RobotInput& in) {
   if (in.q.size() != nq_ || in.v.size() != nv_) throw std::invalid_argument("wblc: reset: state has the wrong size");
+  for (const std::string& f : framesNeedingWrench()) {
+    const int id = model_.frameId(f);
+    bool found = false;
+    for (const MeasuredWrench& w : in.wrenches) found = found || w.frame == id;
+    if (!in.wrenches_measured || !found)
+      throw std::invalid_argument("wblc: reset: walking.touchdown: force needs the measured wrench of '" + f +
+                                  "' (pb_state.contact_wrench, ABI 1.2; the frame among the scenario's contacts.frames)");
+  }
   if (!in.q.allFinite() || !in.v.allFinite()) throw std::invalid_argument("wblc: reset: non-finite state");
   q_ = in.q;
   v_ = in.v;
@@ -297,6 +305,21 @@ void Wblc::evaluateTasks(double t) {
     out_.com_des = r.pos;
     out_.vcom_des = r.vel;
     com_acc_ref_ = r.acc;
+  }
+}
+
+std::vector<std::string> Wblc::framesNeedingWrench() const {
+  if (!walk_ || cfg_.walk.touchdown != pb::locomotion::Touchdown::kForce) return {};
+  return {cfg_.walk_contacts[0], cfg_.walk_contacts[1]};
+}
+
+void Wblc::readFootForces(const RobotInput& in) {
+  for (int s = 0; s < 2; ++s) {
+    walk_in_.foot_normal_force[s] = std::numeric_limits<double>::quiet_NaN();
+    if (!in.wrenches_measured) continue;
+    const int frame = slots_[static_cast<std::size_t>(walk_contact_[s])].frame_id;
+    for (const MeasuredWrench& w : in.wrenches)
+      if (w.frame == frame) walk_in_.foot_normal_force[s] = w.wrench[2];
   }
 }
 
@@ -395,6 +418,7 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
   pm::centerOfMass(model_, data_);
   pm::crba(model_, data_, q_);
   pm::nonLinearEffects(model_, data_, q_, v_);
+  if (walk_) readFootForces(in);
   if (walk_) updateWalking(t);
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     const ContactSlot& s = slots_[i];

@@ -16,6 +16,13 @@
  *   PB_TEST_MINOR1        create fails unless pb_create_info says the host speaks
  *                         this ABI (host_abi_major/minor, checked with PB_HAS_FIELD);
  *                         telemetry fails unless the host set pb_telemetry.struct_size
+ *   PB_TEST_V1_1          built against the frozen 1.1 header (plugins/abi_1_1): a plugin
+ *                         compiled before minor 2 appended the contact wrenches; step
+ *                         writes tau[i] = q[i] + time, reading only the 1.1 layout
+ *   PB_TEST_MINOR2        needs the contact wrenches of minor 2: create fails unless the
+ *                         host announces minor >= 2, step fails unless the state carries
+ *                         one per contact frame; telemetry echoes the wrench of contact
+ *                         frame 0 as it was handed to step (w0.fx .. w0.tz)
  * Written in C99 on purpose: the ABI header must serve C plugins too. */
 #include <pushbench/controller_abi.h>
 
@@ -28,7 +35,9 @@
 
 struct pb_controller {
   uint32_t num_joints;
+  uint32_t num_contacts;
   double tick;
+  double w0[6]; /* PB_TEST_MINOR2: contact frame 0's wrench of the last step; follows tick in telemetry */
 };
 
 PB_TEST_FN pb_controller* create(const pb_create_info* info, char* error, uint32_t cap) {
@@ -45,10 +54,20 @@ PB_TEST_FN pb_controller* create(const pb_create_info* info, char* error, uint32
     return NULL;
   }
 #endif
+#ifdef PB_TEST_MINOR2
+  if (!PB_HAS_FIELD(info, pb_create_info, host_abi_minor) || info->host_abi_major != PB_ABI_MAJOR ||
+      info->host_abi_minor < 2) {
+    snprintf(error, cap, "test_plugin: needs the contact wrenches of ABI %d.2; the host speaks %u.%u", PB_ABI_MAJOR,
+             PB_HAS_FIELD(info, pb_create_info, host_abi_minor) ? (unsigned)info->host_abi_major : 1u,
+             PB_HAS_FIELD(info, pb_create_info, host_abi_minor) ? (unsigned)info->host_abi_minor : 0u);
+    return NULL;
+  }
+#endif
   c = (pb_controller*)calloc(1, sizeof(pb_controller));
   (void)error;
   (void)cap;
   c->num_joints = info->robot->num_joints;
+  c->num_contacts = info->robot->num_contacts;
   return c;
 #endif
 }
@@ -64,6 +83,16 @@ PB_TEST_FN int32_t step(pb_controller* c, const pb_state* s, pb_command* cmd) {
   for (i = 0; i < cmd->num_joints; ++i) cmd->tau[i] = 0.0;
   c->tick += 1;
   (void)s;
+#ifdef PB_TEST_V1_1
+  for (i = 0; i < cmd->num_joints && i < s->num_joints; ++i) cmd->tau[i] = s->q[i] + s->time;
+#endif
+#ifdef PB_TEST_MINOR2
+  if (!PB_HAS_FIELD(s, pb_state, contact_wrench) || s->num_contact_wrenches != c->num_contacts ||
+      (c->num_contacts > 0 && s->contact_wrench == NULL))
+    return PB_ERROR;
+  if (s->num_contact_wrenches > 0)
+    for (i = 0; i < 6; ++i) c->w0[i] = s->contact_wrench[i];
+#endif
 #ifdef PB_TEST_NAN
   if (s->time >= 0.01 - 1e-12 && cmd->num_joints > 1) cmd->tau[1] = NAN;
 #endif
@@ -91,18 +120,24 @@ PB_TEST_FN const char* last_error(const pb_controller* c) {
   (void)c;
 #ifdef PB_TEST_STEP_ERROR
   return "test_plugin: step failed on purpose";
+#elif defined(PB_TEST_MINOR2)
+  return "test_plugin: the state carries no contact wrench per contact frame";
 #else
   return "";
 #endif
 }
 
+#ifdef PB_TEST_MINOR2
+static const char* const kNames[] = {"tick", "w0.fx", "w0.fy", "w0.fz", "w0.tx", "w0.ty", "w0.tz"};
+#else
 static const char* const kNames[] = {"tick"};
+#endif
 
 PB_TEST_FN int32_t telemetry(const pb_controller* c, pb_telemetry* out) {
 #ifdef PB_TEST_MINOR1
   if (out->struct_size != sizeof(pb_telemetry)) return PB_ERROR;
 #endif
-  out->count = 1;
+  out->count = (uint32_t)(sizeof(kNames) / sizeof(kNames[0]));
   out->names = kNames;
   out->values = &c->tick;
   return PB_OK;

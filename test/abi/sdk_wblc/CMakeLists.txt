@@ -2,7 +2,7 @@
 # through the SDK package alone (docs/abi.md "Building a plugin out of tree (the SDK)").
 #   cmake -S test/abi/sdk_wblc -B build-crit -DCMAKE_PREFIX_PATH=<prefix>        # installed SDK
 #   cmake -S test/abi/sdk_wblc -B build-crit -Dpushbench_DIR=<build>/lib/cmake/pushbench   # build tree
-# PB_SDK_VERSION (default: this SDK's ABI, 1.1) is the version asked for and
+# PB_SDK_VERSION (default 1.1, the oldest ABI this variant needs) is the version asked for and
 # PB_SDK_COMPONENT (default wblc) the component, so that a test can check that
 # another ABI major and an unknown component are refused.
 cmake_minimum_required(VERSION 3.22)

@@ -198,10 +198,11 @@ struct TickData {
     double pos[3], quat[4], force[3], torque[3], active;
   };
   std::vector<double> q, qd, tau_guarded, tau, telemetry;
+  std::vector<double> wrench;  // st.contact_wrench: 6 per contact frame
   double* tau_cmd;  // the commanded torques, between kTauCanaries guards on either side in tau_guarded
   pb_state st{};
   pb_state handed{}, handed_copy{};
-  std::vector<double> q_in, qd_in;  // handed.q, handed.qd
+  std::vector<double> q_in, qd_in, wrench_in;  // handed.q, handed.qd, handed.contact_wrench
   pb_command cmd{};
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   std::vector<Contact> contacts;
@@ -211,12 +212,15 @@ struct TickData {
 
   TickData(const Scenario& sc, std::size_t nj, std::size_t ncontacts, std::size_t ntelemetry)
       : q(nj), qd(nj), tau_guarded(nj + 2 * kTauCanaries, kTauCanary), tau(nj), telemetry(ntelemetry),
-        tau_cmd(tau_guarded.data() + kTauCanaries), q_in(nj), qd_in(nj), contacts(ncontacts),
+        tau_cmd(tau_guarded.data() + kTauCanaries), wrench(6 * sc.contact_frames.size()), q_in(nj), qd_in(nj),
+        wrench_in(wrench.size()), contacts(ncontacts),
         wrenches(sc.disturbances.size()), tau_vec(static_cast<Eigen::Index>(nj)) {
     st.struct_size = sizeof(st);
     st.num_joints = static_cast<uint32_t>(nj);
     st.q = q.data();
     st.qd = qd.data();
+    st.num_contact_wrenches = static_cast<uint32_t>(sc.contact_frames.size());
+    st.contact_wrench = wrench.empty() ? nullptr : wrench.data();
     cmd.struct_size = sizeof(cmd);
     cmd.num_joints = static_cast<uint32_t>(nj);
     cmd.tau = tau_cmd;
@@ -236,8 +240,10 @@ struct TickData {
       std::memcpy(q_in.data(), s.q, q_in.size() * sizeof(double));
       std::memcpy(qd_in.data(), s.qd, qd_in.size() * sizeof(double));
     }
+    if (!wrench_in.empty()) std::memcpy(wrench_in.data(), s.contact_wrench, wrench_in.size() * sizeof(double));
     handed.q = q_in.data();
     handed.qd = qd_in.data();
+    handed.contact_wrench = wrench_in.empty() ? nullptr : wrench_in.data();
     std::memcpy(&handed_copy, &handed, sizeof handed);  // untouched() compares the bytes
     return handed;
   }
@@ -245,7 +251,8 @@ struct TickData {
   bool untouched(const pb_state& s) const {
     return std::memcmp(&handed, &handed_copy, sizeof(pb_state)) == 0 &&
            (q_in.empty() || (std::memcmp(q_in.data(), s.q, q_in.size() * sizeof(double)) == 0 &&
-                             std::memcmp(qd_in.data(), s.qd, qd_in.size() * sizeof(double)) == 0));
+                             std::memcmp(qd_in.data(), s.qd, qd_in.size() * sizeof(double)) == 0)) &&
+           (wrench_in.empty() || std::memcmp(wrench_in.data(), s.contact_wrench, wrench_in.size() * sizeof(double)) == 0);
   }
   // "" or which end of tau the controller wrote beyond.
   const char* tauOverrun() const {
@@ -274,6 +281,17 @@ struct TickData {
     for (std::size_t j = 0; j < q.size(); ++j) {
       q[j] = s.q[static_cast<Eigen::Index>(j)];
       qd[j] = s.qd[static_cast<Eigen::Index>(j)];
+    }
+  }
+  // pb_state.contact_wrench from ODE's contact feedback of the last step: per contact frame
+  // (world link id in `links`), about its origin, in its axes (controller_abi.h).
+  void readWrenches(const pb::world::World& world, const std::vector<int>& links, pb::world::ContactReading& reading) {
+    for (std::size_t f = 0; f < links.size(); ++f) {
+      world.readContact(links[f], reading);
+      for (int i = 0; i < 3; ++i) {
+        wrench[6 * f + i] = reading.force_link[i];
+        wrench[6 * f + 3 + i] = reading.torque_link[i];
+      }
     }
   }
 };
@@ -353,7 +371,7 @@ class RunLoop {
         tick_limit_us_(std::isnan(r.limits.tick_s) ? INFINITY : r.limits.tick_s * 1e6),
         disturbance_end_(disturbance_end), effort_(world.effortLimits()),
         data_(sc, world.jointNames().size(), contact_bodies.size(), ctrl.telemetryNames().size()),
-        detector_(sc, world, contact_bodies), sensors_(sc.sensors, world.jointNames().size()),
+        detector_(sc, world, contact_bodies), sensors_(sc.sensors, world.jointNames().size(), sc.contact_frames.size()),
         com_des_(ctrl.telemetryNames(), PB_TM_COM_DES_X, PB_TM_COM_DES_Y, PB_TM_COM_DES_Z),
         est_force_(ctrl.telemetryNames(), PB_TM_EST_FORCE_X, PB_TM_EST_FORCE_Y, PB_TM_EST_FORCE_Z),
         walking_(ctrl.telemetryNames(), sc.contact_frames, sc.physics.control_period), walk_feet_(sc.contact_frames.size()) {
@@ -364,7 +382,7 @@ class RunLoop {
     }
     declareColumns(log_, timing_, data_, world.jointNames(), contact_bodies, ctrl.telemetryNames());
     for (const auto& b : contact_bodies) contact_links_.push_back(world.linkId(b));
-    sensors_.declareColumns(log_, world.jointNames());
+    sensors_.declareColumns(log_, world.jointNames(), sc.contact_frames);
     tick_us_.reserve(static_cast<std::size_t>(sc.ticks()));
     samples_.reserve(static_cast<std::size_t>(sc.ticks()));
   }
@@ -540,6 +558,7 @@ class RunLoop {
       }
       row.active = reading_.in_contact ? 1.0 : 0.0;
     }
+    data_.readWrenches(world_, walk_links_, reading_);
     data_.harness = world_.harnessWrench();
     log_.writeRow();
     timing_.writeRow();
@@ -611,7 +630,7 @@ class RunLoop {
   WalkingMeter walking_;
   std::vector<WalkingFootSample> walk_feet_;
   std::vector<std::size_t> walk_body_;  // per contact frame: its body's index in contact_bodies_
-  std::vector<int> walk_links_;         // per contact frame: its world link id
+  std::vector<int> walk_links_;         // per contact frame: its world link id (also the wrench sensors')
 };
 
 // The URDF the world is built from: the scenario's, or with `model_mismatch:`

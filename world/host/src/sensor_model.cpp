@@ -19,21 +19,25 @@ enum : uint64_t { kPos = 0, kRot = 3, kVel = 6, kAngVel = 9, kJoints = 12 };
 
 bool SensorSettings::enabled() const {
   return q_std > 0 || qd_std > 0 || base_position_std > 0 || base_orientation_std > 0 || base_linear_velocity_std > 0 ||
-         base_angular_velocity_std > 0 || encoder_resolution > 0 || delay_ticks > 0;
+         base_angular_velocity_std > 0 || force_std > 0 || torque_std > 0 || encoder_resolution > 0 || delay_ticks > 0;
 }
 
-SensorModel::SensorModel(const SensorSettings& settings, std::size_t nj) : s_(settings) {
+SensorModel::SensorModel(const SensorSettings& settings, std::size_t nj, std::size_t nw) : s_(settings) {
   ring_.resize(static_cast<std::size_t>(s_.delay_ticks) + 1);
   for (auto& r : ring_) {
     r.q.assign(nj, 0.0);
     r.qd.assign(nj, 0.0);
+    r.wrench.assign(6 * nw, 0.0);
   }
   out_.q.assign(nj, 0.0);
   out_.qd.assign(nj, 0.0);
+  out_.wrench.assign(6 * nw, 0.0);
   state_.struct_size = sizeof(state_);
   state_.num_joints = static_cast<uint32_t>(nj);
   state_.q = out_.q.data();
   state_.qd = out_.qd.data();
+  state_.num_contact_wrenches = static_cast<uint32_t>(nw);
+  state_.contact_wrench = nw > 0 ? out_.wrench.data() : nullptr;
 }
 
 // A standard normal draw that is a function of (seed, tick, channel) alone
@@ -74,11 +78,18 @@ const pb_state& SensorModel::measure(const pb_state& truth, long tick) {
     now.q[j] = qj;
     now.qd[j] = truth.qd[j] + s_.qd_std * gauss(tick, kJoints + 2 * j + 1);
   }
+  // The wrench channels follow the joints': adding them left every earlier channel's noise as it was.
+  const uint64_t wrench0 = kJoints + 2 * nj;
+  for (std::size_t i = 0; i < now.wrench.size(); ++i) {
+    const double sd = i % 6 < 3 ? s_.force_std : s_.torque_std;
+    now.wrench[i] = truth.contact_wrench[i] + sd * gauss(tick, wrench0 + i);
+  }
   // Before tick delay_ticks the oldest state there is: tick 0's, still in slot 0.
   const long from = std::max(0L, tick - s_.delay_ticks);
   const Snapshot& seen = ring_[static_cast<std::size_t>(from % static_cast<long>(ring_.size()))];
   std::copy(seen.q.begin(), seen.q.end(), out_.q.begin());
   std::copy(seen.qd.begin(), seen.qd.end(), out_.qd.begin());
+  std::copy(seen.wrench.begin(), seen.wrench.end(), out_.wrench.begin());
   std::copy(seen.pos, seen.pos + 3, state_.base_position);
   std::copy(seen.quat, seen.quat + 4, state_.base_orientation);
   std::copy(seen.vel, seen.vel + 3, state_.base_linear_velocity);
@@ -87,7 +98,7 @@ const pb_state& SensorModel::measure(const pb_state& truth, long tick) {
   return state_;
 }
 
-void SensorModel::declareColumns(RunLog& log, const std::vector<std::string>& joints) {
+void SensorModel::declareColumns(RunLog& log, const std::vector<std::string>& joints, const std::vector<std::string>& frames) {
   log.group("sensors", "the state the controller was given (noise, quantisation, delay of `sensors:`), as the base and joints groups");
   if (!s_.enabled()) return;
   log.addXyz("meas.base.pos", state_.base_position, "m");
@@ -96,6 +107,10 @@ void SensorModel::declareColumns(RunLog& log, const std::vector<std::string>& jo
   log.addXyz("meas.base.angvel", state_.base_angular_velocity, "rad/s");
   for (std::size_t j = 0; j < joints.size(); ++j) log.add("meas.q." + joints[j], &out_.q[j], "rad");
   for (std::size_t j = 0; j < joints.size(); ++j) log.add("meas.qd." + joints[j], &out_.qd[j], "rad/s");
+  for (std::size_t f = 0; f < frames.size() && 6 * f < out_.wrench.size(); ++f) {
+    log.addXyz("meas.wrench." + frames[f] + ".force", &out_.wrench[6 * f], "N");
+    log.addXyz("meas.wrench." + frames[f] + ".torque", &out_.wrench[6 * f + 3], "N m");
+  }
 }
 
 }  // namespace pb::host

@@ -614,7 +614,10 @@ void World::readContact(int link, ContactReading& r) const {
   r.in_contact = r.num_points > 0;
   // ODE reports the torque about the body CoM; move it to the link origin.
   const Eigen::Vector3d p_com = toEigen(dBodyGetPosition(m.bodies[body]));
-  r.torque_world = torque_com + (p_com - m.linkPose(link).translation()).cross(r.force_world);
+  const Eigen::Isometry3d pose = m.linkPose(link);
+  r.torque_world = torque_com + (p_com - pose.translation()).cross(r.force_world);
+  r.force_link.noalias() = pose.linear().transpose() * r.force_world;
+  r.torque_link.noalias() = pose.linear().transpose() * r.torque_world;
 }
 
 std::vector<ContactReading> World::contacts(const std::vector<std::string>& links) const {

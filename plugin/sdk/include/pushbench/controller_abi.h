@@ -8,7 +8,9 @@
  * controller:
  *
  *     create(info)  -> once, before the run; the plugin may allocate here
- *     reset(state)  -> once at t = 0 (and again if the host restarts a run)
+ *     reset(state)  -> once, after create and before the first step, with the
+ *                      state at t = 0; never again (the host does not restart
+ *                      a controller: every run creates and destroys its own)
  *     step(state, command) -> every control period; must not allocate
  *     telemetry()   -> names are read once after create; values after each step
  *     destroy()     -> once; the plugin frees what it allocated
@@ -47,6 +49,12 @@
  * header version) and pb_telemetry.struct_size (set by the host). A minor-0
  * plugin ignores both and is accepted unchanged.
  *
+ * Minor 2 appended pb_state.num_contact_wrenches/contact_wrench (the measured
+ * wrench of each contact frame). A plugin built against minor 0 or 1 reads
+ * only the fields before them and runs unchanged; a plugin that needs the
+ * wrench refuses an older host in create() (host_abi_minor < 2, see
+ * pb_create_info) and checks PB_HAS_FIELD(state, pb_state, contact_wrench).
+ *
  * This header compiles as C99 and as C++.
  */
 #ifndef PUSHBENCH_CONTROLLER_ABI_H
@@ -56,7 +64,7 @@
 #include <stdint.h>
 
 #define PB_ABI_MAJOR 1
-#define PB_ABI_MINOR 1
+#define PB_ABI_MINOR 2
 
 /* The one exported symbol, as a string for dlsym(). */
 #define PB_ENTRY_SYMBOL "pushbench_controller_entry"
@@ -120,8 +128,9 @@ typedef struct pb_create_info {
   uint32_t host_abi_minor;
 } pb_create_info;
 
-/* Measured robot state handed to reset() and step(). No contact forces: the
- * controller must work without force sensors. */
+/* Measured robot state handed to reset() and step(). The fields up to qd are
+ * all a controller needs; the contact wrenches appended in minor 2 are an
+ * optional foot force/torque sensor (a controller may ignore them). */
 typedef struct pb_state {
   uint32_t struct_size;
   uint32_t num_joints;          /* = robot->num_joints */
@@ -133,6 +142,19 @@ typedef struct pb_state {
   const double* q;              /* [num_joints] joint positions [rad]; continuous joints are
                                    not wrapped (they count turns, as the simulator integrates) */
   const double* qd;             /* [num_joints] joint velocities [rad/s] */
+  /* Since minor 2 (check with PB_HAS_FIELD(state, pb_state, contact_wrench)):
+   * the measured wrench of each contact frame, a force/torque sensor at the
+   * frame. Entry i belongs to robot->contact_frames[i]: the wrench the
+   * environment exerts on the body carrying that frame (the sum over all its
+   * contact points), as [fx, fy, fz, tx, ty, tz]: force [N] and torque [N m]
+   * about the frame's origin, both in the frame's axes (for a sole frame with
+   * z along the sole normal, fz > 0 is the load on the foot). It is the
+   * force of the last physics step before `time` (zero at t = 0, before the
+   * first step, and while the body touches nothing), with the sensor noise
+   * and delay of the scenario. Two frames on one body both report that
+   * body's whole wrench, each about its own origin. */
+  uint32_t num_contact_wrenches; /* robot->num_contacts when measured, 0 when not */
+  const double* contact_wrench;  /* [6 * num_contact_wrenches], NULL when 0 */
 } pb_state;
 
 /* Output of step(): the plugin writes tau[0 .. num_joints-1]. The host rejects
@@ -173,7 +195,7 @@ typedef struct pb_controller_api {
   /* Build a controller. On failure return NULL and write a one-line message
    * (NUL-terminated, truncated to error_capacity) into `error`. */
   pb_controller* (*create)(const pb_create_info* info, char* error, uint32_t error_capacity);
-  /* Start (or restart) from this state. */
+  /* Start from this state (t = 0; called once, see the life cycle above). */
   int32_t (*reset)(pb_controller* controller, const pb_state* state);
   /* One control tick. Must not allocate. */
   int32_t (*step)(pb_controller* controller, const pb_state* state, pb_command* command);

@@ -28,6 +28,11 @@ enum class ReplanFrom {
   kMeasured,   // measured DCM and filtered DCM velocity (the authors' Valkyrie code)
   kReference,  // the running plan's DCM and DCM velocity (fully continuous reference)
 };
+// What ends a swing before its planned time (docs/locomotion.md, "Touchdown").
+enum class Touchdown {
+  kTime,   // the planned time, or earlier the foot's measured height (no force sensing)
+  kForce,  // the planned time, or earlier the foot's measured normal force (the authors' rule)
+};
 // Where the CoM reference restarts at a replan (docs/locomotion.md, "CoM continuity").
 enum class ComRestart {
   kReference,    // the running CoM reference: continuous position (default)
@@ -61,8 +66,10 @@ struct WalkingConfig {
   double stand_time = 1.0;        // [s] initial stand: CoM moves to mid-feet + com_height (<= start_time)
   // Dynamics.
   double com_height = 1.015;   // [m] nominal CoM height above the contact frames (b = sqrt(com_height / g))
-  // Touchdown without force sensing.
-  double touchdown_tolerance = 0.002;  // [m] swing-foot height above its target that counts as landed
+  // Touchdown.
+  Touchdown touchdown = Touchdown::kTime;
+  double touchdown_tolerance = 0.002;  // [m] (time) swing-foot height above its target that counts as landed
+  double touchdown_force = 10.0;       // [N] (force) measured normal force on the swing foot that counts as landed
   double touchdown_after = 0.5;        // fraction of t_ss before which a touchdown is not accepted
   double touchdown_extension = 0.0;    // [s] longest wait past t_ss for a foot still above the band (0: none)
   // Contact transitions.

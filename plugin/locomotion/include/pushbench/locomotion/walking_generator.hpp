@@ -15,15 +15,18 @@
 //                 weights to their swing values.
 //   Swing         single support: the swing foot follows its trajectory with cap 0.
 //                 Ends at the planned time, or earlier (after touchdown_after t_ss)
-//                 when the measured foot is within touchdown_tolerance of its target
-//                 height while its reference is still above that band, or, with
-//                 touchdown_extension > 0, up to that much later while the foot is
-//                 still above the band (the reference holds the target meanwhile).
+//                 when the foot has landed, or, with touchdown_extension > 0, up to
+//                 that much later while it has not (the reference holds the target
+//                 meanwhile). Landed: with `touchdown: time` the measured foot is
+//                 within touchdown_tolerance of its target height while its
+//                 reference is still above that band; with `touchdown: force` the
+//                 measured normal force on it is at least touchdown_force.
 //   FinalStand    the plan has settled: both feet loaded, everything held.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <pushbench/locomotion/config.hpp>
 #include <pushbench/locomotion/contact_transition.hpp>
 #include <pushbench/locomotion/dcm_planner.hpp>
@@ -50,6 +53,9 @@ struct WalkingInput {
   // push); only its horizontal part is used. While it is zero from the start the reference
   // is exactly the plan's; otherwise the reference leans into it (docs/locomotion.md, "Lean").
   Eigen::Vector3d external_acceleration = Eigen::Vector3d::Zero();
+  // [N] by Side: the measured normal force on the foot (z of the force in its contact frame, > 0
+  // pressing on the ground); NaN when not measured. Read only with `touchdown: force`.
+  double foot_normal_force[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct FootReference {
@@ -80,7 +86,7 @@ struct WalkingReference {
   Eigen::Vector4d pelvis_quat = Eigen::Vector4d(1, 0, 0, 0);  // (w,x,y,z)
   Eigen::Vector3d pelvis_ang_vel = Eigen::Vector3d::Zero();   // [rad/s] world
   Eigen::Vector3d pelvis_ang_acc = Eigen::Vector3d::Zero();   // [rad/s^2] world
-  int touchdowns_early = 0;  // swings that ended on the kinematic touchdown test so far
+  int touchdowns_early = 0;  // swings that ended on the touchdown test (height or force) so far
   int touchdowns_late = 0;   // swings that ended after their planned time (touchdown_extension)
 };
 
@@ -137,6 +143,7 @@ class WalkingGenerator {
   void comReferenceAt(double t, ComState& com, DcmState& dcm) const;
   void fill(const WalkingInput& in);
   FootPose measuredFoot(const WalkingInput& in, Side s) const;
+  bool landed(const WalkingInput& in, const Footstep& f) const;  // the touchdown test of `touchdown:`
 
   WalkingConfig cfg_;
   double b_;

@@ -40,6 +40,10 @@ struct CreateContext {
   std::array<double, 3> gravity = {0, 0, -9.81};  // [m/s^2] world frame
   double control_period = 1e-3;                   // [s]
   std::string config_text, config_path;           // composed by the host; path for messages and relative paths
+  // The ABI the host announced (pb_create_info.host_abi_*, minor 1); 0.0 from a host that announces none.
+  uint32_t host_abi_major = 0, host_abi_minor = 0;
+  // Whether the host hands pb_state.contact_wrench (minor 2): a controller that needs it refuses otherwise.
+  bool hostMeasuresContactWrench() const { return host_abi_major == PB_ABI_MAJOR && host_abi_minor >= 2; }
 };
 
 // pb_create_info -> CreateContext. Throws std::invalid_argument on a null pointer.
@@ -55,6 +59,10 @@ inline CreateContext createContext(const pb_create_info* info) {
   ctx.control_period = info->control_period;
   if (info->config_text) ctx.config_text.assign(info->config_text, info->config_length);
   if (info->config_path) ctx.config_path = info->config_path;
+  if (PB_HAS_FIELD(info, pb_create_info, host_abi_minor)) {
+    ctx.host_abi_major = info->host_abi_major;
+    ctx.host_abi_minor = info->host_abi_minor;
+  }
   return ctx;
 }
 

@@ -5,7 +5,10 @@
 //   - maps joints host <-> model by name (the host's order is the URDF document
 //     order; the model's is depth-first), once in create();
 //   - converts the ABI state (base twist in WORLD axes) into the model's
-//     RobotInput (q = [p, quat wxyz, joints], v = [R^T v_world, R^T w_world, qd]);
+//     RobotInput (q = [p, quat wxyz, joints], v = [R^T v_world, R^T w_world, qd];
+//     the measured contact wrenches of ABI minor 2, by model frame);
+//   - refuses, in create(), a host that does not measure the contact wrenches a
+//     Wblc needs (Wblc::framesNeedingWrench(), e.g. `walking.touchdown: force`);
 //   - gives the controller's telemetry buffers to the glue.
 //
 // The Controller type must provide
@@ -23,6 +26,8 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "pushbench/sdk/plugin_glue.hpp"
@@ -59,6 +64,38 @@ inline void stateToInput(const pb_state& s, const std::vector<int>& host_to_mode
   }
 }
 
+// pb_state.contact_wrench (ABI minor 2) into in.wrenches, sized by the adapter; a state
+// without it (an older host's, or none measured) leaves in.wrenches_measured false.
+inline void wrenchesToInput(const pb_state& s, RobotInput& in) {
+  in.wrenches_measured = PB_HAS_FIELD(&s, pb_state, contact_wrench) && s.contact_wrench != nullptr &&
+                         s.num_contact_wrenches == in.wrenches.size() && !in.wrenches.empty();
+  if (!in.wrenches_measured) return;
+  for (std::size_t i = 0; i < in.wrenches.size(); ++i)
+    in.wrenches[i].wrench = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(s.contact_wrench + 6 * i);
+}
+
+// A create() error unless the host measures the wrench of every frame `wblc` needs one of.
+inline void requireContactWrenches(const Wblc& wblc, const CreateContext& ctx) {
+  for (const std::string& f : wblc.framesNeedingWrench()) {
+    if (!ctx.hostMeasuresContactWrench())
+      throw std::invalid_argument((ctx.config_path.empty() ? std::string("controller") : ctx.config_path) + ": walking.touchdown: force needs the measured contact wrenches of ABI " +
+                                  std::to_string(PB_ABI_MAJOR) + ".2; the host speaks " + std::to_string(ctx.host_abi_major) +
+                                  "." + std::to_string(ctx.host_abi_minor));
+    bool found = false;
+    for (const std::string& c : ctx.contact_frames) found = found || c == f;
+    if (!found)
+      throw std::invalid_argument((ctx.config_path.empty() ? std::string("controller") : ctx.config_path) + ": walking.touchdown: force needs the wrench of '" + f +
+                                  "', which is not among the scenario's contacts.frames");
+  }
+}
+
+namespace glue_detail {
+template <class C, class = void>
+struct HasWblc : std::false_type {};
+template <class C>
+struct HasWblc<C, std::void_t<decltype(std::declval<C&>().wblc())>> : std::true_type {};
+}  // namespace glue_detail
+
 template <class Controller>
 class ModelOrderAdapter {
  public:
@@ -76,16 +113,22 @@ class ModelOrderAdapter {
     }
     in_.q = m.neutral();
     in_.v = Eigen::VectorXd::Zero(m.nv);
+    in_.wrenches.resize(ctx.contact_frames.size());
+    for (std::size_t i = 0; i < ctx.contact_frames.size(); ++i) in_.wrenches[i].frame = m.frameId(ctx.contact_frames[i]);
+    // A controller without wblc() is still checked, at reset (Wblc::reset).
+    if constexpr (glue_detail::HasWblc<Controller>::value) requireContactWrenches(ctrl_->wblc(), ctx);
     tau_model_ = Eigen::VectorXd::Zero(m.nj);
   }
 
   void reset(const pb_state& s) {
     stateToInput(s, host_to_model_, in_);
+    wrenchesToInput(s, in_);
     ctrl_->reset(in_);
   }
 
   void step(const pb_state& s, double* tau) {
     stateToInput(s, host_to_model_, in_);
+    wrenchesToInput(s, in_);
     ctrl_->step(in_, tau_model_.data());  // a failed QP still yields a safe command
     for (std::size_t i = 0; i < host_to_model_.size(); ++i) tau[i] = tau_model_[host_to_model_[i]];
   }

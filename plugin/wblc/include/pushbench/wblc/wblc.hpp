@@ -60,9 +60,19 @@ namespace pb::wblc {
 
 // Measured state in model coordinates (see model.hpp): q [nq], v [nv] with the
 // base twist in the base frame. Sized by Wblc::makeInput().
+// A measured contact wrench (pb_state.contact_wrench, ABI minor 2): [force; torque] in the
+// axes of a contact frame, about its origin.
+struct MeasuredWrench {
+  int frame = -1;  // model frame id of the host's contact frame (-1: not a frame of the model)
+  Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
 struct RobotInput {
   double time = 0.0;
   Eigen::VectorXd q, v;
+  // By host contact frame, sized once (the plugin glue); read only when `wrenches_measured`.
+  std::vector<MeasuredWrench> wrenches;
+  bool wrenches_measured = false;
 };
 
 struct ContactOutput {
@@ -166,6 +176,9 @@ class Wblc {
   // drives, every tick before the tasks, the CoM, pelvis and foot task
   // references, both feet's caps, W_xc and kinematic contact set.
   const pb::locomotion::WalkingGenerator* walking() const { return walk_.get(); }
+  // Whether step() reads measured contact wrenches (RobotInput::wrenches): `walking.touchdown:
+  // force` reads the walking contacts' normal forces. The frames it needs them of, else empty.
+  std::vector<std::string> framesNeedingWrench() const;
 
   // Whether contact i constrains the kinematic level (its rows of J_c in eq. 3's
   // N_0; default true). A swing foot leaves it; it stays in the QP with cap 0.
@@ -191,6 +204,7 @@ class Wblc {
   void buildTelemetry();
 
   void evaluateTasks(double t);
+  void readFootForces(const RobotInput& in);  // walk_in_.foot_normal_force from the measured wrenches
   void updateWalking(double t);
   void publish();
 

@@ -1,8 +1,8 @@
 // What the controller measures (scenario section `sensors:`, docs/scenarios.md
 // "Sensors"): the true state with seeded Gaussian noise on the joint positions
-// and velocities and the base pose and twist, joint encoders quantised, the
-// whole measurement delayed by k control ticks. The log keeps the true state
-// and adds the measured one (meas.* columns).
+// and velocities, the base pose and twist and the contact wrenches, joint
+// encoders quantised, the whole measurement delayed by k control ticks. The
+// log keeps the true state and adds the measured one (meas.* columns).
 #pragma once
 
 #include <pushbench/controller_abi.h>
@@ -24,6 +24,8 @@ struct SensorSettings {
   double base_orientation_std = 0;       // [rad] per axis of a small rotation, base frame
   double base_linear_velocity_std = 0;   // [m/s] per axis, world
   double base_angular_velocity_std = 0;  // [rad/s] per axis, world
+  double force_std = 0;                  // [N] per axis of a contact frame's measured force
+  double torque_std = 0;                 // [N m] per axis of a contact frame's measured torque
   double encoder_resolution = 0;         // [rad] joint positions rounded to multiples (after noise); 0 = off
   int delay_ticks = 0;                   // the controller sees the state of tick k - delay_ticks (tick 0 before)
   bool enabled() const;
@@ -32,17 +34,18 @@ struct SensorSettings {
 // Sized at construction; measure() does not allocate.
 class SensorModel {
  public:
-  SensorModel(const SensorSettings& settings, std::size_t num_joints);
+  // num_wrenches: the contact frames whose wrench pb_state carries (num_contact_wrenches).
+  SensorModel(const SensorSettings& settings, std::size_t num_joints, std::size_t num_wrenches = 0);
   // The measured state for control tick `tick` (0, 1, ...), from the true one.
   // Without `sensors:` it is `truth` itself. The time field is the true time:
   // a delay makes the data old, not the clock.
   const pb_state& measure(const pb_state& truth, long tick);
-  // meas.base.*, meas.q.*, meas.qd.* (only when enabled); sources live in this object.
-  void declareColumns(RunLog& log, const std::vector<std::string>& joints);
+  // meas.base.*, meas.q.*, meas.qd.*, meas.wrench.<frame>.* (only when enabled); sources live in this object.
+  void declareColumns(RunLog& log, const std::vector<std::string>& joints, const std::vector<std::string>& frames = {});
 
  private:
   struct Snapshot {
-    std::vector<double> q, qd;
+    std::vector<double> q, qd, wrench;  // wrench: 6 per contact frame
     double pos[3]{}, quat[4]{1, 0, 0, 0}, vel[3]{}, angvel[3]{};
   };
   double gauss(long tick, uint64_t channel) const;

@@ -89,6 +89,10 @@ struct ContactReading {
   int num_points = 0;
   Eigen::Vector3d force_world = Eigen::Vector3d::Zero();   // [N] total force on the link
   Eigen::Vector3d torque_world = Eigen::Vector3d::Zero();  // [N m] about the link origin
+  // The same wrench in the link frame's axes (still about its origin): what a
+  // force/torque sensor at the link frame reads.
+  Eigen::Vector3d force_link = Eigen::Vector3d::Zero();    // [N]
+  Eigen::Vector3d torque_link = Eigen::Vector3d::Zero();   // [N m]
 };
 
 struct BodyInfo {
@@ -146,7 +150,9 @@ class World {
   int linkId(const std::string& link) const;            // throws WorldError for an unknown link
   int bodyOfLink(int link_id) const;
   Eigen::Isometry3d linkPose(int link_id) const;
-  void readContact(int link_id, ContactReading& out) const;  // all fields but `link`
+  // All fields but `link`: ODE's contact-joint feedback (dJointSetFeedback) of the last physics
+  // step, summed over the contact points of the link's body.
+  void readContact(int link_id, ContactReading& out) const;
   // Per body: 1 if it touched the ground or terrain in the last step.
   const std::vector<char>& bodiesTouchingGround() const;
 
