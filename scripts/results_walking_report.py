@@ -17,6 +17,8 @@ SECTION = "## Walking (paper 4.3)"
 SETTINGS = {
     "fixed": "`wblc_fixed`",
     "adaptive": "`wblc_adaptive`, the paper's law and estimate (eqs. 15-17 with the velocity difference, planned contacts)",
+    "fixed_force": "`fixed` with touchdown by force (`walking.touchdown: force`: after half the swing, \\|Fz\\| >= 10 N on the swing foot ends it)",
+    "adaptive_force": "`adaptive` with touchdown by force (`walking.touchdown: force`)",
     "adaptive_eq15": "`adaptive` with eq. (15) as printed (`estimate_acceleration: paper`)",
     "adaptive_dynamics": "`adaptive` with the estimate from the dynamics (`estimate_contacts: dynamics`)",
     "invariant": "`adaptive` with `law: invariant`",

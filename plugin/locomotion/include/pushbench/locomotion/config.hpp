@@ -28,7 +28,7 @@ enum class ReplanFrom {
   kMeasured,   // measured DCM and filtered DCM velocity (the authors' Valkyrie code)
   kReference,  // the running plan's DCM and DCM velocity (fully continuous reference)
 };
-// What ends a swing before its planned time (docs/locomotion.md, "Touchdown").
+// What ends a swing before its planned time (docs/locomotion.md, "Contact transitions (eq. 39) and the state machine").
 enum class Touchdown {
   kTime,   // the planned time, or earlier the foot's measured height (no force sensing)
   kForce,  // the planned time, or earlier the foot's measured normal force (the authors' rule)
