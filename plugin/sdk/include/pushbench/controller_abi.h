@@ -149,8 +149,8 @@ typedef struct pb_state {
    * contact points), as [fx, fy, fz, tx, ty, tz]: force [N] and torque [N m]
    * about the frame's origin, both in the frame's axes (for a sole frame with
    * z along the sole normal, fz > 0 is the load on the foot). It is the
-   * force of the last physics step before `time` (zero at t = 0, before the
-   * first step, and while the body touches nothing), with the sensor noise
+   * wrench of the last physics substep before `time` (zero at t = 0, before
+   * the first step, and while the body touches nothing), with the sensor noise
    * and delay of the scenario. Two frames on one body both report that
    * body's whole wrench, each about its own origin. */
   uint32_t num_contact_wrenches; /* robot->num_contacts when measured, 0 when not */
