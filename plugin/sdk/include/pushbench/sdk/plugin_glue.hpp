@@ -47,6 +47,10 @@ struct CreateContext {
   // Where each dotted key of config_text came from (pb_create_info.config_origins; empty from a
   // host before minor 2): hand it to pb::config::Source::composed so messages name that place.
   std::map<std::string, std::string> config_origins;
+  // The ABI the host announced (pb_create_info.host_abi_*, minor 1); 0.0 from a host that announces none.
+  uint32_t host_abi_major = 0, host_abi_minor = 0;
+  // Whether the host hands pb_state.contact_wrench (minor 2): a controller that needs it refuses otherwise.
+  bool hostMeasuresContactWrench() const { return host_abi_major == PB_ABI_MAJOR && host_abi_minor >= 2; }
 };
 
 // pb_create_info -> CreateContext. Throws std::invalid_argument on a null pointer.
@@ -66,6 +70,10 @@ inline CreateContext createContext(const pb_create_info* info) {
     for (uint32_t i = 0; i < info->num_config_origins; ++i)
       if (info->config_origin_keys[i] && info->config_origins[i])
         ctx.config_origins[info->config_origin_keys[i]] = info->config_origins[i];
+  if (PB_HAS_FIELD(info, pb_create_info, host_abi_minor)) {
+    ctx.host_abi_major = info->host_abi_major;
+    ctx.host_abi_minor = info->host_abi_minor;
+  }
   return ctx;
 }
 
