@@ -421,7 +421,7 @@ bool Wblc::step(const RobotInput& in, double* tau_out) {
 
 // The tick's steps (wblc.hpp "One tick"), in the order step() runs them; none allocates.
 
-// The measured state becomes (q, v); the previous one (q^P, qd^P).
+// The measured state becomes (q, v); the previous one (q^P, qd^P); the feet's measured force.
 void Wblc::acceptState(const RobotInput& in) {
   if (in.q.size() != nq_ || in.v.size() != nv_) throw std::invalid_argument("wblc: step: state has the wrong size");
   if (!in.q.allFinite() || !in.v.allFinite()) throw std::invalid_argument("wblc: step: non-finite state");
@@ -430,6 +430,7 @@ void Wblc::acceptState(const RobotInput& in) {
   q_ = in.q;
   v_ = in.v;
   out_.time = in.time;
+  if (walk_) readFootForces(in);  // the swing feet's measured normal force, for touchdown by force
 }
 
 // 1. model quantities at (q, v), the walking references, and each contact's Jacobian and cone.
@@ -438,7 +439,6 @@ void Wblc::updateModel(double t) {
   pm::centerOfMass(model_, data_);
   pm::crba(model_, data_, q_);
   pm::nonLinearEffects(model_, data_, q_, v_);
-  if (walk_) readFootForces(in);
   if (walk_) updateWalking(t);
   for (std::size_t i = 0; i < slots_.size(); ++i) updateContact(i, t);
 }

@@ -226,7 +226,7 @@ struct TickData {
 
   TickData(const Scenario& sc, std::size_t nj, std::size_t ncontacts, std::size_t ntelemetry)
       : q(nj), qd(nj), tau_guarded(nj + 2 * kTauCanaries, kTauCanary), tau(nj), telemetry(ntelemetry),
-        tau_cmd(tau_guarded.data() + kTauCanaries), wrench(6 * sc.contact_frames.size()), q_in(nj), qd_in(nj),
+        wrench(6 * sc.contact_frames.size()), tau_cmd(tau_guarded.data() + kTauCanaries), q_in(nj), qd_in(nj),
         wrench_in(wrench.size()), contacts(ncontacts),
         wrenches(sc.disturbances.size()), tau_vec(static_cast<Eigen::Index>(nj)) {
     st.struct_size = sizeof(st);
