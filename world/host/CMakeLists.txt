@@ -19,6 +19,7 @@ add_library(pb_host_core STATIC
   src/record/metrics.cpp
   src/record/walking_metrics.cpp
   src/util/format.cpp
+  src/util/signal_name.cpp
   src/record/csv_log.cpp
   src/record/hdf5_log.cpp
   src/record/run_log.cpp
@@ -41,7 +42,7 @@ add_library(pb_host_core STATIC
   src/scenario/scenario_random_pushes.cpp)
 target_include_directories(pb_host_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
-  # world.hpp for PhysicsSettings/HarnessSettings (header only here)
+  # pushbench/world/settings.hpp for PhysicsSettings/HarnessSettings (header only here)
   ${PROJECT_SOURCE_DIR}/world/sim/include)
 target_link_libraries(pb_host_core PUBLIC pushbench_abi Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_link_libraries(pb_host_core PRIVATE HDF5::HDF5)

@@ -164,20 +164,4 @@ void runChildren(std::vector<ChildJob>& jobs, int parallel,
   if (interrupted) throw Interrupted(interrupted);
 }
 
-std::string signalName(int s) {
-  switch (s) {
-    case SIGSEGV: return "SIGSEGV";
-    case SIGBUS: return "SIGBUS";
-    case SIGFPE: return "SIGFPE";
-    case SIGILL: return "SIGILL";
-    case SIGABRT: return "SIGABRT";
-    case SIGKILL: return "SIGKILL";
-    case SIGTERM: return "SIGTERM";
-    case SIGINT: return "SIGINT";
-    case SIGHUP: return "SIGHUP";
-    case SIGXCPU: return "SIGXCPU";
-    default: return "signal " + std::to_string(s);
-  }
-}
-
 }  // namespace pb::host

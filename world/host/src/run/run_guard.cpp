@@ -19,15 +19,16 @@
 
 #include "pushbench/host/util/errors.hpp"
 #include "pushbench/host/util/format.hpp"
-#include "pushbench/host/batch/job_pool.hpp"
+#include "pushbench/host/util/signal_name.hpp"
 #include "pushbench/host/record/run_log.hpp"
-#include "pushbench/host/run/runner.hpp"
 #include "pushbench/host/util/sanitizers.hpp"
 
 namespace pb::host {
 
 namespace {
 
+std::atomic<double> g_run_time{NAN};
+static_assert(std::atomic<double>::is_always_lock_free, "the crash handler reads the run time");
 std::atomic<RunGuard*> g_active{nullptr};
 std::atomic<int> g_settled_code{-1};
 static_assert(std::atomic<int>::is_always_lock_free, "the crash handler reads the settled exit code");
@@ -91,6 +92,9 @@ std::vector<pid_t> childrenOfThisProcess() {
 }
 
 }  // namespace
+
+void setCurrentRunTime(double t) { g_run_time.store(t); }
+double currentRunTime() { return g_run_time.load(std::memory_order_relaxed); }
 
 void endStrayProcessesAtTheEnd() {
   g_end_strays.store(true);

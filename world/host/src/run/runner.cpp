@@ -17,8 +17,9 @@
 #include <unistd.h>
 
 #include "pushbench/host/util/format.hpp"
-#include "pushbench/host/batch/job_pool.hpp"
+#include "pushbench/host/util/signal_name.hpp"
 #include "pushbench/host/util/text_file.hpp"
+#include "pushbench/host/run/model_mismatch.hpp"
 #include "pushbench/host/run/plugin.hpp"
 #include "pushbench/host/record/run_folder.hpp"
 #include "pushbench/host/record/run_log.hpp"
@@ -34,8 +35,6 @@ namespace pb::host {
 
 namespace {
 
-std::atomic<double> g_run_time{NAN};
-static_assert(std::atomic<double>::is_always_lock_free, "the crash handler reads the run time");
 AllocationCounter g_alloc_counter;
 
 // Doubles before the first and after the last torque of the command buffer,
@@ -385,7 +384,7 @@ class RunLoop {
   RunResult loop() {
     pb::world::RobotState rs = world_.state();
     data_.readState(rs);
-    g_run_time.store(rs.time);
+    setCurrentRunTime(rs.time);
     try {
       int32_t rc = PB_OK;
       const pb_state& measured = sensors_.measure(data_.st, 0);
@@ -435,7 +434,7 @@ class RunLoop {
       r_.reason = reason.empty() ? e.what() : reason + "; " + e.what();
     }
     r_.end_time = world_.time();
-    g_run_time.store(NAN);
+    setCurrentRunTime(NAN);
     try {
       writeRunRecord((out_ / "summary.json").string(), r_);
     } catch (const HostError& e) {  // the result is still returned (and printed), as failed
@@ -448,7 +447,7 @@ class RunLoop {
   // The controller's step and the checks on its command; "" or why the run failed.
   std::string controlTick() {
     const double t = data_.st.time;
-    g_run_time.store(t);
+    setCurrentRunTime(t);
     // NaN first: a joint the plugin forgets to write is caught as non-finite.
     std::fill(data_.tau_cmd, data_.tau_cmd + data_.tau.size(), NAN);
     auto at = [t] { return " at t=" + formatNumber(t, "%.3f"); };  // built on failure only: no allocation per tick
@@ -699,8 +698,6 @@ RunResult settleAndDestroy(RunGuard& guard, std::shared_ptr<Plugin> plugin, std:
 }
 
 }  // namespace
-
-double currentRunTime() { return g_run_time.load(std::memory_order_relaxed); }
 
 void setStepAllocationCounter(AllocationCounter counter) { g_alloc_counter = counter; }
 

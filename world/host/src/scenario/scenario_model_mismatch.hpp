@@ -3,7 +3,7 @@
 
 #include <pushbench/sdk/config.hpp>
 
-#include "pushbench/host/run/model_mismatch.hpp"
+#include "pushbench/host/scenario/model_mismatch_settings.hpp"
 
 namespace pb::host {
 

@@ -3,7 +3,7 @@
 
 #include <pushbench/sdk/config.hpp>
 
-#include "pushbench/world/world.hpp"
+#include "pushbench/world/settings.hpp"
 
 namespace pb::host {
 

@@ -3,7 +3,7 @@
 
 #include <pushbench/sdk/config.hpp>
 
-#include "pushbench/host/run/sensor_model.hpp"
+#include "pushbench/host/scenario/sensor_settings.hpp"
 
 namespace pb::host {
 

@@ -16,53 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "pushbench/world/settings.hpp"
+
 namespace pb::world {
 
 // Any bad input (URDF, settings). what() is one line: "FILE: PLACE: PROBLEM".
 class WorldError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-struct TerrainBox {
-  std::string name;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();        // [m] world
-  Eigen::Vector3d size = Eigen::Vector3d::Ones();          // [m] full extents
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-};
-
-enum class Stepper { WorldStep, QuickStep };
-
-struct PhysicsSettings {
-  double control_period = 1e-3;       // [s] one World::step()
-  int substeps = 1;                   // ODE steps per control period
-  Stepper stepper = Stepper::WorldStep;
-  int quickstep_iterations = 50;
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
-  double friction = 0.9;              // Coulomb coefficient, robot-ground
-  // Contact softness as a spring-damper per contact point, mapped to ODE's
-  // ERP/CFM for the physics step (docs/world.md).
-  double contact_stiffness = 1e6;     // [N/m]
-  double contact_damping = 2e3;       // [N s/m]
-  int max_contacts_per_pair = 4;
-  double joint_erp = 0.2;             // joint-limit / joint constraint ERP
-  double joint_cfm = 1e-10;
-  double joint_damping = 0.0;         // [N m s/rad] viscous damping in every joint
-  bool ground_plane = true;
-  std::vector<TerrainBox> terrain;
-  uint32_t seed = 1;                  // ODE RNG seed, set at construction
-  // A <collision> mesh is an error by default; true drops mesh collisions (the link then has no geom).
-  bool skip_mesh_collisions = false;
-};
-
-// A virtual spring-damper holding the base at its initial pose until release.
-struct HarnessSettings {
-  bool enabled = false;
-  double release_time = std::numeric_limits<double>::infinity();  // [s]
-  double stiffness = 2e4;             // [N/m]
-  double damping = 2e3;               // [N s/m]
-  double angular_stiffness = 2e3;     // [N m/rad]
-  double angular_damping = 2e2;       // [N m s/rad]
 };
 
 // A wrench applied for the next step only.

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "pushbench/host/util/signal_name.hpp"
+
 namespace pb::host {
 
 struct ChildJob {
@@ -44,8 +46,5 @@ std::string selfExecutable();
 // (and waited for); the children start with the caller's signal mask.
 void runChildren(std::vector<ChildJob>& jobs, int parallel,
                  const std::function<void(std::size_t, std::size_t, const ChildJob&)>& on_done = {});
-
-// "SIGSEGV", ..., or "signal N".
-std::string signalName(int signal);
 
 }  // namespace pb::host

@@ -5,31 +5,11 @@
 // URDF (pb_robot_description.urdf_text/urdf_path are the scenario's `robot:`).
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
-#include <vector>
+
+#include "pushbench/host/scenario/model_mismatch_settings.hpp"
 
 namespace pb::host {
-
-struct LinkMismatch {
-  std::string link;
-  double mass_scale = 1.0;     // the link's mass times this
-  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  // [m] added to its inertial origin (link frame)
-  double inertia_scale = 1.0;  // its rotational inertia about its centre of mass times this
-};
-
-// A point mass rigidly added to a link (a carried box, a battery).
-struct Payload {
-  std::string link;
-  double mass = 0.0;                                 // [kg]
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // [m] link frame
-};
-
-struct ModelMismatchSettings {
-  std::vector<LinkMismatch> links;
-  std::vector<Payload> payloads;
-  bool enabled() const { return !links.empty() || !payloads.empty(); }
-};
 
 // The perturbed URDF text. Each touched link's <inertial> is rewritten with its
 // origin rotation folded into the inertia tensor (rpy 0); relative mesh file

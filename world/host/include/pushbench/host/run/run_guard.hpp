@@ -57,6 +57,11 @@ void applyMemoryLimit(double memory_mib);
 // counts such runs as "timeout").
 constexpr const char* kTimeLimitReason = "wall-clock limit of ";
 
+// Simulation time of the tick in progress, which the run loop sets and the
+// guard and a crash handler report; NaN outside a run. Async-signal-safe to read.
+void setCurrentRunTime(double t);
+double currentRunTime();
+
 // Names of the controller calls a ControllerCall marks (for the messages).
 constexpr const char* kCallLoad = "dlopen";
 constexpr const char* kCallCreate = "create";

@@ -60,10 +60,6 @@ double estimatedLogBytes(long ticks, std::size_t columns);
 // bad input (unknown joint, not a plugin, unreadable URDF, ...).
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
-// Simulation time of the tick in progress (for a crash handler to report);
-// NaN outside a run. Async-signal-safe to read.
-double currentRunTime();
-
 // The default output folder of a run: runs/<scenario>-<controller name>.
 std::string defaultRunFolder(const Scenario& scenario, const std::string& controller_name);
 

@@ -12,9 +12,9 @@
 
 #include "pushbench/host/util/errors.hpp"
 #include "pushbench/host/scenario/scenario_log.hpp"
-#include "pushbench/host/run/model_mismatch.hpp"
-#include "pushbench/host/run/sensor_model.hpp"
-#include "pushbench/world/world.hpp"
+#include "pushbench/host/scenario/model_mismatch_settings.hpp"
+#include "pushbench/host/scenario/sensor_settings.hpp"
+#include "pushbench/world/settings.hpp"
 
 namespace pb::host {
 

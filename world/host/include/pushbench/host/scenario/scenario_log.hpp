@@ -1,6 +1,6 @@
 // Settings of the scenario's `log:` section (docs/scenarios.md "Log"): how the
 // per-tick run log is stored and which channel groups it holds. Parsed by
-// world/host/src/scenario_log.cpp.
+// world/host/src/scenario/scenario_log.cpp.
 #pragma once
 
 #include <string>
