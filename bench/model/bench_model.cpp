@@ -219,7 +219,7 @@ void registerDart(const Robot& r, std::shared_ptr<DartSetup> s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string src = PUSHBENCH_SOURCE_DIR;
+  const std::string src = PB_SOURCE_DIR;
   const std::vector<Robot> robots{
       {"Draco2", src + "/robots/draco2/draco2.urdf", {"lFootFront", "lFootBack", "rFootFront", "rFootBack"}, {}},
       {"Valkyrie", src + "/robots/valkyrie/valkyrie.urdf", {}, {"leftCOP_Frame", "rightCOP_Frame"}}};

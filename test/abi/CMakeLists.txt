@@ -19,20 +19,9 @@ add_library(pbtest_not_a_plugin MODULE plugins/not_a_plugin.c)
 set_target_properties(pbtest_not_a_plugin PROPERTIES PREFIX "" SUFFIX ".so" LIBRARY_OUTPUT_DIRECTORY ${PB_TEST_PLUGIN_DIR})
 add_custom_target(pb_test_plugins DEPENDS ${_pb_test_plugin_targets} pbtest_not_a_plugin)
 
-add_executable(test_abi test_abi.cpp alloc_count.cpp)
-target_link_libraries(test_abi PRIVATE pb_host_core GTest::gtest_main)
 # Export the counting operator new so that dlopen()ed plugins bind to it.
-set_target_properties(test_abi PROPERTIES ENABLE_EXPORTS ON)
-target_compile_definitions(test_abi PRIVATE
-  PB_TEST_PLUGIN_DIR="${PB_TEST_PLUGIN_DIR}"
-  PB_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}")
-add_dependencies(test_abi pb_test_plugins)
-foreach(plugin joint_pd joint_hold_c)
-  if(TARGET ${plugin})
-    add_dependencies(test_abi ${plugin})
-  endif()
-endforeach()
-gtest_discover_tests(test_abi DISCOVERY_MODE PRE_TEST)
+pb_add_test(test_abi SOURCES test_abi.cpp alloc_count.cpp LIBS pb_host_core EXPORTS
+            DEPENDS pb_test_plugins joint_pd joint_hold_c DEFINES PB_PLUGIN_DIR="${PUSHBENCH_PLUGIN_DIR}")
 
 # SDK: install the sdk component to a temporary prefix, build joint_pd's (C++)
 # and joint_hold_c's (C) sources out of tree with find_package(pushbench), load the result.

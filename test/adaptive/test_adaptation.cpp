@@ -144,7 +144,7 @@ SimRun simulateAndEstimate(const model::Model& m, const Config& cfg, double dt, 
   return run;
 }
 
-std::string draco2Urdf() { return std::string(PUSHBENCH_SOURCE_DIR) + "/robots/draco2/draco2.urdf"; }
+std::string draco2Urdf() { return std::string(PB_SOURCE_DIR) + "/robots/draco2/draco2.urdf"; }
 bool haveDraco2() { return std::ifstream(draco2Urdf()).good(); }
 
 }  // namespace

@@ -30,7 +30,7 @@
 
 namespace {
 
-const std::string kSrc = PUSHBENCH_SOURCE_DIR;
+const std::string kSrc = PB_SOURCE_DIR;
 const std::string kPlugins = PUSHBENCH_PLUGIN_DIR;
 const std::string kUrdf = kSrc + "/robots/draco2/draco2.urdf";
 

@@ -17,16 +17,6 @@ foreach(kind ${_pb_fault_kinds})
 endforeach()
 add_custom_target(pb_fault_plugins DEPENDS ${_pb_fault_targets})
 
-add_executable(test_fault test_fault.cpp)
-target_link_libraries(test_fault PRIVATE pb_host pb_test_common GTest::gtest_main)
-target_compile_definitions(test_fault PRIVATE
-  PB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PB_FAULT_PLUGIN_DIR="${PB_FAULT_PLUGIN_DIR}"
-  PB_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
-  PB_FAULT_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
-  PB_PUSHBENCH="$<TARGET_FILE:pushbench>")
-add_dependencies(test_fault pushbench joint_pd pb_fault_plugins)
-if(TARGET pb_test_plugins)
-  add_dependencies(test_fault pb_test_plugins)
-endif()
-gtest_discover_tests(test_fault DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+pb_add_test(test_fault SOURCES test_fault.cpp LIBS pb_host DEPENDS pushbench joint_pd pb_fault_plugins pb_test_plugins
+            DEFINES PB_FAULT_PLUGIN_DIR="${PB_FAULT_PLUGIN_DIR}" PB_FAULT_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+            TIMEOUT 120)

@@ -91,7 +91,7 @@ TEST(ModelVsDart, RandomTrees) {
 TEST(ModelVsDart, Robots) {
   int found = 0;
   for (const char* rel : {"robots/draco2/draco2.urdf", "robots/valkyrie/valkyrie.urdf"}) {
-    const std::string path = std::string(PUSHBENCH_SOURCE_DIR) + "/" + rel;
+    const std::string path = std::string(PB_SOURCE_DIR) + "/" + rel;
     if (!std::filesystem::exists(path)) continue;
     ++found;
     compare(rel, readFile(path), 7, 1.0);

@@ -31,7 +31,7 @@ std::vector<Case> cases() {
     out.push_back({"random" + std::to_string(seed), buildModelFromUrdfString(randomTreeUrdf(seed, opt), "random")});
   }
   for (const char* rel : {"robots/draco2/draco2.urdf", "robots/valkyrie/valkyrie.urdf"}) {
-    const std::string path = std::string(PUSHBENCH_SOURCE_DIR) + "/" + rel;
+    const std::string path = std::string(PB_SOURCE_DIR) + "/" + rel;
     if (std::filesystem::exists(path)) out.push_back({rel, buildModelFromUrdfFile(path)});
   }
   return out;

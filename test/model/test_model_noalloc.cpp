@@ -49,7 +49,7 @@ static void checkNoAlloc(const Model& m) {
 
 TEST(ModelNoAlloc, AlgorithmsDoNotAllocate) {
   checkNoAlloc(buildModelFromUrdfString(pb::model::test::randomTreeUrdf(41, {14, 0.3, false}), "random41"));
-  const std::string valk = std::string(PUSHBENCH_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
+  const std::string valk = std::string(PB_SOURCE_DIR) + "/robots/valkyrie/valkyrie.urdf";
   if (std::filesystem::exists(valk)) checkNoAlloc(buildModelFromUrdfFile(valk));
 }
 

@@ -14,7 +14,7 @@ using namespace pb::model;
 TEST(ModelVsWorld, MassCoMAndInertiasAgree) {
   int found = 0;
   for (const char* rel : {"robots/draco2/draco2.urdf", "robots/valkyrie/valkyrie.urdf"}) {
-    const std::string path = std::string(PUSHBENCH_SOURCE_DIR) + "/" + rel;
+    const std::string path = std::string(PB_SOURCE_DIR) + "/" + rel;
     if (!std::filesystem::exists(path)) continue;
     ++found;
     const Model m = buildModelFromUrdfFile(path);

@@ -9,7 +9,7 @@
 namespace pb::test_robots {
 
 std::string sourcePath(const std::string& relative) {
-  return std::string(PUSHBENCH_SOURCE_DIR) + "/" + relative;
+  return std::string(PB_SOURCE_DIR) + "/" + relative;
 }
 
 urdf::ModelInterfaceSharedPtr loadUrdf(const std::string& path) {

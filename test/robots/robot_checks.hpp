@@ -15,7 +15,7 @@
 
 namespace pb::test_robots {
 
-// Absolute path of a file in the source tree (PUSHBENCH_SOURCE_DIR is set by CMake).
+// Absolute path of a file in the source tree (PB_SOURCE_DIR is set by CMake).
 std::string sourcePath(const std::string& relative);
 
 // Parse with urdfdom; throws std::runtime_error with "FILE: parse: PROBLEM" on failure.

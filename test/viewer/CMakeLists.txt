@@ -7,7 +7,7 @@ if(NOT PUSHBENCH_NODE)
   return()
 endif()
 add_test(NAME viewer_js_unit
-  COMMAND ${PUSHBENCH_NODE} --test ${PROJECT_SOURCE_DIR}/world/viewer/test/)
+  COMMAND ${PUSHBENCH_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/unit/)
 set_tests_properties(viewer_js_unit PROPERTIES TIMEOUT 60)
 
 if(TARGET pb_viewer AND TARGET pushbench)

@@ -192,7 +192,7 @@ TEST(WorldContact, ContactForcesReadBackBalanceTheMomentumChange) {
 }
 
 TEST(WorldContact, Draco2FallsWithoutTorques) {
-  const std::string path = std::string(PUSHBENCH_SOURCE_DIR) + "/robots/draco2/draco2.urdf";
+  const std::string path = std::string(PB_SOURCE_DIR) + "/robots/draco2/draco2.urdf";
   if (!std::ifstream(path)) GTEST_SKIP() << "no " << path;
   for (auto stepper : {pb::world::Stepper::WorldStep, pb::world::Stepper::QuickStep}) {
     HarnessSettings hs;

@@ -101,7 +101,7 @@ void compareFirstStep(const std::string& path, unsigned seed) {
 TEST(WorldDart, FirstStepMatchesForwardDynamics) {
   int found = 0;
   for (const char* rel : {"robots/draco2/draco2.urdf", "robots/valkyrie/valkyrie.urdf"}) {
-    const std::string path = std::string(PUSHBENCH_SOURCE_DIR) + "/" + rel;
+    const std::string path = std::string(PB_SOURCE_DIR) + "/" + rel;
     if (!std::filesystem::exists(path)) continue;
     ++found;
     for (unsigned seed : {1u, 2u, 3u}) compareFirstStep(path, seed);

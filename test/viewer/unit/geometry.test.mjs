@@ -2,7 +2,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { convexHull, minMaxPoints, peakOf } from '../src/geometry.js';
+import { convexHull, minMaxPoints, peakOf } from '../../../world/viewer/src/geometry.js';
 
 const area = (p) => p.reduce((s, a, i) => { const b = p[(i + 1) % p.length]; return s + a[0] * b[1] - b[0] * a[1]; }, 0) / 2;
 

@@ -3,7 +3,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { base64ToBytes, decodeTrajectory, endTime } from '../src/trajectory.js';
+import { base64ToBytes, decodeTrajectory, endTime } from '../../../world/viewer/src/trajectory.js';
 
 // A version-1 file: header JSON padded to 8 bytes, arrays 8-byte aligned.
 function encode({ frames, arrays, run = {}, version = 1, ticks = frames, stride = 1, dt = 0.001, pad = ' ' }) {

@@ -249,7 +249,7 @@ TEST(Disturbance, ImpactIsAHalfSineWithImpulseTwoOverPi) {
 // and controller config, and has a window inside its duration.
 TEST(ShippedScenarios, AllParseAndReferExistingFiles) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(PUSHBENCH_SOURCE_DIR) / "scenarios";
+  const fs::path dir = fs::path(PB_SOURCE_DIR) / "scenarios";
   int count = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;

@@ -2,7 +2,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { commonSpan, frameIndex, lerpAt, Playback, sampleAt } from '../src/timemap.js';
+import { commonSpan, frameIndex, lerpAt, Playback, sampleAt } from '../../../world/viewer/src/timemap.js';
 
 // Frames every 10 ms and a short last interval, as the exporter writes them.
 const time = Float64Array.from([0, 0.01, 0.02, 0.03, 0.035]);
