@@ -21,18 +21,14 @@
 #include <sstream>
 
 #include <pushbench/sdk/config.hpp>
+
+#include "draco_fixture.hpp"
 #include <vector>
 
 namespace {
 
-const std::string kSrc = PUSHBENCH_SOURCE_DIR;
-
-std::string readFile(const std::string& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+const std::string kSrc = PB_SOURCE_DIR;
+using draco_test::readFile;
 
 pb::wblc::CreateContext context(const std::string& config) {
   pb::wblc::CreateContext ctx;
@@ -48,16 +44,7 @@ pb::wblc::RobotInput standInput(const pb::model::Model& m) {
   pb::wblc::RobotInput in;
   in.q = m.neutral();
   in.v = Eigen::VectorXd::Zero(m.nv);
-  const double leg[5] = {0.0, 0.0, -0.785, 1.3565, 1.0};
-  const char* names[5] = {"HipYaw", "HipRoll", "HipPitch", "Knee", "Ankle"};
-  for (const char* side : {"l", "r"})
-    for (int k = 0; k < 5; ++k) in.q[7 + m.jointId(std::string(side) + names[k])] = leg[k];
-  pb::model::Data d(m);
-  pb::model::forwardKinematics(m, d, in.q, in.v);
-  double zmin = 1e9;
-  for (const char* f : {"lFootFront", "lFootBack", "rFootFront", "rFootBack"})
-    zmin = std::min(zmin, pb::model::framePlacement(m, d, m.frameId(f)).translation().z());
-  in.q[2] -= zmin;
+  draco_test::placeStanding(m, in);
   in.v[1] = 0.02;  // a slow lateral sway, so the estimate and z terms are non-trivial
   in.v[3] = 0.01;
   return in;

@@ -14,16 +14,10 @@
 
 #include "pushbench/host/scenario/scenario.hpp"
 #include "pushbench/wblc/plugin_glue.hpp"
+#include "pushbench/world/abi_state.hpp"
 #include "pushbench/world/world.hpp"
 
 namespace wblc_bench {
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 template <class Controller>
 struct BasicSimDriver {
@@ -78,23 +72,7 @@ struct BasicSimDriver {
 
   // World state -> pb_state (as the host fills it) -> RobotInput.
   void observe() {
-    const pb::world::RobotState s = world.state();
-    state.time = s.time;
-    for (int k = 0; k < 3; ++k) {
-      state.base_position[k] = s.base_position[k];
-      state.base_linear_velocity[k] = s.base_linear_velocity[k];
-      state.base_angular_velocity[k] = s.base_angular_velocity[k];
-    }
-    state.base_orientation[0] = s.base_orientation.w();
-    state.base_orientation[1] = s.base_orientation.x();
-    state.base_orientation[2] = s.base_orientation.y();
-    state.base_orientation[3] = s.base_orientation.z();
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      q[i] = s.q[static_cast<Eigen::Index>(i)];
-      qd[i] = s.qd[static_cast<Eigen::Index>(i)];
-    }
-    state.q = q.data();
-    state.qd = qd.data();
+    pb::world::toAbiState(world.state(), state, q, qd);
     pb::wblc::stateToInput(state, host_to_model, in);
   }
 

@@ -19,6 +19,7 @@
 #include <pushbench/adaptation/adaptation.hpp>
 #include <pushbench/controller_abi.h>
 #include <pushbench/model/model.hpp>
+#include <pushbench/world/abi_state.hpp>
 #include <pushbench/world/world.hpp>
 #include <sstream>
 #include <string>
@@ -122,19 +123,7 @@ struct WorldRun {
     pb_state s{};
     s.struct_size = sizeof s;
     s.num_joints = static_cast<uint32_t>(q.size());
-    s.time = st.time;
-    for (int k = 0; k < 3; ++k) {
-      s.base_position[k] = st.base_position[k];
-      s.base_linear_velocity[k] = st.base_linear_velocity[k];
-      s.base_angular_velocity[k] = st.base_angular_velocity[k];
-    }
-    s.base_orientation[0] = st.base_orientation.w();
-    s.base_orientation[1] = st.base_orientation.x();
-    s.base_orientation[2] = st.base_orientation.y();
-    s.base_orientation[3] = st.base_orientation.z();
-    for (std::size_t i = 0; i < q.size(); ++i) q[i] = st.q[static_cast<Eigen::Index>(i)], qd[i] = st.qd[static_cast<Eigen::Index>(i)];
-    s.q = q.data();
-    s.qd = qd.data();
+    pb::world::toAbiState(st, s, q, qd);
     return s;
   }
 

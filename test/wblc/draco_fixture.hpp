@@ -21,9 +21,7 @@ inline std::string configPath() { return std::string(PB_SOURCE_DIR) + "/robots/d
 
 // Reference stand joints per leg [yaw, roll, pitch, knee, ankle] (robot-facts A6
 // target_pos); the base is placed so that the lowest contact point is at z = 0.
-inline pb::wblc::RobotInput standInput(const pb::wblc::Wblc& w) {
-  pb::wblc::RobotInput in = w.makeInput();
-  const auto& m = w.model();
+inline void placeStanding(const pb::model::Model& m, pb::wblc::RobotInput& in) {
   const double leg[5] = {0.0, 0.0, -0.785, 1.3565, 1.0};
   const char* names[5] = {"HipYaw", "HipRoll", "HipPitch", "Knee", "Ankle"};
   for (const char* side : {"l", "r"})
@@ -34,6 +32,10 @@ inline pb::wblc::RobotInput standInput(const pb::wblc::Wblc& w) {
   for (const char* f : {"lFootFront", "lFootBack", "rFootFront", "rFootBack"})
     zmin = std::min(zmin, pb::model::framePlacement(m, d, m.frameId(f)).translation().z());
   in.q[2] -= zmin;
+}
+inline pb::wblc::RobotInput standInput(const pb::wblc::Wblc& w) {
+  pb::wblc::RobotInput in = w.makeInput();
+  placeStanding(w.model(), in);
   return in;
 }
 

@@ -22,14 +22,8 @@ struct CampaignArgs {
   bool keep_log = false;
 };
 
-int runCampaign(const CampaignArgs& a) {
-  if (a.task >= 0) {
-    // One Slurm array task (the executor writes these command lines into task.sh).
-    if (a.manifest.empty() || a.chunk <= 0) throw pb::host::UsageError("campaign --task needs --manifest and --chunk");
-    pb::host::runCampaignTask(a.manifest, a.task, a.chunk, a.jobs > 0 ? a.jobs : 1, a.keep_log);
-    return kOk;
-  }
-  if (a.file.empty()) throw pb::host::UsageError("campaign: missing CAMPAIGN file");
+// The campaign file with the command line's overrides.
+pb::host::CampaignSpec specOf(const CampaignArgs& a) {
   pb::host::CampaignSpec spec = pb::host::loadCampaign(a.file);
   if (!a.executor.empty()) {
     if (a.executor != "local" && a.executor != "slurm") throw pb::host::UsageError("--executor must be local or slurm");
@@ -42,40 +36,57 @@ int runCampaign(const CampaignArgs& a) {
     if (spec.random.empty()) throw pb::host::UsageError("--samples: the campaign has no random axes");
     spec.samples = a.samples;
   }
-  pb::host::Campaign c = pb::host::planCampaign(spec);
+  return spec;
+}
+
+void printPlan(const std::string& file, const pb::host::Campaign& c) {
   std::size_t todo = 0;
   for (const auto& r : c.runs) todo += r.reused ? 0 : 1;
   std::fprintf(stderr, "campaign %s: %zu samples x %zu controllers = %zu runs, %zu to run (%s, %d at once)%s\n",
-               a.file.c_str(), c.samples.size(), spec.controllers.size(), c.runs.size(), todo, spec.executor.kind.c_str(),
-               spec.executor.jobs,
+               file.c_str(), c.samples.size(), c.spec.controllers.size(), c.runs.size(), todo,
+               c.spec.executor.kind.c_str(), c.spec.executor.jobs,
                c.removed_stale ? (", " + std::to_string(c.removed_stale) + " stale run folders removed").c_str() : "");
-  const bool tty = isatty(STDERR_FILENO);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::size_t first_done = 0;
-  bool first = true;
-  pb::host::executeCampaign(c, [&](const pb::host::CampaignProgress& p) {
-    if (first) first_done = p.run ? p.done - 1 : p.done;
-    first = false;
+}
+
+// The progress line of a campaign on stderr: rewritten in place on a terminal, a line per run otherwise;
+// the ETA counts only the runs this invocation ran.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(const pb::host::Campaign& c) : c_(c), tty_(isatty(STDERR_FILENO)), t0_(std::chrono::steady_clock::now()) {}
+
+  void operator()(const pb::host::CampaignProgress& p) {
+    if (first_) first_done_ = p.run ? p.done - 1 : p.done;
+    first_ = false;
     if (!p.status.empty() && !p.run) {
-      std::fprintf(stderr, "%s%s\n", tty ? "\r\033[K" : "", p.status.c_str());
+      std::fprintf(stderr, "%s%s\n", tty_ ? "\r\033[K" : "", p.status.c_str());
       return;
     }
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const std::size_t fresh = p.done - first_done;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const std::size_t fresh = p.done - first_done_;
     const double eta = fresh ? el / static_cast<double>(fresh) * static_cast<double>(p.total - p.done) : NAN;
-    if (tty) {
+    if (tty_) {
       std::fprintf(stderr, "\r\033[K[%zu/%zu] falls %zu, failed %zu, elapsed %s, ETA %s", p.done, p.total, p.falls, p.failures,
                    pb::host::formatClock(el).c_str(), pb::host::formatClock(eta).c_str());
       if (p.done == p.total) std::fputc('\n', stderr);
     } else if (p.run) {
-      const auto& s = c.samples[p.run->sample];
+      const auto& s = c_.samples[p.run->sample];
       std::fprintf(stderr, "[%zu/%zu] sample %zu %s %s: %s (falls %zu, ETA %s)\n", p.done, p.total, s.index,
-                   spec.controllers[p.run->controller].label.c_str(), p.run->hash.c_str(), p.run->outcome.c_str(), p.falls,
+                   c_.spec.controllers[p.run->controller].label.c_str(), p.run->hash.c_str(), p.run->outcome.c_str(), p.falls,
                    pb::host::formatClock(eta).c_str());
     }
     std::fflush(stderr);
-  });
-  pb::host::writeCampaignReport(c);
+  }
+
+ private:
+  const pb::host::Campaign& c_;
+  const bool tty_;
+  const std::chrono::steady_clock::time_point t0_;
+  std::size_t first_done_ = 0;
+  bool first_ = true;
+};
+
+// The survival table and the pairwise comparisons on stdout; true if a run failed.
+bool printSummary(const pb::host::Campaign& c) {
   const pb::host::CampaignSummary S = pb::host::summarizeCampaign(c);
   std::printf("%-16s %8s %10s %20s %14s\n", "controller", "runs", "survived", "95 % Wilson CI", "median IAE");
   bool failed = false;
@@ -92,6 +103,22 @@ int runCampaign(const CampaignArgs& a) {
                 p.b.c_str(), p.a.c_str(), p.a.c_str(), p.only_a, p.b.c_str(), p.only_b, p.survival_p,
                 pb::host::formatOrNa(p.iae_ratio.ratio).c_str(), pb::host::formatOrNa(p.iae_ratio.lo).c_str(),
                 pb::host::formatOrNa(p.iae_ratio.hi).c_str(), p.iae_ratio.pairs, p.iae_p);
+  return failed;
+}
+
+int runCampaign(const CampaignArgs& a) {
+  if (a.task >= 0) {
+    // One Slurm array task (the executor writes these command lines into task.sh).
+    if (a.manifest.empty() || a.chunk <= 0) throw pb::host::UsageError("campaign --task needs --manifest and --chunk");
+    pb::host::runCampaignTask(a.manifest, a.task, a.chunk, a.jobs > 0 ? a.jobs : 1, a.keep_log);
+    return kOk;
+  }
+  if (a.file.empty()) throw pb::host::UsageError("campaign: missing CAMPAIGN file");
+  pb::host::Campaign c = pb::host::planCampaign(specOf(a));
+  printPlan(a.file, c);
+  pb::host::executeCampaign(c, ProgressPrinter(c));
+  pb::host::writeCampaignReport(c);
+  const bool failed = printSummary(c);
   std::printf("written: %s/{campaign.csv, campaign.md, *.svg}\n", c.out_dir.c_str());
   return failed ? kFailed : kOk;
 }

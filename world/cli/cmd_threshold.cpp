@@ -16,6 +16,7 @@
 #include "pushbench/host/run/plugin.hpp"
 #include "pushbench/host/report/reports.hpp"
 #include "pushbench/host/record/run_folder.hpp"
+#include "pushbench/host/batch/run_store.hpp"
 #include "pushbench/host/scenario/scenario.hpp"
 #include "pushbench/host/batch/threshold.hpp"
 #include "pushbench/host/report/walking_report.hpp"
@@ -155,10 +156,7 @@ bool recordBatch(std::vector<pb::host::ChildRun>& batch, const std::vector<Pendi
   const bool walk = o.surviveWalk();
   for (std::size_t i = 0; i < batch.size(); ++i) {
     pb::host::ChildRun& r = batch[i];
-    if (o.drop_logs) {
-      std::error_code ec;
-      for (const char* f : {"log.h5", "log.csv", "timing.h5", "timing.csv"}) fs::remove(fs::path(r.dir) / f, ec);
-    }
+    if (o.drop_logs) pb::host::dropRunLogs(r.dir);
     Search* s = pending[i].search;
     const double amp = pending[i].amplitude;
     if (r.result.outcome == "failed" || r.result.outcome == "crashed") any_failed = true;

@@ -17,12 +17,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string& place, const std::string& problem) { throw UrdfDefect(place, problem); }
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return formatNumber(v); }
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -288,6 +283,13 @@ std::size_t xmlDepthBeyond(const std::string& x, std::size_t limit) {
     i = k;
   }
   return 0;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
 }
 
 }  // namespace pb::urdf_check

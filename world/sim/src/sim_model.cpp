@@ -23,12 +23,7 @@ namespace {
   throw WorldError(file + ": " + place + ": " + problem);
 }
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return pb::urdf_check::formatNumber(v); }
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

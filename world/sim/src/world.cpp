@@ -10,6 +10,7 @@
 
 #include "contact_model.hpp"
 #include "ode_runtime.hpp"
+#include "pushbench/urdf/urdf_check.hpp"
 #include "sim_model.hpp"
 
 namespace pb::world {
@@ -19,12 +20,7 @@ using detail::SimBody;
 using detail::SimGeom;
 using detail::SimModel;
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return pb::urdf_check::formatNumber(v); }
 
 Eigen::Vector3d toEigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 

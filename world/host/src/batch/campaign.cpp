@@ -335,14 +335,10 @@ std::string readRunOutcome(const std::string& dir, RunResult& result) {
   return result.outcome;
 }
 
-Campaign planCampaign(const CampaignSpec& spec) {
-  Campaign c;
-  c.spec = spec;
-  c.out_dir = spec.out_dir;
-  for (const auto& a : spec.grid) c.axis_keys.push_back(a.key);
-  for (const auto& a : spec.random) c.axis_keys.push_back(a.key);
+namespace {
 
-  // Grid points (every combination, first axis slowest), then random draws per point.
+// Every combination of the grid's values, the first axis slowest.
+std::vector<std::vector<std::string>> gridPoints(const CampaignSpec& spec) {
   std::vector<std::vector<std::string>> points = {{}};
   for (const auto& a : spec.grid) {
     std::vector<std::vector<std::string>> next;
@@ -353,17 +349,27 @@ Campaign planCampaign(const CampaignSpec& spec) {
       }
     points = next;
   }
+  return points;
+}
+
+// Where the magnitude axis stands among the axes (axis_keys.size(): none).
+std::size_t magnitudeAxis(const CampaignSpec& spec, const std::vector<std::string>& axis_keys) {
+  for (std::size_t k = 0; k < axis_keys.size(); ++k)
+    if (axis_keys[k] == spec.magnitude_key) return k;
+  return axis_keys.size();
+}
+
+// Grid points, then random draws per point, each repeated.
+std::vector<CampaignSample> planSamples(const CampaignSpec& spec, const std::vector<std::string>& axis_keys) {
+  const std::vector<std::vector<std::string>> points = gridPoints(spec);
   const long draws = spec.random.empty() ? 1 : spec.samples;
-  const std::size_t mag_axis = [&] {
-    for (std::size_t k = 0; k < c.axis_keys.size(); ++k)
-      if (c.axis_keys[k] == spec.magnitude_key) return k;
-    return c.axis_keys.size();
-  }();
+  const std::size_t mag_axis = magnitudeAxis(spec, axis_keys);
+  std::vector<CampaignSample> samples;
   for (std::size_t p = 0; p < points.size(); ++p)
     for (long d = 0; d < draws; ++d)
       for (int r = 0; r < spec.repetitions; ++r) {
         CampaignSample s;
-        s.index = c.samples.size();
+        s.index = samples.size();
         s.point = p;
         s.draw = spec.random.empty() ? -1 : d;
         s.repetition = r;
@@ -373,10 +379,49 @@ Campaign planCampaign(const CampaignSpec& spec) {
           s.values.push_back(drawValue(spec.random[k], spec.seed, static_cast<uint64_t>(p) * 1000003ULL + static_cast<uint64_t>(d), k));
         if (mag_axis < s.values.size()) magnitudeOf(s.values[mag_axis], s.magnitude, s.direction_deg);
         s.sets = spec.sets;
-        for (std::size_t k = 0; k < c.axis_keys.size(); ++k) s.sets.push_back(c.axis_keys[k] + "=" + s.values[k]);
+        for (std::size_t k = 0; k < axis_keys.size(); ++k) s.sets.push_back(axis_keys[k] + "=" + s.values[k]);
         for (const auto& key : spec.repetition_keys) s.sets.push_back(key + "=" + std::to_string(r));
-        c.samples.push_back(s);
+        samples.push_back(s);
       }
+  return samples;
+}
+
+// The run of sample `s` with controller `k`: its scenario validated (a bad axis value fails the
+// whole campaign at once), its folder by its identity, its arguments, and what an earlier
+// campaign left of it.
+CampaignRun planRun(const CampaignSpec& spec, const std::string& out_dir, const CampaignSample& s, std::size_t k,
+                    const std::string& plugin_name) {
+  const auto& ctrl = spec.controllers[k];
+  std::vector<std::string> sets = s.sets;
+  sets.insert(sets.end(), ctrl.sets.begin(), ctrl.sets.end());
+  const Scenario sc = loadScenario(spec.scenario, sets);
+  CampaignRun run;
+  run.sample = s.index;
+  run.controller = k;
+  run.hash = runIdentity(sc, ctrl.plugin, plugin_name);
+  run.dir = (fs::path(out_dir) / "runs" / ctrl.label / run.hash).string();
+  run.args = {"run", spec.scenario, "--controller", ctrl.plugin, "--out", run.dir, "--quiet",
+              "--time-limit", formatNumber(spec.timeout, "%.10g")};
+  for (const auto& set : sets) run.args.insert(run.args.end(), {"--set", set});
+  // `keep: summary` needs no log: not writing one saves its time and disk (not part of the hash:
+  // the run's data does not depend on it).
+  if (!spec.keep_log) run.args.insert(run.args.end(), {"--set", "log.format=none"});
+  run.outcome = readRunOutcome(run.dir, run.result);
+  // A record that cannot be read (cut short) is no result to count: the run runs again.
+  if (run.outcome == outcome::kFailed && run.result.outcome.empty()) run.outcome.clear();
+  run.reused = !run.outcome.empty();
+  return run;
+}
+
+}  // namespace
+
+Campaign planCampaign(const CampaignSpec& spec) {
+  Campaign c;
+  c.spec = spec;
+  c.out_dir = spec.out_dir;
+  for (const auto& a : spec.grid) c.axis_keys.push_back(a.key);
+  for (const auto& a : spec.random) c.axis_keys.push_back(a.key);
+  c.samples = planSamples(spec, c.axis_keys);
 
   // Controllers: each loaded once (bad plugins fail before anything runs).
   std::vector<std::string> plugin_names;
@@ -385,30 +430,11 @@ Campaign planCampaign(const CampaignSpec& spec) {
   std::set<std::string> keep;
   for (const auto& s : c.samples)
     for (std::size_t k = 0; k < spec.controllers.size(); ++k) {
-      const auto& ctrl = spec.controllers[k];
-      std::vector<std::string> sets = s.sets;
-      sets.insert(sets.end(), ctrl.sets.begin(), ctrl.sets.end());
-      // Every effective scenario is validated here: a bad axis value fails the whole campaign at once.
-      const Scenario sc = loadScenario(spec.scenario, sets);
-      CampaignRun run;
-      run.sample = s.index;
-      run.controller = k;
-      run.hash = runIdentity(sc, ctrl.plugin, plugin_names[k]);
-      run.dir = (fs::path(c.out_dir) / "runs" / ctrl.label / run.hash).string();
+      CampaignRun run = planRun(spec, c.out_dir, s, k, plugin_names[k]);
       if (!keep.insert(run.dir).second)
         throw ScenarioError(spec.file + ": samples " + std::to_string(s.index) +
-                            " and an earlier one run the same scenario with " + ctrl.label +
+                            " and an earlier one run the same scenario with " + spec.controllers[k].label +
                             " (an axis that changes nothing, or repetitions without keys)");
-      run.args = {"run", spec.scenario, "--controller", ctrl.plugin, "--out", run.dir, "--quiet",
-                  "--time-limit", formatNumber(spec.timeout, "%.10g")};
-      for (const auto& set : sets) run.args.insert(run.args.end(), {"--set", set});
-      // `keep: summary` needs no log: not writing one saves its time and disk (not part of the hash:
-      // the run's data does not depend on it).
-      if (!spec.keep_log) run.args.insert(run.args.end(), {"--set", "log.format=none"});
-      run.outcome = readRunOutcome(run.dir, run.result);
-      // A record that cannot be read (cut short) is no result to count: the run runs again.
-      if (run.outcome == outcome::kFailed && run.result.outcome.empty()) run.outcome.clear();
-      run.reused = !run.outcome.empty();
       c.runs.push_back(run);
     }
 

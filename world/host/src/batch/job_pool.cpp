@@ -86,28 +86,44 @@ std::string selfExecutable() {
   return b;
 }
 
-void runChildren(std::vector<ChildJob>& jobs, int parallel,
-                 const std::function<void(std::size_t, std::size_t, const ChildJob&)>& on_done) {
-  const std::string exe = selfExecutable();
-  const SignalScope signals;
-  std::vector<Slot> slots(jobs.size());
-  std::size_t next = 0, running = 0, done = 0;
-  int interrupted = 0;
-  auto limitOf = [](const ChildJob& j) {
-    return std::isnan(j.time_limit_s) ? Clock::time_point::max()
-                                      : Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                           std::chrono::duration<double>(j.time_limit_s));
-  };
-  while (done < jobs.size()) {
-    while (!interrupted && running < static_cast<std::size_t>(std::max(parallel, 1)) && next < jobs.size()) {
-      jobs[next].timed_out = jobs[next].interrupted = false;
-      slots[next].deadline = limitOf(jobs[next]);
-      slots[next].pid = spawn(exe, jobs[next], signals.old());
-      ++next;
-      ++running;
+namespace {
+
+Clock::time_point deadlineIn(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+// The jobs of one runChildren() call and their slots: start, reap, kill the overdue, wait, forward a signal.
+class ChildPool {
+ public:
+  ChildPool(std::vector<ChildJob>& jobs, int parallel, const std::function<void(std::size_t, std::size_t, const ChildJob&)>& on_done)
+      : jobs_(jobs), slots_(jobs.size()), parallel_(static_cast<std::size_t>(std::max(parallel, 1))), on_done_(on_done),
+        exe_(selfExecutable()) {}
+
+  // Runs every job (or, after a signal, the ones started); returns the signal, or 0.
+  int run() {
+    while (done_ < jobs_.size()) {
+      startJobs();
+      if (running_ == 0) break;  // interrupted before the rest started
+      if (reap()) continue;
+      waitForEvent(killOverdue());
     }
-    if (running == 0) break;  // interrupted before the rest started
-    // Reap whatever has ended.
+    return interrupted_;
+  }
+
+ private:
+  void startJobs() {
+    while (!interrupted_ && running_ < parallel_ && next_ < jobs_.size()) {
+      ChildJob& job = jobs_[next_];
+      job.timed_out = job.interrupted = false;
+      slots_[next_].deadline = std::isnan(job.time_limit_s) ? Clock::time_point::max() : deadlineIn(job.time_limit_s);
+      slots_[next_].pid = spawn(exe_, job, signals_.old());
+      ++next_;
+      ++running_;
+    }
+  }
+
+  // Reaps whatever has ended; true if any.
+  bool reap() {
     bool reaped = false;
     for (;;) {
       int status = 0;
@@ -118,50 +134,73 @@ void runChildren(std::vector<ChildJob>& jobs, int parallel,
         if (errno == ECHILD) break;
         throw HostError(std::string("waitpid: ") + std::strerror(errno));
       }
-      for (std::size_t i = 0; i < jobs.size(); ++i)
-        if (slots[i].pid == pid) {
-          jobs[i].status = status;
-          slots[i].pid = -1;
-          --running;
-          ++done;
+      for (std::size_t i = 0; i < jobs_.size(); ++i)
+        if (slots_[i].pid == pid) {
+          jobs_[i].status = status;
+          slots_[i].pid = -1;
+          --running_;
+          ++done_;
           reaped = true;
-          if (on_done) on_done(done, jobs.size(), jobs[i]);
+          if (on_done_) on_done_(done_, jobs_.size(), jobs_[i]);
         }
     }
-    if (reaped) continue;
-    // Kill the overdue; sleep until a child ends, a signal comes or the next deadline.
+    return reaped;
+  }
+
+  // Kills the overdue; returns when to wake at the latest (the next deadline, or 200 ms).
+  Clock::time_point killOverdue() {
     const auto now = Clock::now();
     auto wake = now + std::chrono::milliseconds(200);
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      Slot& s = slots[i];
+    for (std::size_t i = 0; i < jobs_.size(); ++i) {
+      Slot& s = slots_[i];
       if (s.pid < 0) continue;
       if (now >= s.deadline && !s.killed) {
         ::kill(s.pid, SIGKILL);
         s.killed = true;
-        jobs[i].timed_out = !interrupted;
+        jobs_[i].timed_out = !interrupted_;
       }
       if (!s.killed) wake = std::min(wake, s.deadline);
     }
-    const auto wait = std::max(wake - now, Clock::duration(std::chrono::milliseconds(1)));
+    return wake;
+  }
+
+  // Sleeps until a child ends, a signal comes or `wake`; forwards SIGINT/SIGTERM/SIGHUP.
+  void waitForEvent(Clock::time_point wake) {
+    const auto wait = std::max(wake - Clock::now(), Clock::duration(std::chrono::milliseconds(1)));
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count();
     timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
     siginfo_t info{};
-    const int sig = sigtimedwait(&signals.watched(), &info, &ts);
-    if (sig == SIGINT || sig == SIGTERM || sig == SIGHUP) {
-      if (!interrupted) {
-        interrupted = sig;
-        const auto grace = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(kInterruptGrace));
-        for (std::size_t i = 0; i < slots.size(); ++i)
-          if (slots[i].pid > 0) {
-            ::kill(slots[i].pid, sig);
-            slots[i].deadline = std::min(slots[i].deadline, grace);
-            jobs[i].interrupted = true;
-          }
-      }
-    }
+    const int sig = sigtimedwait(&signals_.watched(), &info, &ts);
+    if ((sig == SIGINT || sig == SIGTERM || sig == SIGHUP) && !interrupted_) forward(sig);
   }
-  if (interrupted) throw Interrupted(interrupted);
+
+  // The first stop signal goes to every running child, each then given kInterruptGrace to end.
+  void forward(int sig) {
+    interrupted_ = sig;
+    const auto grace = deadlineIn(kInterruptGrace);
+    for (std::size_t i = 0; i < slots_.size(); ++i)
+      if (slots_[i].pid > 0) {
+        ::kill(slots_[i].pid, sig);
+        slots_[i].deadline = std::min(slots_[i].deadline, grace);
+        jobs_[i].interrupted = true;
+      }
+  }
+
+  std::vector<ChildJob>& jobs_;
+  std::vector<Slot> slots_;
+  const std::size_t parallel_;
+  const std::function<void(std::size_t, std::size_t, const ChildJob&)>& on_done_;
+  const std::string exe_;
+  const SignalScope signals_;
+  std::size_t next_ = 0, running_ = 0, done_ = 0;
+  int interrupted_ = 0;
+};
+
+}  // namespace
+
+void runChildren(std::vector<ChildJob>& jobs, int parallel,
+                 const std::function<void(std::size_t, std::size_t, const ChildJob&)>& on_done) {
+  if (const int sig = ChildPool(jobs, parallel, on_done).run(); sig != 0) throw Interrupted(sig);
 }
 
 }  // namespace pb::host

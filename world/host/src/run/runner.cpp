@@ -27,6 +27,7 @@
 #include "pushbench/host/run/sensor_model.hpp"
 #include "pushbench/host/run/termination.hpp"
 #include "pushbench/host/record/walking_metrics.hpp"
+#include "pushbench/world/abi_state.hpp"
 #include "pushbench/world/world.hpp"
 
 namespace fs = std::filesystem;
@@ -259,22 +260,7 @@ struct TickData {
     return cmd.struct_size == sizeof(cmd) && cmd.num_joints == tau.size() && cmd.tau == tau_cmd;
   }
 
-  void readState(const pb::world::RobotState& s) {
-    st.time = s.time;
-    for (int i = 0; i < 3; ++i) {
-      st.base_position[i] = s.base_position[i];
-      st.base_linear_velocity[i] = s.base_linear_velocity[i];
-      st.base_angular_velocity[i] = s.base_angular_velocity[i];
-    }
-    st.base_orientation[0] = s.base_orientation.w();
-    st.base_orientation[1] = s.base_orientation.x();
-    st.base_orientation[2] = s.base_orientation.y();
-    st.base_orientation[3] = s.base_orientation.z();
-    for (std::size_t j = 0; j < q.size(); ++j) {
-      q[j] = s.q[static_cast<Eigen::Index>(j)];
-      qd[j] = s.qd[static_cast<Eigen::Index>(j)];
-    }
-  }
+  void readState(const pb::world::RobotState& s) { pb::world::toAbiState(s, st, q, qd); }
 };
 
 // The run log's channel table (docs/cli.md "Run log channels"), in column order.
@@ -385,18 +371,7 @@ class RunLoop {
     pb::world::RobotState rs = world_.state();
     data_.readState(rs);
     setCurrentRunTime(rs.time);
-    try {
-      int32_t rc = PB_OK;
-      const pb_state& measured = sensors_.measure(data_.st, 0);
-      {
-        const RunGuard::ControllerCall call(guard_, kCallReset);
-        rc = ctrl_.reset(data_.hand(measured));
-      }
-      if (!data_.untouched(measured)) return finish(outcome::kFailed, "controller reset wrote into its input state (const pb_state)");
-      if (rc != PB_OK) return finish(outcome::kFailed, "controller reset failed: " + lastError());
-    } catch (...) {
-      return finish(outcome::kFailed, thrownBy("controller reset"));
-    }
+    if (std::string failure = resetController(); !failure.empty()) return finish(outcome::kFailed, failure);
     std::string fall;
     const auto wall0 = std::chrono::steady_clock::now();
     for (long k = 0; k < sc_.ticks(); ++k) {
@@ -411,13 +386,34 @@ class RunLoop {
         if (sc_.termination.end_on_fall) break;
       }
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    r_.real_time_factor = wall > 0 ? world_.time() / wall : NAN;
+    recordResults(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+    return fall.empty() ? finish(outcome::kCompleted, "") : finish(outcome::kFell, fall);
+  }
+
+  // reset() on the first measured state and the checks on it; "" or why the run failed.
+  std::string resetController() {
+    try {
+      int32_t rc = PB_OK;
+      const pb_state& measured = sensors_.measure(data_.st, 0);
+      {
+        const RunGuard::ControllerCall call(guard_, kCallReset);
+        rc = ctrl_.reset(data_.hand(measured));
+      }
+      if (!data_.untouched(measured)) return "controller reset wrote into its input state (const pb_state)";
+      if (rc != PB_OK) return "controller reset failed: " + lastError();
+    } catch (...) {
+      return thrownBy("controller reset");
+    }
+    return "";
+  }
+
+  // What the record keeps of a run that reached its end (or its fall): speed, metrics, solver notes.
+  void recordResults(double wall_s) {
+    r_.real_time_factor = wall_s > 0 ? world_.time() / wall_s : NAN;
     r_.metrics = computeMetrics(samples_, sc_.metrics, disturbance_end_, sc_.physics.control_period);
     r_.walking = walking_.result(r_.fall_time);
     r_.solver_messages = static_cast<long>(world_.solverMessageCount());
     r_.last_solver_message = world_.lastSolverMessage();
-    return fall.empty() ? finish(outcome::kCompleted, "") : finish(outcome::kFell, fall);
   }
 
   RunResult finish(const std::string& outcome, const std::string& reason) {
@@ -466,15 +462,27 @@ class RunLoop {
     if (g_alloc_counter.stop) countAllocations(g_alloc_counter.stop(), t);
     tick_us_.push_back(us);
     if (us > tick_limit_us_) slowTick(us, t);
-    if (const std::string where = data_.tauOverrun(); !where.empty())
-      return "controller wrote " + where + " of tau (num_joints = " + std::to_string(data_.tau.size()) + ")" + at();
-    if (!data_.commandIntact())
-      return "controller changed its pb_command (struct_size, num_joints or the tau pointer)" + at();
-    if (!data_.untouched(measured)) return "controller step wrote into its input state (const pb_state)" + at();
+    if (const std::string failure = checkCommand(measured); !failure.empty()) return failure + at();
     if (rc != PB_OK) return "controller step failed" + at() + ": " + lastError();
+    if (const std::string failure = clampTorques(); !failure.empty()) return failure + at();
+    if (const std::string failure = readTelemetry(); !failure.empty()) return failure + at();
+    return "";
+  }
+
+  // What step() may not do to its command and input; "" or what it did.
+  std::string checkCommand(const pb_state& measured) const {
+    if (const std::string where = data_.tauOverrun(); !where.empty())
+      return "controller wrote " + where + " of tau (num_joints = " + std::to_string(data_.tau.size()) + ")";
+    if (!data_.commandIntact()) return "controller changed its pb_command (struct_size, num_joints or the tau pointer)";
+    if (!data_.untouched(measured)) return "controller step wrote into its input state (const pb_state)";
+    return "";
+  }
+
+  // The commanded torques, each finite, clamped to its joint's effort limit (counted); "" or the joint that was not finite.
+  std::string clampTorques() {
     const std::vector<std::string>& joints = world_.jointNames();
     for (std::size_t j = 0; j < joints.size(); ++j) {
-      if (!std::isfinite(data_.tau_cmd[j])) return "controller returned non-finite torque on joint " + joints[j] + at();
+      if (!std::isfinite(data_.tau_cmd[j])) return "controller returned non-finite torque on joint " + joints[j];
       const double lim = effort_[static_cast<Eigen::Index>(j)];
       data_.tau[j] = data_.tau_cmd[j];
       if (lim > 0 && std::isfinite(lim) && std::abs(data_.tau[j]) > lim) {
@@ -483,14 +491,19 @@ class RunLoop {
       }
       data_.tau_vec[static_cast<Eigen::Index>(j)] = data_.tau[j];
     }
+    return "";
+  }
+
+  // The controller's telemetry of this tick into the log row; "" or why it failed.
+  std::string readTelemetry() {
     try {
       const RunGuard::ControllerCall call(guard_, kCallTelemetry);
       telemetry_ = ctrl_.telemetryValues();
     } catch (...) {
-      return thrownBy("controller telemetry") + at();
+      return thrownBy("controller telemetry");
     }
     if (!data_.telemetry.empty()) {
-      if (telemetry_ == nullptr) return "controller telemetry() failed or changed its channel count" + at();
+      if (telemetry_ == nullptr) return "controller telemetry() failed or changed its channel count";
       std::memcpy(data_.telemetry.data(), telemetry_, data_.telemetry.size() * sizeof(double));
     }
     return "";
@@ -510,6 +523,20 @@ class RunLoop {
   void stepWorld() {
     const double t = data_.st.time;
     world_.setJointTorques(data_.tau_vec);
+    const Eigen::Vector3d true_force = applyDisturbances(t);
+    data_.com = world_.centerOfMass();
+    readContactPoses();
+    if (walking_.enabled()) pushWalking(t);
+    world_.step();
+    readContactWrenches();
+    data_.harness = world_.harnessWrench();
+    log_.writeRow();
+    timing_.writeRow();
+    samples_.push(t, data_.com, com_des_.read(telemetry_), est_force_.read(telemetry_), true_force);
+  }
+
+  // The scripted wrenches of the tick starting at t, onto the world; returns their summed force.
+  Eigen::Vector3d applyDisturbances(double t) {
     Eigen::Vector3d true_force = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < data_.wrenches.size(); ++i) {
       const double s = disturbanceScale(sc_.disturbances[i], t);
@@ -519,7 +546,11 @@ class RunLoop {
       true_force += w.force_world;
       if (s != 0.0) world_.addExternalWrench(w);
     }
-    data_.com = world_.centerOfMass();
+    return true_force;
+  }
+
+  // The contact bodies' poses before the step, into their log rows.
+  void readContactPoses() {
     for (std::size_t c = 0; c < contact_bodies_.size(); ++c) {
       const Eigen::Isometry3d pose = world_.linkPose(contact_links_[c]);
       const Eigen::Quaterniond qc(pose.rotation());
@@ -528,8 +559,10 @@ class RunLoop {
       const double wxyz[4] = {qc.w(), qc.x(), qc.y(), qc.z()};
       std::copy(wxyz, wxyz + 4, row.quat);
     }
-    if (walking_.enabled()) pushWalking(t);
-    world_.step();
+  }
+
+  // The contact wrenches the step produced, into the same rows.
+  void readContactWrenches() {
     for (std::size_t c = 0; c < contact_bodies_.size(); ++c) {
       world_.readContact(contact_links_[c], reading_);
       auto& row = data_.contacts[c];
@@ -539,10 +572,6 @@ class RunLoop {
       }
       row.active = reading_.in_contact ? 1.0 : 0.0;
     }
-    data_.harness = world_.harnessWrench();
-    log_.writeRow();
-    timing_.writeRow();
-    samples_.push(t, data_.com, com_des_.read(telemetry_), est_force_.read(telemetry_), true_force);
   }
 
   // Rare events: the first of each kind is reported at once, all are counted.

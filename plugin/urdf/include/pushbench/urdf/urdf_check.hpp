@@ -69,6 +69,9 @@ struct Document {
 // link reachable from it). Collision geometry is the world's to check.
 Document checkUrdf(const std::string& xml);
 
+// A number as the messages of the check and of both URDF loaders write it: six significant digits.
+std::string formatNumber(double v);
+
 // The 1-based line where the element nesting of an XML text first exceeds
 // `limit`, or 0 if it never does. A linear scan that skips comments, CDATA,
 // processing instructions, declarations and quoted values.
