@@ -56,6 +56,7 @@ add_library(pb_host STATIC
   src/batch/job_pool.cpp
   src/run/run_guard.cpp
   src/batch/compare.cpp
+  src/batch/sweep.cpp
   src/report/reports.cpp
   src/report/walking_report.cpp
   src/batch/campaign.cpp
