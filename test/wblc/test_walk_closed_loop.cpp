@@ -37,7 +37,7 @@
 
 #include "abi_create_info.hpp"
 #include "log_rows.hpp"
-#include "pushbench/host/scenario.hpp"
+#include "pushbench/host/scenario/scenario.hpp"
 
 namespace {
 
