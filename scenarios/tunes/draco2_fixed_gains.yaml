@@ -1,12 +1,14 @@
 # Study (a) of docs/tune.md: the fixed-gain WBLC's QP gains K_p^h, K_d^h of eq. (5)
 # and the joint PD of eq. (2), Draco2 standing in the paper configuration, tuned
-# on 40 seeded random Torso pushes (5-60 N, any horizontal direction, 0.2-1.0 s)
-# for survival and IAE (eq. 36), judged against the untuned controller on 200
-# other pushes (another seed).
+# on 30 seeded random Torso pushes (5-60 N, any horizontal direction, 0.2-1.0 s)
+# for survival and IAE (eq. 36), judged against the untuned controller on 100
+# other pushes (another seed). The budgets are those the study of docs/results.md
+# "Tuned baselines" ran on the shared 2-core machine (scripts/results_tuned).
 #   pushbench tune scenarios/tunes/draco2_fixed_gains.yaml -j 2
-# Cost: 40 evaluations x 40 runs = 1600 runs, then 2 x 40 + 2 x 200 = 480 runs of
-# the comparisons; 13 s simulated per run (less after a fall), 0.5-0.8 s of wall
-# time per run at -j 2 on a shared 2-core machine: about 20-25 minutes (docs/tune.md "Cost").
+# Cost: 20 evaluations x 30 runs = 600 runs, then 2 x 30 + 2 x 100 = 260 runs of
+# the comparisons (none with --no-final); 13 s simulated per run (less after a
+# fall), 0.8-1.8 s of wall time per run at -j 2 on the shared 2-core machine
+# (docs/tune.md "Cost").
 description: Draco2 stand (paper configuration), fixed-gain WBLC gains tuned on random Torso pushes
 campaign: ../campaigns/draco2_random_pushes.yaml
 controller: fixed
@@ -17,6 +19,6 @@ parameters:
   - {key: controller.joint_pd.kd.default, bounds: [2, 100], scale: log, initial: 20}
 objective: {survival: 1, mean_iae: 1}
 algorithm: {name: bobyqa, seed: 1}
-budget: 40
-training: {samples: 40, seed: 1}
-heldout: {samples: 200, seed: 2}
+budget: 20
+training: {samples: 30, seed: 1}
+heldout: {samples: 100, seed: 2}

@@ -5,6 +5,8 @@
 #include <fcntl.h>
 #include <yaml-cpp/yaml.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -152,7 +154,24 @@ TEST(TuneFile, ErrorsNameFileLineAndKey) {
       {replaced(ok, "initial: 300}", "initial: 300, form: \"[{}\"}"), f + ":14: parameters.0.form: is not a YAML value with a number in it: [50"},
       {replaced(ok, "objective: {mean_iae: 1}", "objective: {mean_iae: 0}"), f + ":15: objective: needs a weight > 0"},
       {replaced(ok, "objective: {mean_iae: 1}", "objective: {mean_iae: -1}"), f + ":15: objective.mean_iae: must be >= 0"},
-      {replaced(ok, "objective: {mean_iae: 1}", "objective: fastest"), f + ":15: objective: must be survival, mean_iae or worst_iae"},
+      {replaced(ok, "objective: {mean_iae: 1}", "objective: fastest"), f + ":15: objective: must be survival, mean_iae, worst_iae or threshold"},
+      {replaced(ok, "objective: {mean_iae: 1}", "objective: {threshold: 1}"),
+       f + ":15: objective: the threshold term needs the search: threshold: {along, directions, max, tol}"},
+      {ok + "threshold: {along: disturbances.0.force, max: 60, tol: 1}\n",
+       f + ":20: threshold: given, but the objective has no threshold term"},
+      {replaced(ok, "objective: {mean_iae: 1}", "objective: threshold") + "threshold: {along: disturbances.0.force, max: 60, tol: 60}\n",
+       f + ":20: threshold.tol: must be below max"},
+      {replaced(ok, "objective: {mean_iae: 1}", "objective: threshold") + "threshold: {along: disturbances.0.force, max: 0, tol: 1}\n",
+       f + ":20: threshold.max: must be > 0"},
+      {replaced(ok, "objective: {mean_iae: 1}", "objective: threshold") +
+           "threshold: {along: disturbances.0.force, directions: [[0, 1, 0], [0, 0, 0]], max: 60, tol: 1}\n",
+       f + ":20: threshold.directions.1: must not be zero"},
+      {replaced(ok, "objective: {mean_iae: 1}", "objective: threshold") + "threshold: {along: disturbances.0.force, direction: [0, 1, 0], max: 60, tol: 1}\n",
+       f + ":20: threshold.direction: unknown key"},
+      {replaced(ok, "objective: {mean_iae: 1}", "objective: threshold") + "threshold: {along: controller.kp.lKnee, max: 60, tol: 1}\n",
+       f + ":20: threshold.along: controller.kp.lKnee is also a tuned parameter"},
+      {replaced(ok, "objective: {mean_iae: 1}", "objective: threshold") + "threshold: {along: duration, max: 60, tol: 1}\n",
+       f + ":20: threshold.along: duration is also set by the base campaign"},
       {replaced(ok, "name: subplex", "name: cobyla"), f + ":16: algorithm.name: must be bobyqa, subplex, crs2 or direct-l"},
       {replaced(replaced(ok, "name: subplex", "name: bobyqa"), "budget: 3", "budget: 2"), f + ":17: budget: bobyqa needs at least 2n+1 = 3 evaluations"},
       {replaced(replaced(tuneText(d / "out", "", two), "name: subplex", "name: bobyqa"), "budget: 3", "budget: 4"),
@@ -234,6 +253,17 @@ TEST(TuneCost, WeightsTheTermsAndChargesNoSurvivor) {
   TuneObjective survival_only;
   survival_only.survival = 1;
   EXPECT_DOUBLE_EQ(tuneCost(survival_only, s), 0.5);  // a zero weight drops its term: no NaN
+  // The largest survived push as the fraction of max it misses; a set without the search (the
+  // comparisons after a tune) is charged the batch terms alone.
+  TuneObjective push = survival_only;
+  push.threshold = 3;
+  push.search.max = 50;
+  s.threshold = 20;
+  EXPECT_DOUBLE_EQ(tuneCost(push, s), 0.5 + 3 * (1 - 20.0 / 50));
+  s.threshold = 50;
+  EXPECT_DOUBLE_EQ(tuneCost(push, s), 0.5);
+  s.threshold = NAN;
+  EXPECT_DOUBLE_EQ(tuneCost(push, s), 0.5);
 }
 
 namespace {
@@ -451,7 +481,7 @@ TEST(TuneFile, TheShippedTunesReadAndPlan) {
     const Campaign plan = planCampaign(c);
     EXPECT_EQ(plan.runs.size(), static_cast<std::size_t>(t.training.samples)) << e.path();
   }
-  EXPECT_EQ(n, 3u);
+  EXPECT_EQ(n, 4u);
 }
 
 // Ctrl-C while a run of the second evaluation is in progress: the tune ends by
@@ -526,4 +556,57 @@ TEST(TuneReport, BestYamlHoldsTheTunedKeysOverTheOriginal) {
   EXPECT_EQ(slurp(d / "out" / "tune.csv"),
             "evaluation,id,controller.kp.lKnee,controller.deep.bounds,physics.friction,runs,survived,fell,failed,mean_iae,"
             "worst_iae,cost,best_cost\n0,0123456789abcdef,123.5,2.5,0.7,2,1,0,0,0.25,0.25,0.25,0.25\n");
+}
+
+// The threshold term on a real campaign: every evaluation bisects the searched key through
+// campaigns of at_once runs in its folder (the training runs are not run for a threshold-only
+// cost), the largest survived value is the one `pushbench threshold` finds with the same
+// bracket, tolerance and runs a round, and a rerun reads every evaluation back.
+TEST(TuneRun, TheThresholdTermBisectsEachEvaluationAsThresholdDoes) {
+  const fs::path d = scratch("tune_threshold");
+  // The hanging robot falls (termination) once the base height bound is above its base: the
+  // amplitude is termination.min_base_height, a number key (no directions).
+  const std::string text = replaced(tuneText(d / "out", "threshold: {along: termination.min_base_height, max: 2, tol: 0.05, at_once: 2}\n"),
+                                    "objective: {mean_iae: 1}", "objective: {threshold: 1}");
+  const fs::path f = write(d, "t.yaml", replaced(text, "budget: 3", "budget: 2"));
+  std::string log;
+  ASSERT_EQ(run({"tune", f.string(), "-j", "2", "--no-final"}, &log), 0) << log;
+  EXPECT_NE(log.find("largest survived push "), std::string::npos) << log;
+  const std::string csv = slurp(d / "out" / "tune.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "evaluation,id,controller.kp.lKnee,runs,survived,fell,failed,mean_iae,worst_iae,threshold,threshold_runs,cost,best_cost");
+  // The first evaluation (the initial value): its record and its rounds.
+  const TuneSpec spec = loadTune(f.string());
+  const std::string id = stableHash("controller.kp.lKnee=300\n");
+  const fs::path eval = d / "out" / "evals" / id;
+  const std::string rec = slurp(eval / "evaluation.json");
+  const double found = nlohmann::json::parse(rec).at("threshold").get<double>();
+  EXPECT_TRUE(fs::exists(eval / "threshold-0-0" / "runs")) << rec;
+  EXPECT_FALSE(fs::exists(eval / "runs"));  // no training runs for a threshold-only cost
+  EXPECT_NE(csv.find("\n0," + id + ",300,0,0,0,0,,,"), std::string::npos) << csv;
+  // The same search by `pushbench threshold`: the same largest survived value.
+  ASSERT_EQ(run({"threshold", kSrc + "/scenarios/draco2_hang.yaml", "--controller", "joint_pd", "--along",
+                 "termination.min_base_height", "--max", "2", "--tol", "0.05", "-j", "2", "--set", "duration=0.2", "--set",
+                 "metrics.window=[0.0, 0.2]", "--set", "controller.kp.lKnee=300", "--out", (d / "cli").string()},
+                &log),
+            0)
+      << log;
+  const std::string cli = slurp(d / "cli" / "threshold.md");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(cli, m, std::regex("\\| joint_pd \\| ([0-9.e+-]+) \\|"))) << cli;
+  EXPECT_NEAR(found, std::stod(m[1].str()), 1e-4 * found) << cli;
+  EXPECT_GT(found, 0.4);   // above the scenario's own bound, which it replaces
+  EXPECT_LT(found, 1.95);  // and a fall below max: a bracket, not ">= max"
+  EXPECT_NEAR(tuneCost(spec.objective, [&] {
+                TuneStats s;
+                s.threshold = found;
+                return s;
+              }()),
+              1 - found / 2, 1e-12);
+  // Again: both evaluations read back, no run, the same table.
+  ASSERT_EQ(run({"tune", f.string(), "--no-final"}, &log), 0) << log;
+  std::size_t cached = 0;
+  for (std::size_t at = log.find(" cached;"); at != std::string::npos; at = log.find(" cached;", at + 1)) ++cached;
+  EXPECT_EQ(cached, 2u) << log;
+  EXPECT_EQ(slurp(d / "out" / "tune.csv"), csv);
 }

@@ -28,8 +28,11 @@ void applyExecutor(const TuneArgs& a, pb::host::CampaignSpec& c) {
 }
 
 std::string statsText(const pb::host::TuneStats& s) {
-  return "survived " + std::to_string(s.survived) + "/" + std::to_string(s.runs) + ", mean IAE " +
-         pb::host::formatOrNa(s.mean_iae) + ", worst IAE " + pb::host::formatOrNa(s.worst_iae);
+  std::string t = "survived " + std::to_string(s.survived) + "/" + std::to_string(s.runs) + ", mean IAE " +
+                  pb::host::formatOrNa(s.mean_iae) + ", worst IAE " + pb::host::formatOrNa(s.worst_iae);
+  if (s.threshold_runs > 0)
+    t += ", largest survived push " + pb::host::formatOrNa(s.threshold) + " (" + std::to_string(s.threshold_runs) + " runs)";
+  return t;
 }
 
 int runTune(const TuneArgs& a) {

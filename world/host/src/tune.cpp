@@ -115,17 +115,39 @@ TuneParameter parseParameter(const Value& n) {
 TuneObjective parseObjective(const Value& v) {
   TuneObjective o;
   if (v.isScalar()) {
-    const std::string term = v.oneOf({"survival", "mean_iae", "worst_iae"});
-    (term == "survival" ? o.survival : term == "mean_iae" ? o.mean_iae : o.worst_iae) = 1;
+    const std::string term = v.oneOf({"survival", "mean_iae", "worst_iae", "threshold"});
+    (term == "survival" ? o.survival : term == "mean_iae" ? o.mean_iae : term == "worst_iae" ? o.worst_iae : o.threshold) = 1;
     return o;
   }
-  v.allowKeys({"survival", "mean_iae", "worst_iae", "iae_if_none"});
+  v.allowKeys({"survival", "mean_iae", "worst_iae", "threshold", "iae_if_none"});
   o.survival = v.number("survival", 0, pb::config::atLeast(0));
   o.mean_iae = v.number("mean_iae", 0, pb::config::atLeast(0));
   o.worst_iae = v.number("worst_iae", 0, pb::config::atLeast(0));
+  o.threshold = v.number("threshold", 0, pb::config::atLeast(0));
   o.iae_if_none = v.number("iae_if_none", o.iae_if_none, pb::config::atLeast(0));
-  if (o.survival == 0 && o.mean_iae == 0 && o.worst_iae == 0) v.fail("needs a weight > 0 (survival, mean_iae, worst_iae)");
+  if (!o.batchTerms() && o.threshold == 0) v.fail("needs a weight > 0 (survival, mean_iae, worst_iae, threshold)");
   return o;
+}
+
+// The threshold term's search (`threshold:` of the tune file).
+TuneThreshold parseThreshold(const Value& v) {
+  v.allowKeys({"along", "directions", "max", "tol", "at_once"});
+  TuneThreshold t;
+  t.along = v.required("along").name();
+  // Without directions the key is a number, the amplitude itself.
+  const Value ds = v["directions"];
+  if (ds.defined() && (!ds.isList() || ds.size() == 0)) ds.fail("must be a non-empty list of [x, y, z]");
+  for (std::size_t i = 0; ds.defined() && i < ds.size(); ++i) {
+    const std::vector<double> d = ds[i].numbers(3);
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(n > 0) || !std::isfinite(n)) ds[i].fail("must not be zero");
+    t.directions.push_back({d[0] / n, d[1] / n, d[2] / n});
+  }
+  t.max = v.required("max").number(pb::config::above(0));
+  t.tol = v.required("tol").number(pb::config::above(0));
+  if (!(t.tol < t.max)) v["tol"].fail("must be below max");
+  t.at_once = static_cast<int>(v.integer("at_once", t.at_once, 1, 256));
+  return t;
 }
 
 // The tuned controller, alone: the others of the base campaign are not run while tuning.
@@ -151,8 +173,8 @@ void keepOnly(CampaignSpec& c, const std::string& label) {
 }
 
 TuneSpec parseDocument(const Value& root, const std::string& file, const std::string& base_dir) {
-  root.allowKeys({"description", "campaign", "controller", "parameters", "objective", "algorithm", "budget", "training",
-                  "heldout", "out"});
+  root.allowKeys({"description", "campaign", "controller", "parameters", "objective", "threshold", "algorithm", "budget",
+                  "training", "heldout", "out"});
   TuneSpec t;
   t.file = file;
   if (root["description"].defined()) t.description = root["description"].text();
@@ -179,6 +201,18 @@ TuneSpec parseDocument(const Value& root, const std::string& file, const std::st
     }
   }
   if (const Value o = root.required("objective"); o.defined()) t.objective = parseObjective(o);
+  if (const Value th = root["threshold"]; t.objective.threshold > 0) {
+    if (!th.defined()) root["objective"].fail("the threshold term needs the search: threshold: {along, directions, max, tol}");
+    t.objective.search = parseThreshold(th);
+    // The searched key is the search's alone: a value of the campaign or a tuned one would replace it.
+    const std::string& along = t.objective.search.along;
+    if (keys.count(along)) th["along"].fail(along + " is also a tuned parameter");
+    for (const auto* sets : {&t.training.sets, &t.training.controllers[0].sets})
+      for (const auto& s : *sets)
+        if (s.substr(0, s.find('=')) == along) th["along"].fail(along + " is also set by the base campaign");
+  } else if (th.defined()) {
+    th.fail("given, but the objective has no threshold term");
+  }
   if (const Value a = root["algorithm"]; a.defined()) {
     if (a.isScalar()) {
       t.algorithm = a.oneOf({"bobyqa", "subplex", "crs2", "direct-l"});
@@ -238,6 +272,8 @@ double tuneCost(const TuneObjective& o, const TuneStats& s) {
   if (o.survival > 0) cost += o.survival * (1.0 - rate);
   if (o.mean_iae > 0) cost += o.mean_iae * mean;
   if (o.worst_iae > 0) cost += o.worst_iae * worst;
+  // Only where it was searched: the comparisons after a tune run the batch terms alone.
+  if (o.threshold > 0 && std::isfinite(s.threshold)) cost += o.threshold * (1.0 - s.threshold / o.search.max);
   return cost;
 }
 

@@ -18,6 +18,7 @@
 #include "pushbench/host/run_store.hpp"
 #include "pushbench/host/scenario.hpp"
 #include "pushbench/host/svg_plot.hpp"
+#include "pushbench/host/threshold.hpp"
 #include "pushbench/host/tune.hpp"
 
 namespace fs = std::filesystem;
@@ -41,6 +42,41 @@ void writeText(const fs::path& p, const std::string& text) {
 
 std::string num(double v) { return std::isfinite(v) ? formatNumber(v, "%.6g") : ""; }
 
+// The searches of a threshold term: one per direction, one for a scalar key.
+std::size_t searches(const TuneThreshold& t) { return t.directions.empty() ? 1 : t.directions.size(); }
+
+// The value of the searched key in one threshold run of search d: the amplitude, or the
+// amplitude along direction d.
+std::string amplitudeText(const TuneThreshold& t, std::size_t d, double amplitude) {
+  if (t.directions.empty()) return formatNumber(amplitude, "%.10g");
+  std::string s = "[";
+  for (int i = 0; i < 3; ++i) s += (i ? ", " : "") + formatNumber(amplitude * t.directions[d][i] + 0.0, "%.10g");
+  return s + "]";
+}
+
+// One round of a threshold search: the training campaign's scenario, set: and tuned controller,
+// its axes (and repetitions) replaced by one grid axis of the proposed amplitudes.
+CampaignSpec thresholdRound(const CampaignSpec& training, const TuneThreshold& t, std::size_t d,
+                            const std::vector<double>& amplitudes, const std::vector<std::string>& sets, const std::string& dir) {
+  CampaignSpec s = withValues(training, sets, dir);
+  s.random.clear();
+  s.samples = 0;
+  s.repetitions = 1;
+  s.repetition_keys.clear();
+  CampaignAxis a;
+  a.key = t.along;
+  for (double amp : amplitudes) a.values.push_back(amplitudeText(t, d, amp));
+  s.grid = {a};
+  s.magnitude_key = t.along;
+  return s;
+}
+
+// Round r of direction d, in its own folder of the evaluation's (a campaign removes the stale
+// run folders of its own folder only).
+std::string roundDir(const std::string& dir, std::size_t d, int round) {
+  return (fs::path(dir) / ("threshold-" + std::to_string(d) + "-" + std::to_string(round))).string();
+}
+
 }  // namespace
 
 CampaignTuneEvaluator::CampaignTuneEvaluator(const TuneSpec& spec, CampaignCallback on_run)
@@ -59,13 +95,60 @@ Campaign& CampaignTuneEvaluator::planned(const std::vector<std::string>& sets, c
 std::string CampaignTuneEvaluator::identity(const std::vector<std::string>& sets, const std::string& dir) {
   // The campaign's run identities: the effective scenario and controller configuration of every run.
   std::string runs;
-  for (const auto& r : planned(sets, dir).runs) runs += r.hash + "\n";
+  if (spec_.objective.batchTerms())
+    for (const auto& r : planned(sets, dir).runs) runs += r.hash + "\n";
+  if (spec_.objective.threshold > 0) {
+    // A search's later rounds follow from its outcomes; its first round (max and the points below
+    // it) is fixed: its runs name the scenario and the controller, the bracket and round size the rest.
+    const TuneThreshold& t = spec_.objective.search;
+    runs += "threshold " + formatNumber(t.max, "%.17g") + " " + formatNumber(t.tol, "%.17g") + " " +
+            std::to_string(t.at_once) + "\n";
+    for (std::size_t d = 0; d < searches(t); ++d) {
+      ThresholdSearch search(0.0, t.max, t.tol);
+      const Campaign c = planCampaign(thresholdRound(spec_.training, t, d, search.propose(t.at_once), sets, roundDir(dir, d, 0)));
+      for (const auto& r : c.runs) runs += r.hash + "\n";
+    }
+  }
   return stableHash(runs);
 }
 
 TuneStats CampaignTuneEvaluator::evaluate(const std::vector<std::string>& sets, const std::string& dir) {
-  Campaign& c = planned(sets, dir);
-  executeCampaign(c, on_run_);
+  TuneStats s;
+  if (spec_.objective.batchTerms()) {
+    Campaign& c = planned(sets, dir);
+    executeCampaign(c, on_run_);
+    checkRuns(c, sets, dir);
+    writeCampaignReport(c);
+    planned_key_.clear();  // its runs are finished now: a later plan must read them back
+    s = statsOf(c, 0);
+  }
+  if (spec_.objective.threshold > 0) searchThreshold(sets, dir, s);
+  return s;
+}
+
+void CampaignTuneEvaluator::searchThreshold(const std::vector<std::string>& sets, const std::string& dir, TuneStats& s) {
+  const TuneThreshold& t = spec_.objective.search;
+  double sum = 0;
+  for (std::size_t d = 0; d < searches(t); ++d) {
+    ThresholdSearch search(0.0, t.max, t.tol);
+    for (int round = 0;; ++round) {
+      const std::vector<double> amps = search.propose(t.at_once);
+      if (amps.empty()) break;
+      Campaign c = planCampaign(thresholdRound(spec_.training, t, d, amps, sets, roundDir(dir, d, round)));
+      executeCampaign(c, on_run_);
+      checkRuns(c, sets, dir);
+      for (const auto& r : c.runs)
+        for (double amp : amps)
+          if (amplitudeText(t, d, amp) == c.samples.at(r.sample).values.at(0))
+            search.record(amp, r.outcome == outcome::kCompleted);
+      s.threshold_runs += static_cast<long>(c.runs.size());
+    }
+    sum += search.result().survived;
+  }
+  s.threshold = sum / static_cast<double>(searches(t));
+}
+
+void CampaignTuneEvaluator::checkRuns(const Campaign& c, const std::vector<std::string>& sets, const std::string& dir) const {
   // A run that exited 2 was refused its input (a tuned key the controller does not know, a value
   // outside what it accepts): that is the tune file's error, not a cost.
   for (const auto& r : c.runs)
@@ -80,9 +163,6 @@ TuneStats CampaignTuneEvaluator::evaluate(const std::vector<std::string>& sets, 
     if (r.outcome == outcome::kFailed && r.result.outcome.empty())
       throw HostError(spec_.file + ": evaluation in " + dir + ": a run left no record (" + r.result.reason +
                       "); run the tune again to run it again");
-  writeCampaignReport(c);
-  planned_key_.clear();  // its runs are finished now: a later plan must read them back
-  return statsOf(c, 0);
 }
 
 TuneStats statsOf(const Campaign& c, std::size_t controller) {
@@ -128,14 +208,17 @@ std::string csvOf(const TuneSpec& spec, const TuneResult& r) {
   std::ostringstream o;
   o << "evaluation,id";
   for (const auto& p : spec.parameters) o << "," << csvCell(p.key);
-  o << ",runs,survived,fell,failed,mean_iae,worst_iae,cost,best_cost\n";
+  const bool th = spec.objective.threshold > 0;  // its columns only where it is a term
+  o << ",runs,survived,fell,failed,mean_iae,worst_iae" << (th ? ",threshold,threshold_runs" : "") << ",cost,best_cost\n";
   double best = INFINITY;
   for (const auto& e : r.evaluations) {
     best = std::min(best, e.cost);
     o << e.index << "," << e.id;
     for (double v : e.values) o << "," << parameterText(v);
     o << "," << e.stats.runs << "," << e.stats.survived << "," << e.stats.fell << "," << e.stats.failed << ","
-      << num(e.stats.mean_iae) << "," << num(e.stats.worst_iae) << "," << num(e.cost) << "," << num(best) << "\n";
+      << num(e.stats.mean_iae) << "," << num(e.stats.worst_iae);
+    if (th) o << "," << num(e.stats.threshold) << "," << e.stats.threshold_runs;
+    o << "," << num(e.cost) << "," << num(best) << "\n";
   }
   return o.str();
 }
@@ -216,8 +299,15 @@ std::string markdown(const TuneSpec& spec, const TuneResult& r, const std::vecto
      << r.evaluations.size() << " of " << spec.budget << " evaluations (" << r.stop << "), each "
      << best.stats.runs << " runs of the training set.\n\n"
      << "Cost (minimised) = " << formatNumber(o.survival, "%.6g") << " (1 - survival rate) + " << formatNumber(o.mean_iae, "%.6g")
-     << " mean IAE + " << formatNumber(o.worst_iae, "%.6g") << " worst IAE, IAE [m s] over the runs that survived ("
-     << formatNumber(o.iae_if_none, "%.6g") << " when none did).\n\n"
+     << " mean IAE + " << formatNumber(o.worst_iae, "%.6g") << " worst IAE";
+  if (o.threshold > 0) {
+    md << " + " << formatNumber(o.threshold, "%.6g") << " (1 - largest survived push / " << formatNumber(o.search.max, "%.6g")
+       << "), the amplitude of `" << o.search.along << "` by bisection to " << formatNumber(o.search.tol, "%.6g") << ", "
+       << o.search.at_once << " runs a round";
+    if (!o.search.directions.empty()) md << ", mean over " << o.search.directions.size() << " direction(s)";
+    md << " (the comparisons below: without this term)";
+  }
+  md << ", IAE [m s] over the runs that survived (" << formatNumber(o.iae_if_none, "%.6g") << " when none did).\n\n"
      << "| parameter | bounds | scale | initial | best |\n|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
     const TuneParameter& p = spec.parameters[i];
@@ -251,14 +341,17 @@ std::string markdown(const TuneSpec& spec, const TuneResult& r, const std::vecto
   }
   md << "\n## Evaluations\n\n| # |";
   for (const auto& p : spec.parameters) md << " `" << p.key << "` |";
-  md << " survived | mean IAE | worst IAE | cost |\n|---|";
+  const bool th = o.threshold > 0;
+  md << " survived | mean IAE | worst IAE |" << (th ? " largest survived push (runs) |" : "") << " cost |\n|---|";
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) md << "---|";
-  md << "---|---|---|---|\n";
+  md << (th ? "---|" : "") << "---|---|---|---|\n";
   for (const auto& e : r.evaluations) {
     md << "| " << e.index << (e.index == best.index ? " (best)" : "") << " |";
     for (double v : e.values) md << " " << parameterText(v) << " |";
     md << " " << e.stats.survived << "/" << e.stats.runs << " | " << formatOrNa(e.stats.mean_iae) << " | "
-       << formatOrNa(e.stats.worst_iae) << " | " << formatOrNa(e.cost) << " |\n";
+       << formatOrNa(e.stats.worst_iae) << " | ";
+    if (th) md << formatOrNa(e.stats.threshold) << " (" << e.stats.threshold_runs << ") | ";
+    md << formatOrNa(e.cost) << " |\n";
   }
   md << "\nFiles: tune.csv (every evaluation)" << (plot ? ", convergence.svg" : "") << ", best.yaml; evals/<id>/ (one campaign per evaluation).\n";
   if (plot) md << "\n![convergence](convergence.svg)\n";

@@ -64,6 +64,9 @@ bool readRecord(const fs::path& dir, const std::string& identity, TuneStats& s) 
     s.failed = j.at("failed").get<long>();
     s.mean_iae = numberOf(j.at("mean_iae"));
     s.worst_iae = numberOf(j.at("worst_iae"));
+    // Written only by an evaluation with the threshold term (whose identity says so).
+    s.threshold = j.contains("threshold") ? numberOf(j.at("threshold")) : NAN;
+    s.threshold_runs = j.value("threshold_runs", 0L);
     return true;
   } catch (const nlohmann::json::exception&) {
     return false;  // cut short: evaluated again
@@ -81,6 +84,10 @@ void writeRecord(const fs::path& dir, const std::string& identity, const std::ve
   j["failed"] = s.failed;
   j["mean_iae"] = jsonOf(s.mean_iae);
   j["worst_iae"] = jsonOf(s.worst_iae);
+  if (s.threshold_runs > 0) {
+    j["threshold"] = jsonOf(s.threshold);
+    j["threshold_runs"] = s.threshold_runs;
+  }
   fs::create_directories(dir);
   const fs::path tmp = dir / (std::string(kRecordFile) + ".tmp");
   {

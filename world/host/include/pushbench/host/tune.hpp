@@ -6,6 +6,7 @@
 // disturbances. This module returns data; the CLI prints.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -27,11 +28,26 @@ struct TuneParameter {
   std::string form = "{}";
 };
 
-// cost = survival · (1 − survival rate) + mean_iae · mean IAE + worst_iae · worst IAE,
-// the IAE over the runs that survived (iae_if_none without one); minimised.
+// The largest survived push of an evaluation (docs/tune.md "Objective"): per direction, the
+// bisection of threshold.hpp on the amplitude of `along` (per direction), each round a batch of `at_once` runs
+// of the training campaign's scenario and set: (not its axes) through the campaign machinery.
+struct TuneThreshold {
+  std::string along;                              // scenario key, e.g. disturbances.0.force
+  std::vector<std::array<double, 3>> directions;  // unit vectors of a vector key; empty: a number key
+  double max = 0, tol = 0;                        // searched in (0, max] to within tol
+  int at_once = 2;                                // runs per round
+};
+
+// cost = survival · (1 − survival rate) + mean_iae · mean IAE + worst_iae · worst IAE
+//      + threshold · (1 − largest survived push / max),
+// the IAE over the runs that survived (iae_if_none without one), the largest survived push the
+// mean over the directions of `search`; minimised.
 struct TuneObjective {
-  double survival = 0, mean_iae = 0, worst_iae = 0;  // weights, >= 0, not all 0
+  double survival = 0, mean_iae = 0, worst_iae = 0, threshold = 0;  // weights, >= 0, not all 0
   double iae_if_none = 10;  // [m s] the IAE terms when no run survived
+  TuneThreshold search;     // the threshold term's search (threshold > 0)
+  // Whether an evaluation runs the training set (a threshold-only cost does not need it).
+  bool batchTerms() const { return survival > 0 || mean_iae > 0 || worst_iae > 0; }
 };
 
 struct TuneSpec {
@@ -65,6 +81,8 @@ std::string parameterValue(const TuneParameter& p, double value);
 struct TuneStats {
   long runs = 0, survived = 0, fell = 0, failed = 0;
   double mean_iae = NAN, worst_iae = NAN;  // [m s] over the runs that survived (NaN: none)
+  double threshold = NAN;   // the largest survived push, mean over the directions (NaN: not searched)
+  long threshold_runs = 0;  // the runs of the threshold searches
 };
 double tuneCost(const TuneObjective& o, const TuneStats& s);
 
@@ -114,6 +132,9 @@ class CampaignTuneEvaluator : public TuneEvaluator {
 
  private:
   Campaign& planned(const std::vector<std::string>& sets, const std::string& dir);
+  // The threshold term: the searches of every direction; adds their runs to s.
+  void searchThreshold(const std::vector<std::string>& sets, const std::string& dir, TuneStats& s);
+  void checkRuns(const Campaign& c, const std::vector<std::string>& sets, const std::string& dir) const;
   const TuneSpec& spec_;
   CampaignCallback on_run_;
   std::string planned_key_;
