@@ -36,8 +36,12 @@ STUDIES = {
                  "adaptive configuration that walks through the paper's 100 N push (scripts/results_walking "
                  "compares it with the paper's `wblc_adaptive.yaml`, which does not). The pushes: 40-140 N on the "
                  "pelvis over [6.5, 8.5) s of the walk of `scenarios/valkyrie_walk_push.yaml`; survival is the run's "
-                 "`completed` (no fall), not the walking tolerances of \"Walking (paper 4.3)\""),
+                 "`completed` (no fall), not the walking tolerances of \"Walking (paper 4.3)\". What the adaptive "
+                 "controller gains here is that of the whole configuration (estimate, lean, gains), not of the gain law "
+                 "alone"),
 }
+# Fewer pairs than this: a bootstrap interval of their IAE ratio is not read as a difference.
+MIN_PAIRS = 10
 ORDERS = {  # the first controller is the reference of campaign.md's paired statistics
     "fixed": ["fixed", "fixed-tuned", "adaptive", "adaptive-tuned"],
     "fixed-tuned": ["fixed-tuned", "fixed", "adaptive", "adaptive-tuned"],
@@ -221,13 +225,15 @@ def judged(rows, pairs, b, a):
                          sb, sa, rows[a]["runs"], b, p["only_b"], a, p["only_a"], p["p"]))
     lo, hi = num(p["lo"]), num(p["hi"])
     ratio = "IAE ratio %s/%s %s [%s, %s] over %d pairs" % (b, a, p["ratio"], p["lo"], p["hi"], p["n"])
-    if p["n"] >= 2 and hi < 1:
+    if p["n"] < MIN_PAIRS:
+        track, track_text = "same", "too few pushes survived by both to compare the tracking (%s)" % ratio
+    elif hi < 1:
         track, track_text = "better", "tracks better where both survived (%s)" % ratio
-    elif p["n"] >= 2 and lo > 1:
+    elif lo > 1:
         track, track_text = "worse", "tracks worse where both survived (%s)" % ratio
     else:
         track, track_text = "same", "tracks about as well where both survived (%s)" % ratio
-    return surv, track, surv_text + ", and " + track_text
+    return surv, track, surv_text + ("; " if p["n"] < MIN_PAIRS else ", and ") + track_text
 
 
 def verdict(rows, pairs, tuned_adaptive):

@@ -29,7 +29,7 @@ struct TuneParameter {
 };
 
 // The largest survived push of an evaluation (docs/tune.md "Objective"): per direction, the
-// bisection of threshold.hpp on the amplitude of `along` (per direction), each round a batch of `at_once` runs
+// bisection of threshold.hpp on the amplitude of `along`, each round a batch of `at_once` runs
 // of the training campaign's scenario and set: (not its axes) through the campaign machinery.
 struct TuneThreshold {
   std::string along;                              // scenario key, e.g. disturbances.0.force
