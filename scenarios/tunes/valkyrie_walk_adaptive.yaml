@@ -8,9 +8,9 @@
 # tracking that of the fixed controller (docs/adaptation.md), and a number would
 # replace it.
 #   pushbench tune scenarios/tunes/valkyrie_walk_adaptive.yaml -j 2
-# Cost: as valkyrie_walk_fixed_gains.yaml per evaluation: 12 x 14 = 168 runs (docs/tune.md
-# "Cost"). Not run for docs/results.md "Tuned baselines" yet (the study's time on the shared
-# machine did not cover it): `TUNES=valkyrie_walk_adaptive scripts/results_tuned` adds it.
+# Cost: as valkyrie_walk_fixed_gains.yaml per evaluation: 12 x 14 = 168 runs, about 25 minutes
+# at -j 2 on a shared 2-core machine (docs/tune.md "Cost"); docs/results.md "Tuned baselines"
+# holds its result (scripts/results_tuned).
 description: Valkyrie walk, adaptive WBLC (lean) figures tuned on random pelvis pushes during the walk
 campaign:
   description: Valkyrie walk, random pelvis pushes (40-140 N, any direction, [6.5, 8.5] s)
