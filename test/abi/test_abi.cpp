@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pushbench/host/run/plugin.hpp"
@@ -57,6 +58,31 @@ struct FakeRobot {
     info.host_abi_major = PB_ABI_MAJOR;
     info.host_abi_minor = PB_ABI_MINOR;
   }
+};
+
+// A state and a command for FakeRobot's three joints over arrays the test keeps changing:
+// q, qd and the wrenches are read by the plugin through `state`, tau is written through `cmd`.
+struct ThreeJointIo {
+  std::vector<double> q, qd, tau, wrench;
+  pb_state state{};
+  pb_command cmd{};
+  ThreeJointIo(std::vector<double> q0, std::vector<double> qd0, double tau0 = NAN, std::vector<double> wrench0 = {})
+      : q(std::move(q0)), qd(std::move(qd0)), tau(3, tau0), wrench(std::move(wrench0)) {
+    state.struct_size = sizeof state;
+    state.num_joints = 3;
+    state.base_orientation[0] = 1.0;
+    state.q = q.data();
+    state.qd = qd.data();
+    if (!wrench.empty()) {
+      state.num_contact_wrenches = static_cast<uint32_t>(wrench.size() / 6);
+      state.contact_wrench = wrench.data();
+    }
+    cmd.struct_size = sizeof cmd;
+    cmd.num_joints = 3;
+    cmd.tau = tau.data();
+  }
+  ThreeJointIo(const ThreeJointIo&) = delete;  // state and cmd point into this object's arrays
+  ThreeJointIo& operator=(const ThreeJointIo&) = delete;
 };
 
 }  // namespace
@@ -166,23 +192,11 @@ TEST(Abi, PluginBuiltAgainstMinor1RunsUnchanged) {
   EXPECT_EQ(p->api().struct_size, pb::host::kMinor0TableSize);
   FakeRobot r;
   pb::host::Controller c(p, r.info);
-  std::vector<double> q = {0.1, -0.2, 0.3}, qd(3, 0.0), tau(3, NAN), wrench = {1, 2, 3, 4, 5, 6};
-  pb_state s{};
-  s.struct_size = sizeof s;
-  s.num_joints = 3;
-  s.time = 0.5;
-  s.base_orientation[0] = 1.0;
-  s.q = q.data();
-  s.qd = qd.data();
-  s.num_contact_wrenches = 1;
-  s.contact_wrench = wrench.data();
-  ASSERT_EQ(c.reset(s), PB_OK);
-  pb_command cmd{};
-  cmd.struct_size = sizeof cmd;
-  cmd.num_joints = 3;
-  cmd.tau = tau.data();
-  ASSERT_EQ(c.step(s, cmd), PB_OK);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(tau[i], q[i] + 0.5) << i;
+  ThreeJointIo io({0.1, -0.2, 0.3}, {0, 0, 0}, NAN, {1, 2, 3, 4, 5, 6});
+  io.state.time = 0.5;
+  ASSERT_EQ(c.reset(io.state), PB_OK);
+  ASSERT_EQ(c.step(io.state, io.cmd), PB_OK);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(io.tau[i], io.q[i] + 0.5) << i;
 }
 
 // A plugin that needs the wrenches refuses, in create, a host that does not announce
@@ -208,24 +222,12 @@ TEST(Abi, PluginNeedingTheWrenchRefusesAnOlderHost) {
   r.robot.num_contacts = 1;
   r.robot.contact_frames = frames;
   pb::host::Controller c(p, r.info);
-  std::vector<double> q(3, 0.0), qd(3, 0.0), tau(3, 0.0), wrench = {1, 2, 3, 4, 5, 6};
-  pb_state s{};
-  s.struct_size = sizeof s;
-  s.num_joints = 3;
-  s.base_orientation[0] = 1.0;
-  s.q = q.data();
-  s.qd = qd.data();
-  s.num_contact_wrenches = 1;
-  s.contact_wrench = wrench.data();
-  pb_command cmd{};
-  cmd.struct_size = sizeof cmd;
-  cmd.num_joints = 3;
-  cmd.tau = tau.data();
-  ASSERT_EQ(c.step(s, cmd), PB_OK);
+  ThreeJointIo io({0, 0, 0}, {0, 0, 0}, 0.0, {1, 2, 3, 4, 5, 6});
+  ASSERT_EQ(c.step(io.state, io.cmd), PB_OK);
   ASSERT_NE(c.telemetryValues(), nullptr);
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(c.telemetryValues()[1 + i], wrench[static_cast<std::size_t>(i)]) << i;
-  s.struct_size = offsetof(pb_state, num_contact_wrenches);  // a state as a 1.1 host writes it
-  EXPECT_EQ(c.step(s, cmd), PB_ERROR);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(c.telemetryValues()[1 + i], io.wrench[static_cast<std::size_t>(i)]) << i;
+  io.state.struct_size = offsetof(pb_state, num_contact_wrenches);  // a state as a 1.1 host writes it
+  EXPECT_EQ(c.step(io.state, io.cmd), PB_ERROR);
   EXPECT_EQ(c.lastError(), "test_plugin: the state carries no contact wrench per contact frame");
 }
 
@@ -254,16 +256,10 @@ TEST(JointPd, TorqueIsThePdLaw) {
   FakeRobot r("kp: {a: 100, b: 50}\nkd: 2\ntarget: {a: 0.5, c: -1}\n");
   Controller c(p, r.info);
   ASSERT_EQ(c.telemetryNames(), (std::vector<std::string>{"pd.err.a", "pd.err.b", "pd.err.c"}));
-  double q[3] = {0.1, 0.2, 0.3}, qd[3] = {1.0, -2.0, 0.5}, tau[3] = {NAN, NAN, NAN};
-  pb_state s{};
-  s.struct_size = sizeof(s);
-  s.num_joints = 3;
-  s.base_orientation[0] = 1;
-  s.q = q;
-  s.qd = qd;
-  pb_command cmd{sizeof(cmd), 3, tau};
-  ASSERT_EQ(c.reset(s), PB_OK);
-  ASSERT_EQ(c.step(s, cmd), PB_OK);
+  ThreeJointIo io({0.1, 0.2, 0.3}, {1.0, -2.0, 0.5});
+  const std::vector<double>& tau = io.tau;
+  ASSERT_EQ(c.reset(io.state), PB_OK);
+  ASSERT_EQ(c.step(io.state, io.cmd), PB_OK);
   // kp: a=100, b=50, c unlisted -> 0; kd = 2 everywhere; target a=0.5, b unlisted -> 0, c=-1.
   EXPECT_DOUBLE_EQ(tau[0], 100 * (0.5 - 0.1) - 2 * 1.0);
   EXPECT_DOUBLE_EQ(tau[1], 50 * (0.0 - 0.2) - 2 * -2.0);
@@ -327,20 +323,17 @@ TEST(JointHoldC, TorqueHoldsTheResetPose) {
   FakeRobot r("# hold gains\nkp: 10\nkd: 2   # N m s/rad\n");
   Controller c(p, r.info);
   ASSERT_EQ(c.telemetryNames(), (std::vector<std::string>{"hold.err_max"}));
-  double q[3] = {0.1, 0.2, 0.3}, qd[3] = {0, 0, 0}, tau[3] = {NAN, NAN, NAN};
-  pb_state s{};
-  s.struct_size = sizeof(s);
-  s.num_joints = 3;
-  s.base_orientation[0] = 1;
-  s.q = q;
-  s.qd = qd;
-  pb_command cmd{sizeof(cmd), 3, tau};
+  ThreeJointIo io({0.1, 0.2, 0.3}, {0, 0, 0});
+  std::vector<double>& q = io.q;
+  std::vector<double>& qd = io.qd;
+  const std::vector<double>& tau = io.tau;
+  pb_state& s = io.state;
   ASSERT_EQ(c.reset(s), PB_OK);
   q[0] = 0.2;
   q[1] = 0.1;
   qd[0] = 1.0;
   qd[2] = -1.0;
-  ASSERT_EQ(c.step(s, cmd), PB_OK);
+  ASSERT_EQ(c.step(s, io.cmd), PB_OK);
   EXPECT_DOUBLE_EQ(tau[0], 10 * (0.1 - 0.2) - 2 * 1.0);
   EXPECT_DOUBLE_EQ(tau[1], 10 * (0.2 - 0.1));
   EXPECT_DOUBLE_EQ(tau[2], 2 * 1.0);
@@ -349,7 +342,7 @@ TEST(JointHoldC, TorqueHoldsTheResetPose) {
   EXPECT_DOUBLE_EQ(v[0], 0.2 - 0.1);
   // A state of the wrong size is an error of the step, with its reason.
   s.num_joints = 2;
-  EXPECT_EQ(c.step(s, cmd), PB_ERROR);
+  EXPECT_EQ(c.step(s, io.cmd), PB_ERROR);
   EXPECT_EQ(c.lastError(), "joint_hold_c: step: expected a state of 3 joints");
 }
 
@@ -358,19 +351,12 @@ TEST(JointHoldC, AnEmptyConfigurationKeepsTheDefaults) {
   for (const std::string cfg : {"", "{}\n", "---\n# nothing\n"}) {
     FakeRobot r(cfg);
     Controller c(p, r.info);
-    double q[3] = {0, 0, 0}, qd[3] = {1, 0, 0}, tau[3] = {NAN, NAN, NAN};
-    pb_state s{};
-    s.struct_size = sizeof(s);
-    s.num_joints = 3;
-    s.base_orientation[0] = 1;
-    s.q = q;
-    s.qd = qd;
-    pb_command cmd{sizeof(cmd), 3, tau};
-    ASSERT_EQ(c.reset(s), PB_OK);
-    q[1] = -0.01;
-    ASSERT_EQ(c.step(s, cmd), PB_OK);
-    EXPECT_DOUBLE_EQ(tau[0], -5.0) << cfg;  // kd = 5
-    EXPECT_DOUBLE_EQ(tau[1], 1.0) << cfg;   // kp = 100
+    ThreeJointIo io({0, 0, 0}, {1, 0, 0});
+    ASSERT_EQ(c.reset(io.state), PB_OK);
+    io.q[1] = -0.01;
+    ASSERT_EQ(c.step(io.state, io.cmd), PB_OK);
+    EXPECT_DOUBLE_EQ(io.tau[0], -5.0) << cfg;  // kd = 5
+    EXPECT_DOUBLE_EQ(io.tau[1], 1.0) << cfg;   // kp = 100
   }
 }
 
@@ -486,21 +472,14 @@ TEST(JointPd, StepDoesNotAllocate) {
     p->api().destroy(raw);
   }
   Controller c(p, r.info);
-  double q[3] = {0.1, 0.2, 0.3}, qd[3] = {0, 0, 0}, tau[3] = {0, 0, 0};
-  pb_state s{};
-  s.struct_size = sizeof(s);
-  s.num_joints = 3;
-  s.base_orientation[0] = 1;
-  s.q = q;
-  s.qd = qd;
-  pb_command cmd{sizeof(cmd), 3, tau};
-  ASSERT_EQ(c.reset(s), PB_OK);
+  ThreeJointIo io({0.1, 0.2, 0.3}, {0, 0, 0}, 0.0);
+  ASSERT_EQ(c.reset(io.state), PB_OK);
   const long before = g_pb_test_allocations.load();
   double sum = 0;
   for (int k = 0; k < 1000; ++k) {
-    s.time = k * 1e-3;
-    q[0] = 0.1 + 1e-4 * k;
-    ASSERT_EQ(c.step(s, cmd), PB_OK);
+    io.state.time = k * 1e-3;
+    io.q[0] = 0.1 + 1e-4 * k;
+    ASSERT_EQ(c.step(io.state, io.cmd), PB_OK);
     sum += c.telemetryValues()[0];
   }
   EXPECT_EQ(g_pb_test_allocations.load() - before, 0);

@@ -21,13 +21,19 @@ namespace {
 
 const char* kMinimal = "robot: robot.urdf\n";
 
-std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+// The one-line error of a scenario text read as `file` in folder `dir`, "(accepted)" if none.
+std::string errorIn(const std::string& text, const std::string& file, const std::string& dir,
+                    const std::vector<std::string>& sets = {}) {
   try {
-    parseScenario(text, "scenarios/x.yaml", "/base", sets);
+    parseScenario(text, file, dir, sets);
   } catch (const ScenarioError& e) {
     return e.what();
   }
   return "(accepted)";
+}
+
+std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  return errorIn(text, "scenarios/x.yaml", "/base", sets);
 }
 
 }  // namespace
@@ -238,13 +244,8 @@ TEST(Scenario, ScenarioIsComposedOverItsBaseChain) {
   // A controller key from a base's `controller:` section is handed to the plugin with the base's place.
   EXPECT_EQ(s.configFor("default").origins.at("kp"), (dir / "lib" / "walk.yaml").string() + ":5: controller.kp");
 
-  const auto error = [&](const std::string& text, const std::vector<std::string>& sets = {}) -> std::string {
-    try {
-      parseScenario(text, "top.yaml", dir.string(), sets);
-    } catch (const ScenarioError& e) {
-      return e.what();
-    }
-    return "(accepted)";
+  const auto error = [&](const std::string& text, const std::vector<std::string>& sets = {}) {
+    return errorIn(text, "top.yaml", dir.string(), sets);
   };
   std::ofstream(dir / "lib" / "bad.yaml") << "base: walk.yaml\n\nphysics: {friction: -1}\n";
   EXPECT_EQ(error("base: lib/bad.yaml\n"), (dir / "lib" / "bad.yaml").string() + ":3: physics.friction: must be >= 0, got -1");
